@@ -1,0 +1,3 @@
+//! LRPD: learning reactive Playful programs from one demonstration.
+
+pub mod demo;
