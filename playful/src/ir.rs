@@ -1,0 +1,232 @@
+//! The checked program: every name resolved against a [`Library`], every
+//! branch use expanded into a tree of nodes (depth-first, in declaration
+//! order), every argument resolved to a constant. The interpreter and the Rust
+//! code generator both run on this one representation.
+
+use crate::ast::{CmpOp, Script};
+use crate::library::{Library, Literal};
+use crate::span::Span;
+
+/// Index into [`Library::resources`].
+pub type ResourceId = usize;
+/// Index into [`Library::targets`].
+pub type TargetId = usize;
+/// Index into [`Library::motors`].
+pub type MotorId = usize;
+/// Index into [`Library::sensors`].
+pub type SensorId = usize;
+/// Index into [`Library::evaluations`].
+pub type EvalId = usize;
+/// Index into [`Library::features`].
+pub type FeatureId = usize;
+/// Index into [`Program::arg_sets`]; `0` is the empty set.
+pub type ArgSetId = usize;
+/// Index into [`Program::nodes`].
+pub type NodeId = usize;
+
+/// A resolved condition.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cond {
+    /// A constant.
+    Const(bool),
+    /// `feature op value`.
+    Cmp {
+        /// The feature compared.
+        feature: FeatureId,
+        /// The operator.
+        op: CmpOp,
+        /// The bound.
+        value: f64,
+    },
+    /// `feature in [lo, hi]`.
+    In {
+        /// The feature.
+        feature: FeatureId,
+        /// Lower bound (included).
+        lo: f64,
+        /// Upper bound (included).
+        hi: f64,
+    },
+    /// A named evaluation of the node's target (for targeted evaluations).
+    Eval {
+        /// The evaluation.
+        eval: EvalId,
+        /// The target it evaluates, when it takes one.
+        target: Option<TargetId>,
+        /// Its full argument set (defaults filled in).
+        args: ArgSetId,
+    },
+    /// Negation.
+    Not(Box<Cond>),
+    /// Conjunction.
+    And(Box<Cond>, Box<Cond>),
+    /// Disjunction.
+    Or(Box<Cond>, Box<Cond>),
+}
+
+impl Cond {
+    /// Calls `f` on every feature the condition reads.
+    pub fn for_each_feature(&self, f: &mut impl FnMut(FeatureId)) {
+        match self {
+            Cond::Cmp { feature, .. } | Cond::In { feature, .. } => f(*feature),
+            Cond::Not(c) => c.for_each_feature(f),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                a.for_each_feature(f);
+                b.for_each_feature(f);
+            }
+            Cond::Const(_) | Cond::Eval { .. } => {}
+        }
+    }
+
+    /// Calls `f` on every evaluation the condition calls.
+    pub fn for_each_eval(&self, f: &mut impl FnMut(EvalId, Option<TargetId>, ArgSetId)) {
+        match self {
+            Cond::Eval { eval, target, args } => f(*eval, *target, *args),
+            Cond::Not(c) => c.for_each_eval(f),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                a.for_each_eval(f);
+                b.for_each_eval(f);
+            }
+            Cond::Const(_) | Cond::Cmp { .. } | Cond::In { .. } => {}
+        }
+    }
+}
+
+/// One `priority of P [if C]` clause.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PriorityClause {
+    /// The priority.
+    pub value: f64,
+    /// When it applies (none: always).
+    pub condition: Option<Cond>,
+}
+
+/// What a node runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NodeKind {
+    /// A use of a named branch; its children follow it in [`Program::nodes`].
+    Branch(usize),
+    /// A motor primitive.
+    Motor {
+        /// The primitive.
+        motor: MotorId,
+        /// Its full argument set.
+        args: ArgSetId,
+    },
+    /// A sensor primitive feeding a target.
+    Sensor {
+        /// The sensor.
+        sensor: SensorId,
+        /// The target it feeds.
+        out: TargetId,
+        /// Its full argument set.
+        args: ArgSetId,
+    },
+}
+
+/// One statement instance in the expanded tree.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Node {
+    /// The enclosing branch use, or none at the root.
+    pub parent: Option<NodeId>,
+    /// 0 for root statements.
+    pub depth: usize,
+    /// What it runs.
+    pub kind: NodeKind,
+    /// The target in effect: its own `targeting`, else the inherited one.
+    pub target: Option<TargetId>,
+    /// Its `whenever` condition.
+    pub condition: Option<Cond>,
+    /// Its priority chain; never empty (a statement without one has `[1]`).
+    pub priority: Vec<PriorityClause>,
+    /// One past the last node of its subtree.
+    pub end: NodeId,
+    /// The statement's name token in the script.
+    pub span: Span,
+}
+
+impl Node {
+    /// The priority when the chain is a single unconditional clause.
+    pub fn static_priority(&self) -> Option<f64> {
+        match self.priority.as_slice() {
+            [PriorityClause {
+                value,
+                condition: None,
+            }] => Some(*value),
+            _ => None,
+        }
+    }
+}
+
+/// A named branch definition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BranchInfo {
+    /// Its name.
+    pub name: String,
+    /// Its parameters and their defaults.
+    pub params: Vec<(String, Literal)>,
+}
+
+/// A checked, expanded program.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Program {
+    /// The library it was checked against.
+    pub library: Library,
+    /// The script as written.
+    pub script: Script,
+    /// Named branches, in definition order.
+    pub branches: Vec<BranchInfo>,
+    /// The expanded tree, depth-first in declaration order.
+    pub nodes: Vec<Node>,
+    /// Interned argument sets, full (defaults filled in), in parameter order.
+    pub arg_sets: Vec<Vec<(String, Literal)>>,
+}
+
+impl Program {
+    /// The nodes on the path from the root to `n`, root first.
+    pub fn path(&self, n: NodeId) -> Vec<NodeId> {
+        let mut p = vec![n];
+        let mut cur = self.nodes.get(n).and_then(|x| x.parent);
+        while let Some(c) = cur {
+            p.push(c);
+            cur = self.nodes.get(c).and_then(|x| x.parent);
+        }
+        p.reverse();
+        p
+    }
+
+    /// Motor nodes driving resource `r`, in declaration (depth-first) order.
+    pub fn motor_nodes_on(&self, r: ResourceId) -> Vec<NodeId> {
+        self.nodes
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| match n.kind {
+                NodeKind::Motor { motor, .. } => {
+                    self.library.motors.get(motor).map(|m| m.resource) == Some(r)
+                }
+                _ => false,
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// Whether every node's priority is a single constant, so each resource's
+    /// winner order is known at compile time.
+    pub fn has_static_priorities(&self) -> bool {
+        self.nodes.iter().all(|n| n.static_priority().is_some())
+    }
+}
+
+/// Compares two priority paths the way the scheduler does: element by
+/// element from the root; the first difference decides (higher wins). When
+/// one path is a prefix of the other the two are tied, and declaration order
+/// breaks the tie (the earlier node wins).
+pub fn compare_paths(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
+    for (x, y) in a.iter().zip(b) {
+        match x.partial_cmp(y) {
+            Some(std::cmp::Ordering::Equal) | None => continue,
+            Some(o) => return o,
+        }
+    }
+    std::cmp::Ordering::Equal
+}
