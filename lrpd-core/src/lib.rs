@@ -1,3 +1,18 @@
 //! LRPD: learning reactive Playful programs from one demonstration.
+//!
+//! ```text
+//! demonstration ─▶ features ─▶ inverse (φ_i) ─▶ activation (HMM/Viterbi per resource)
+//!               ─▶ evaluate (intervals of d) ─▶ factor (flat tree, branches) ─▶ script
+//! ```
 
+pub mod activation;
 pub mod demo;
+pub mod evaluate;
+pub mod factor;
+pub mod features;
+pub mod hmm;
+pub mod inverse;
+pub mod learn;
+pub mod report;
+
+pub use learn::{learn, LearnError, LearnOptions, Learned};

@@ -1,0 +1,290 @@
+//! Evaluations (Algorithm LRPD, line 6): for each association that was
+//! active, a binary classifier over the features saying when it is active.
+//!
+//! The default, [`IntervalClassifier`], identifies intervals of the feature
+//! `d`'s co-domain, as the paper does: it bins the frames by `d`, marks a bin
+//! active when most of its frames are, closes holes and drops islands
+//! narrower than `min_width` (so a few mislabelled frames at segment edges
+//! change nothing), and returns the runs of active bins as closed intervals;
+//! a run that reaches the end of the range the demonstration covered is left
+//! open (`d > a` or `d < b`). Other classifiers plug in through [`Classifier`].
+
+use serde::{Deserialize, Serialize};
+
+/// Where an evaluation is true, on one feature: a sorted list of disjoint
+/// intervals; `-inf` / `+inf` ends mean "open" (`d < b`, `d > a`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Domain {
+    /// The intervals `(lo, hi)`.
+    pub intervals: Vec<(f64, f64)>,
+}
+
+impl Domain {
+    /// Whether `x` lies in the domain (ends included, open ends strict).
+    pub fn contains(&self, x: f64) -> bool {
+        self.intervals.iter().any(|&(lo, hi)| {
+            let above = if lo == f64::NEG_INFINITY { true } else { x >= lo };
+            let below = if hi == f64::INFINITY { true } else { x <= hi };
+            above && below && !x.is_nan()
+        })
+    }
+
+    /// Whether the two domains match within `tolerance`: the same number of
+    /// intervals, and each pair of ends either both open or both finite and
+    /// within `tolerance` of each other.
+    pub fn matches(&self, other: &Domain, tolerance: f64) -> bool {
+        let close = |a: f64, b: f64| {
+            if a.is_infinite() || b.is_infinite() {
+                a == b
+            } else {
+                (a - b).abs() <= tolerance + 1e-9
+            }
+        };
+        self.intervals.len() == other.intervals.len()
+            && self
+                .intervals
+                .iter()
+                .zip(&other.intervals)
+                .all(|(x, y)| close(x.0, y.0) && close(x.1, y.1))
+    }
+
+    /// The intersection of two domains.
+    pub fn intersect(&self, other: &Domain) -> Domain {
+        let mut out = Vec::new();
+        for &(a0, a1) in &self.intervals {
+            for &(b0, b1) in &other.intervals {
+                let lo = a0.max(b0);
+                let hi = a1.min(b1);
+                if lo < hi || (lo == hi && lo.is_finite()) {
+                    out.push((lo, hi));
+                }
+            }
+        }
+        out.sort_by(|x, y| x.0.total_cmp(&y.0));
+        Domain { intervals: out }
+    }
+
+    /// Total finite length covered within `[lo, hi]`.
+    pub fn measure_within(&self, lo: f64, hi: f64) -> f64 {
+        self.intervals
+            .iter()
+            .map(|&(a, b)| (b.min(hi) - a.max(lo)).max(0.0))
+            .sum()
+    }
+}
+
+/// A trained evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// The condition, as script syntax.
+    pub condition: Option<playful::ast::Cond>,
+    /// Its domain on `d`, when the classifier works on `d` alone
+    /// (factorization groups associations by it).
+    pub domain: Option<Domain>,
+}
+
+/// The training data of one association: feature values per frame and
+/// whether the association was active.
+#[derive(Debug, Clone, Copy)]
+pub struct Samples<'a> {
+    /// Feature names, in column order.
+    pub names: &'a [&'a str],
+    /// One row per frame, one column per feature.
+    pub rows: &'a [Vec<f64>],
+}
+
+/// A binary classifier over the features.
+pub trait Classifier {
+    /// Learns when an association is active; `None` when it never is.
+    fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain>;
+}
+
+/// The paper's classifier: intervals of `d` (feature column 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IntervalClassifier {
+    /// Bin width along `d`, m.
+    pub bin: f64,
+    /// Narrowest island kept and widest hole closed, m.
+    pub min_width: f64,
+    /// Share of a bin's frames that must be active for the bin to be.
+    pub min_share: f64,
+}
+
+impl Default for IntervalClassifier {
+    fn default() -> Self {
+        IntervalClassifier {
+            bin: 0.02,
+            min_width: 0.1,
+            min_share: 0.5,
+        }
+    }
+}
+
+impl Classifier for IntervalClassifier {
+    fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain> {
+        let xs: Vec<f64> = samples
+            .rows
+            .iter()
+            .map(|r| r.first().copied().unwrap_or(f64::NAN))
+            .collect();
+        let finite = xs.iter().filter(|x| x.is_finite());
+        let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
+        let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+        if !(lo.is_finite() && hi.is_finite()) || !active.iter().any(|a| *a) {
+            return None;
+        }
+        let bin = self.bin.max(1e-6);
+        let n = (((hi - lo) / bin).ceil() as usize).clamp(1, 1_000_000);
+        let mut total = vec![0u32; n];
+        let mut on = vec![0u32; n];
+        for (x, a) in xs.iter().zip(active) {
+            if !x.is_finite() {
+                continue;
+            }
+            let i = (((x - lo) / bin) as usize).min(n - 1);
+            total[i] += 1;
+            if *a {
+                on[i] += 1;
+            }
+        }
+        // Bins with no frames take their nearest non-empty neighbour's value.
+        let mut state: Vec<Option<bool>> = (0..n)
+            .map(|i| {
+                (total[i] > 0).then(|| f64::from(on[i]) >= self.min_share * f64::from(total[i]))
+            })
+            .collect();
+        fill_empty(&mut state);
+        let mut bins: Vec<bool> = state.into_iter().map(|s| s.unwrap_or(false)).collect();
+        let w = ((self.min_width / bin).round() as usize).max(1);
+        // Close short holes, then drop short islands.
+        smooth_runs(&mut bins, false, w);
+        smooth_runs(&mut bins, true, w);
+        let mut intervals = Vec::new();
+        let mut i = 0;
+        while i < n {
+            if !bins[i] {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i < n && bins[i] {
+                i += 1;
+            }
+            let a = if start == 0 {
+                f64::NEG_INFINITY
+            } else {
+                lo + start as f64 * bin
+            };
+            let b = if i == n {
+                f64::INFINITY
+            } else {
+                lo + i as f64 * bin
+            };
+            intervals.push((a, b));
+        }
+        (!intervals.is_empty()).then_some(Domain { intervals })
+    }
+}
+
+fn fill_empty(state: &mut [Option<bool>]) {
+    let n = state.len();
+    let known: Vec<usize> = (0..n).filter(|&i| state[i].is_some()).collect();
+    if known.is_empty() {
+        return;
+    }
+    let mut k = 0;
+    for i in 0..n {
+        if state[i].is_some() {
+            continue;
+        }
+        while k + 1 < known.len() && known[k + 1] < i {
+            k += 1;
+        }
+        let left = known[k];
+        let pick = if left > i {
+            left
+        } else if k + 1 < known.len() && known[k + 1] - i < i - left {
+            known[k + 1]
+        } else {
+            left
+        };
+        state[i] = state[pick];
+    }
+}
+
+/// Flips interior runs of `value` shorter than `w` bins.
+fn smooth_runs(bins: &mut [bool], value: bool, w: usize) {
+    let n = bins.len();
+    let mut i = 0;
+    while i < n {
+        if bins[i] != value {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && bins[i] == value {
+            i += 1;
+        }
+        let interior = start > 0 && i < n;
+        // Islands (value = true) are dropped even at the ends of the range.
+        if i - start < w && (interior || value) {
+            for b in &mut bins[start..i] {
+                *b = !value;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fit(xs: &[f64], active: &[bool]) -> Option<Domain> {
+        let rows: Vec<Vec<f64>> = xs.iter().map(|x| vec![*x]).collect();
+        IntervalClassifier::default().fit(
+            Samples {
+                names: &["d"],
+                rows: &rows,
+            },
+            active,
+        )
+    }
+
+    #[test]
+    fn recovers_an_interval_despite_edge_noise() {
+        let xs: Vec<f64> = (0..600).map(|i| 6.0 - i as f64 * 0.01).collect();
+        let mut active: Vec<bool> = xs.iter().map(|x| (2.0..=4.0).contains(x)).collect();
+        // A few mislabelled frames near the edges and one stray frame.
+        active[195] = true; // d = 4.05
+        active[398] = false; // d = 2.02
+        active[500] = true; // d = 1.0
+        let d = fit(&xs, &active).unwrap();
+        assert_eq!(d.intervals.len(), 1, "{d:?}");
+        let (a, b) = d.intervals[0];
+        assert!((a - 2.0).abs() < 0.05 && (b - 4.0).abs() < 0.06, "{a} {b}");
+    }
+
+    #[test]
+    fn open_ends_and_splits() {
+        let xs: Vec<f64> = (0..600).map(|i| 6.0 - i as f64 * 0.01).collect();
+        let active: Vec<bool> = xs.iter().map(|x| *x > 4.5 || *x < 1.0).collect();
+        let d = fit(&xs, &active).unwrap();
+        assert_eq!(d.intervals.len(), 2);
+        assert_eq!(d.intervals[0].0, f64::NEG_INFINITY);
+        assert_eq!(d.intervals[1].1, f64::INFINITY);
+        assert!(fit(&xs, &vec![false; 600]).is_none());
+    }
+
+    #[test]
+    fn domain_matching() {
+        let a = Domain {
+            intervals: vec![(2.7, f64::INFINITY)],
+        };
+        let b = Domain {
+            intervals: vec![(2.9, f64::INFINITY)],
+        };
+        assert!(a.matches(&b, 0.3));
+        assert!(!a.matches(&b, 0.1));
+        assert_eq!(a.intersect(&b).intervals, vec![(2.9, f64::INFINITY)]);
+    }
+}

@@ -1,0 +1,246 @@
+//! Flat tree, then factorization (Algorithm LRPD, lines 7–9): per resource a
+//! flat list of associations with their domains, rounded to the printing
+//! grid and made disjoint; then associations that share a target and whose
+//! domains match within Δ are grouped into named branches, and a group that
+//! holds all of another group's primitives reuses it as a sub-branch (as B
+//! holds A in the paper's Listing 2).
+
+use crate::evaluate::Domain;
+use crate::features::TARGETS;
+use crate::inverse::Association;
+use playful::ast::{BranchDef, CmpOp, Cond, Ident, Number, Script, Statement};
+use playful::Library;
+
+/// One association of the flat tree.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlatEntry {
+    /// Resource index.
+    pub resource: usize,
+    /// Motor index in the library.
+    pub motor: usize,
+    /// The association.
+    pub association: Association,
+    /// Where it is active (rounded, disjoint from its resource's others).
+    pub domain: Domain,
+}
+
+/// A group of associations that became a branch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Group {
+    /// The branch name.
+    pub name: String,
+    /// Its target (index into [`TARGETS`]).
+    pub target: usize,
+    /// Indices into the flat tree.
+    pub members: Vec<usize>,
+    /// The domain of the branch statement (intersection of its members').
+    pub domain: Domain,
+}
+
+/// Rounds `x` to the grid.
+fn snap(x: f64, grid: f64) -> f64 {
+    if x.is_infinite() {
+        x
+    } else {
+        ((x / grid).round() * grid * 1e6).round() / 1e6
+    }
+}
+
+/// Rounds every entry's ends to `grid` and separates intervals of the same
+/// resource that would touch or overlap after rounding (closed intervals
+/// sharing an end both hold there): the later one starts one grid step up.
+pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
+    for e in entries.iter_mut() {
+        for iv in &mut e.domain.intervals {
+            iv.0 = snap(iv.0, grid);
+            iv.1 = snap(iv.1, grid);
+        }
+    }
+    let nres = entries.iter().map(|e| e.resource + 1).max().unwrap_or(0);
+    for r in 0..nres {
+        // (entry, interval) pairs of this resource, by lower end.
+        let mut ivs: Vec<(usize, usize)> = Vec::new();
+        for (ei, e) in entries.iter().enumerate() {
+            if e.resource == r {
+                for ii in 0..e.domain.intervals.len() {
+                    ivs.push((ei, ii));
+                }
+            }
+        }
+        ivs.sort_by(|a, b| {
+            entries[a.0].domain.intervals[a.1]
+                .0
+                .total_cmp(&entries[b.0].domain.intervals[b.1].0)
+        });
+        for w in 1..ivs.len() {
+            let prev = entries[ivs[w - 1].0].domain.intervals[ivs[w - 1].1];
+            let cur = &mut entries[ivs[w].0].domain.intervals[ivs[w].1];
+            // Open ends print as strict comparisons, so `d < x` and `d > x` don't meet.
+            let strict = prev.0 == f64::NEG_INFINITY && cur.1 == f64::INFINITY;
+            if cur.0 <= prev.1 && !(strict && cur.0 == prev.1) {
+                cur.0 = snap(prev.1 + grid, grid);
+            }
+        }
+    }
+    for e in entries.iter_mut() {
+        e.domain
+            .intervals
+            .retain(|iv| iv.0 < iv.1 || (iv.0 == iv.1 && iv.0.is_finite()));
+    }
+}
+
+/// Groups associations sharing a target whose domains match within
+/// `tolerance` (one per resource per group). Groups of one are not groups.
+pub fn group(entries: &[FlatEntry], tolerance: f64) -> Vec<Group> {
+    let mut groups: Vec<Group> = Vec::new();
+    for (i, e) in entries.iter().enumerate() {
+        let Some(t) = e.association.target else {
+            continue;
+        };
+        let found = groups.iter_mut().find(|g| {
+            g.target == t
+                && g.members.iter().all(|&m| entries[m].resource != e.resource)
+                && g
+                    .members
+                    .iter()
+                    .all(|&m| entries[m].domain.matches(&e.domain, tolerance))
+        });
+        match found {
+            Some(g) => {
+                g.domain = g.domain.intersect(&e.domain);
+                g.members.push(i);
+            }
+            None => groups.push(Group {
+                name: String::new(),
+                target: t,
+                members: vec![i],
+                domain: e.domain.clone(),
+            }),
+        }
+    }
+    groups.retain(|g| g.members.len() >= 2 && !g.domain.intervals.is_empty());
+    groups
+}
+
+/// The condition of a domain: `d in [a, b]`, `d > a`, `d < b`, joined by `or`.
+pub fn domain_condition(domain: &Domain, feature: &str) -> Option<Cond> {
+    let f = || Ident::new(feature);
+    let mut conds = domain.intervals.iter().filter_map(|&(lo, hi)| {
+        match (lo.is_finite(), hi.is_finite()) {
+            (false, false) => None,
+            (true, false) => Some(Cond::Cmp {
+                feature: f(),
+                op: CmpOp::Gt,
+                value: Number::new(lo),
+            }),
+            (false, true) => Some(Cond::Cmp {
+                feature: f(),
+                op: CmpOp::Lt,
+                value: Number::new(hi),
+            }),
+            (true, true) => Some(Cond::In {
+                feature: f(),
+                lo: Number::new(lo),
+                hi: Number::new(hi),
+                span: Default::default(),
+            }),
+        }
+    });
+    let first = conds.next()?;
+    Some(conds.fold(first, |acc, c| Cond::Or(Box::new(acc), Box::new(c))))
+}
+
+fn upper(d: &Domain) -> f64 {
+    d.intervals.last().map(|iv| iv.1).unwrap_or(f64::NEG_INFINITY)
+}
+
+/// Builds the script: root statements for ungrouped associations (by
+/// resource, then by decreasing upper end of their domain), then a
+/// `targeting T: BRANCH` statement per group, and the branch definitions
+/// named A, B, C... from the smallest primitive set up. A group whose set
+/// equals a branch's reuses it; one that holds all of a branch's primitives
+/// names that branch in its body.
+pub fn build_script(entries: &[FlatEntry], groups: &mut [Group], library: &Library) -> Script {
+    let mut script = Script::default();
+    let grouped: Vec<usize> = groups.iter().flat_map(|g| g.members.clone()).collect();
+    let mut flat: Vec<usize> = (0..entries.len()).filter(|i| !grouped.contains(i)).collect();
+    flat.sort_by(|&a, &b| {
+        entries[a]
+            .resource
+            .cmp(&entries[b].resource)
+            .then(upper(&entries[b].domain).total_cmp(&upper(&entries[a].domain)))
+    });
+    for i in flat {
+        let e = &entries[i];
+        let mut s = Statement::new(library.motors[e.motor].name.clone());
+        s.target = e.association.target.map(|t| Ident::new(TARGETS[t]));
+        s.condition = domain_condition(&e.domain, "d");
+        script.statements.push(s);
+    }
+    // Primitive sets of the groups, smallest first, deduplicated into branches.
+    let set_of = |g: &Group| {
+        let mut v: Vec<usize> = g.members.iter().map(|&m| entries[m].motor).collect();
+        v.sort_unstable();
+        v
+    };
+    let mut order: Vec<usize> = (0..groups.len()).collect();
+    order.sort_by_key(|&g| (set_of(&groups[g]).len(), groups[g].members[0]));
+    let mut branches: Vec<(String, Vec<usize>)> = Vec::new();
+    for &gi in &order {
+        let set = set_of(&groups[gi]);
+        if let Some((name, _)) = branches.iter().find(|(_, s)| *s == set) {
+            groups[gi].name = name.clone();
+            continue;
+        }
+        let name = branch_name(branches.len());
+        // The largest existing branch whose set this one contains.
+        let sub = branches
+            .iter()
+            .filter(|(_, s)| s.len() < set.len() && s.iter().all(|m| set.contains(m)))
+            .max_by_key(|(_, s)| s.len())
+            .cloned();
+        let mut body = Vec::new();
+        let mut rest = set.clone();
+        if let Some((sub_name, sub_set)) = sub {
+            body.push(Statement::new(sub_name));
+            rest.retain(|m| !sub_set.contains(m));
+        }
+        // Members in resource order.
+        rest.sort_by_key(|&m| library.motors[m].resource);
+        for m in rest {
+            body.push(Statement::new(library.motors[m].name.clone()));
+        }
+        script.branches.push(BranchDef {
+            name: Ident::new(name.clone()),
+            params: Vec::new(),
+            body,
+        });
+        branches.push((name.clone(), set));
+        groups[gi].name = name;
+    }
+    let mut gs: Vec<&Group> = groups.iter().collect();
+    gs.sort_by(|a, b| upper(&b.domain).total_cmp(&upper(&a.domain)));
+    for g in gs {
+        let mut s = Statement::new(g.name.clone());
+        s.target = Some(Ident::new(TARGETS[g.target]));
+        s.condition = domain_condition(&g.domain, "d");
+        script.statements.push(s);
+    }
+    script
+}
+
+/// A, B, ..., Z, AA, AB, ...
+pub fn branch_name(i: usize) -> String {
+    let letters = b"ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+    let mut n = i;
+    let mut s = Vec::new();
+    loop {
+        s.push(letters[n % 26]);
+        if n < 26 {
+            break;
+        }
+        n = n / 26 - 1;
+    }
+    s.reverse();
+    String::from_utf8(s).unwrap_or_default()
+}

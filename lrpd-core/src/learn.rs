@@ -1,0 +1,152 @@
+//! The LRPD algorithm end to end: a demonstration in, a checked Playful
+//! script and a learning report out.
+//!
+//! 1. features and inverse-model emissions for every frame;
+//! 2. per resource, Viterbi over the resource's associations;
+//! 3. per active association, an evaluation (intervals of `d`);
+//! 4. the flat tree, rounded to the printing grid and made disjoint per resource;
+//! 5. factorization into branches (tolerance Δ);
+//! 6. the script, printed by the language's canonical printer and checked.
+
+use crate::activation::{self, ActivationError, ResourceActivations, DEFAULT_STAY};
+use crate::demo::Demonstration;
+use crate::evaluate::{Classifier, IntervalClassifier, Samples};
+use crate::factor::{self, FlatEntry};
+use crate::features;
+use crate::hmm::Transitions;
+use crate::inverse::InverseParams;
+use crate::report::{self, Report};
+use playful::ast::Script;
+use playful::{Library, Program};
+
+/// Learner settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnOptions {
+    /// The inverse models' σ_i and thresholds.
+    pub inverse: InverseParams,
+    /// HMM transitions (default: sticky, stay = [`DEFAULT_STAY`]).
+    pub transitions: Transitions,
+    /// The evaluation classifier.
+    pub classifier: IntervalClassifier,
+    /// Δ: domains matching within this many metres are grouped (paper: 0.3).
+    pub tolerance: f64,
+    /// Interval ends are rounded to this grid, m (paper: 0.1).
+    pub grid: f64,
+    /// Associations active for less than this long in total are dropped, s.
+    pub min_active_s: f64,
+    /// The demonstrator's reaction delay, s: activations are matched with
+    /// the value of `d` this long before (0 = none).
+    pub reaction_delay_s: f64,
+}
+
+impl Default for LearnOptions {
+    fn default() -> Self {
+        LearnOptions {
+            inverse: InverseParams::default(),
+            transitions: Transitions::Sticky { stay: DEFAULT_STAY },
+            classifier: IntervalClassifier::default(),
+            tolerance: 0.3,
+            grid: 0.1,
+            min_active_s: 1.0,
+            reaction_delay_s: 0.4,
+        }
+    }
+}
+
+/// What went wrong while learning.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LearnError {
+    /// Detection failed.
+    #[error(transparent)]
+    Activation(#[from] ActivationError),
+    /// Fewer than two frames.
+    #[error("a demonstration needs at least 2 frames, this one has {0}")]
+    TooShort(usize),
+    /// The learned script did not pass the checker (a learner bug).
+    #[error("the learned script does not check:\n{0}")]
+    Check(String),
+}
+
+/// The learner's output.
+#[derive(Debug, Clone)]
+pub struct Learned {
+    /// The script.
+    pub script: Script,
+    /// Its canonical text.
+    pub text: String,
+    /// The checked program.
+    pub program: Program,
+    /// The flat tree (after rounding).
+    pub flat: Vec<FlatEntry>,
+    /// The groups that became branches.
+    pub groups: Vec<factor::Group>,
+    /// The decoded activations per resource.
+    pub activations: Vec<ResourceActivations>,
+    /// The report.
+    pub report: Report,
+}
+
+/// Learns a script from `demo` for `library` (the Pepper library, or one
+/// whose primitives and targets the inverse models know).
+pub fn learn(
+    demo: &Demonstration,
+    library: &Library,
+    options: &LearnOptions,
+) -> Result<Learned, LearnError> {
+    if demo.frames.len() < 2 {
+        return Err(LearnError::TooShort(demo.frames.len()));
+    }
+    let feats = features::compute(demo);
+    let acts = activation::detect(&feats, library, &options.inverse, &options.transitions)?;
+    let n = feats.len();
+    let dt = (feats[n - 1].t - feats[0].t) / (n as f64 - 1.0);
+    let shift = if dt > 0.0 {
+        (options.reaction_delay_s / dt).round() as usize
+    } else {
+        0
+    };
+    let rows: Vec<Vec<f64>> = (0..n).map(|i| vec![feats[i.saturating_sub(shift)].d]).collect();
+    let names = ["d"];
+    let samples = Samples {
+        names: &names,
+        rows: &rows,
+    };
+    let min_frames = if dt > 0.0 {
+        (options.min_active_s / dt).ceil() as usize
+    } else {
+        1
+    };
+    let mut flat = Vec::new();
+    for ra in &acts {
+        for (si, (motor, assoc)) in ra.states.iter().enumerate() {
+            let active: Vec<bool> = ra.path.iter().map(|&s| s == si).collect();
+            if active.iter().filter(|a| **a).count() < min_frames {
+                continue;
+            }
+            if let Some(domain) = options.classifier.fit(samples, &active) {
+                flat.push(FlatEntry {
+                    resource: ra.resource,
+                    motor: *motor,
+                    association: *assoc,
+                    domain,
+                });
+            }
+        }
+    }
+    factor::round_and_separate(&mut flat, options.grid);
+    flat.retain(|e| !e.domain.intervals.is_empty());
+    let mut groups = factor::group(&flat, options.tolerance);
+    let script = factor::build_script(&flat, &mut groups, library);
+    let text = playful::print(&script);
+    let program = playful::compile_str("<learned>", &text, library).map_err(LearnError::Check)?;
+    let report = report::build(demo, &feats, &acts, &flat, &groups, &program, library, &text);
+    Ok(Learned {
+        script,
+        text,
+        program,
+        flat,
+        groups,
+        activations: acts,
+        report,
+    })
+}
