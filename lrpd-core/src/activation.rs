@@ -34,10 +34,14 @@ pub struct ResourceActivations {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ActivationError {
     /// The library has a primitive no inverse model exists for.
-    #[error("no inverse model for primitive `{0}` (the learner knows the Pepper library's primitives)")]
+    #[error(
+        "no inverse model for primitive `{0}` (the learner knows the Pepper library's primitives)"
+    )]
     NoInverseModel(String),
     /// The library has a target the demonstration does not record.
-    #[error("the demonstration does not record target `{0}` (it records visitor, stand and intercept)")]
+    #[error(
+        "the demonstration does not record target `{0}` (it records visitor, stand and intercept)"
+    )]
     UnknownTarget(String),
     /// The decoder failed.
     #[error("decoding failed: {0}")]

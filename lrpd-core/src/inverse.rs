@@ -143,7 +143,10 @@ impl Association {
     /// `turn_toward visitor`, `waving`, ...
     pub fn label(&self, primitive_name: &str) -> String {
         match self.target {
-            Some(t) => format!("{primitive_name} {}", TARGETS.get(t).copied().unwrap_or("?")),
+            Some(t) => format!(
+                "{primitive_name} {}",
+                TARGETS.get(t).copied().unwrap_or("?")
+            ),
             None => primitive_name.to_string(),
         }
     }
@@ -170,7 +173,11 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
         Primitive::GoToward => {
             let to = f.targets[t] - f.body;
             let dist = to.norm();
-            let safety = if t == 0 { p.safety_person } else { p.safety_point };
+            let safety = if t == 0 {
+                p.safety_person
+            } else {
+                p.safety_point
+            };
             if dist <= safety + p.arrival_band || dist < 1e-9 {
                 let still = f.velocity.norm() / p.sigma_stop;
                 return (still * still + p.arrival_penalty * p.arrival_penalty).sqrt();

@@ -105,7 +105,9 @@ pub fn learn(
     } else {
         0
     };
-    let rows: Vec<Vec<f64>> = (0..n).map(|i| vec![feats[i.saturating_sub(shift)].d]).collect();
+    let rows: Vec<Vec<f64>> = (0..n)
+        .map(|i| vec![feats[i.saturating_sub(shift)].d])
+        .collect();
     let names = ["d"];
     let samples = Samples {
         names: &names,
@@ -139,7 +141,9 @@ pub fn learn(
     let script = factor::build_script(&flat, &mut groups, library);
     let text = playful::print(&script);
     let program = playful::compile_str("<learned>", &text, library).map_err(LearnError::Check)?;
-    let report = report::build(demo, &feats, &acts, &flat, &groups, &program, library, &text);
+    let report = report::build(
+        demo, &feats, &acts, &flat, &groups, &program, library, &text,
+    );
     Ok(Learned {
         script,
         text,

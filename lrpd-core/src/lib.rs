@@ -6,6 +6,7 @@
 //! ```
 
 pub mod activation;
+pub mod compare;
 pub mod demo;
 pub mod evaluate;
 pub mod factor;

@@ -216,12 +216,15 @@ pub fn build(
         .collect();
     let (dmin, dmax) = feats
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| (a.min(f.d), b.max(f.d)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
+            (a.min(f.d), b.max(f.d))
+        });
     Report {
         version: REPORT_VERSION,
         source: demo.source.clone(),
         frames: feats.len(),
-        duration_s: feats.last().map(|f| f.t).unwrap_or(0.0) - feats.first().map(|f| f.t).unwrap_or(0.0),
+        duration_s: feats.last().map(|f| f.t).unwrap_or(0.0)
+            - feats.first().map(|f| f.t).unwrap_or(0.0),
         d_range: [dmin, dmax],
         resources,
         associations,

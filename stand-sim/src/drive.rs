@@ -53,8 +53,15 @@ pub fn commands_of(program: &Program, step: &Step) -> MotorCommands {
     let lib = &program.library;
     let mut out = MotorCommands::default();
     for c in step.commands.iter().flatten() {
-        let prim = lib.motors.get(c.motor).map(|m| m.name.as_str()).unwrap_or("");
-        let target = c.target.and_then(|t| lib.targets.get(t)).map(|t| t.name.as_str());
+        let prim = lib
+            .motors
+            .get(c.motor)
+            .map(|m| m.name.as_str())
+            .unwrap_or("");
+        let target = c
+            .target
+            .and_then(|t| lib.targets.get(t))
+            .map(|t| t.name.as_str());
         apply(&mut out, prim, target);
     }
     out

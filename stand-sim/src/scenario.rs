@@ -36,7 +36,7 @@ pub fn demonstration_visitor(
 }
 
 /// A human demonstrator executing `truth` (through the reference
-/// interpreter) for a slow visitor of `behavior`; recording stops 2 s after
+/// interpreter) for a slow visitor of `behavior`; recording stops 4 s after
 /// the visitor reaches the stand (or at 60 s), captured with `noise`.
 pub fn demonstrate(
     truth: &Program,
@@ -62,10 +62,14 @@ pub fn demonstrate_with<V: VisitorMotion + ?Sized>(
     let stop = StopRule {
         max_duration: DEMONSTRATION_MAX_S,
         visitor_reached: Some(0.6),
-        linger: 2.0,
+        linger: 4.0,
     };
     let run = simulate(world, visitor, &agent, &mut policy, &stop)?;
-    Ok(record(&run, noise, format!("simulated demonstration, seed {seed}"))?)
+    Ok(record(
+        &run,
+        noise,
+        format!("simulated demonstration, seed {seed}"),
+    )?)
 }
 
 /// The Pepper robot running `policy` against `visitor` for `seconds`.
@@ -76,7 +80,13 @@ pub fn run_robot<V: VisitorMotion + ?Sized, P: Policy + ?Sized>(
     seconds: f64,
 ) -> Result<Trajectory, ScenarioError> {
     let agent = AgentConfig::pepper(world);
-    Ok(simulate(world, visitor, &agent, policy, &StopRule::duration(seconds))?)
+    Ok(simulate(
+        world,
+        visitor,
+        &agent,
+        policy,
+        &StopRule::duration(seconds),
+    )?)
 }
 
 /// The Pepper robot running `program` (reference interpreter) against a
