@@ -1,1 +1,64 @@
-//! placeholder
+//! The paper's stand scenario as a physical simulation: a 5 m × 3 m corridor
+//! with a stand at its end and side, a visitor who approaches, passes by or
+//! comes back, and an agent (a human demonstrator or the Pepper robot) driven
+//! through the paper's eight motor primitives on four resources.
+//!
+//! * [`world`]: corridor, stand, intercept point, time step.
+//! * [`visitor`]: the three scripted visitor behaviors.
+//! * [`track`], [`eth_ucy`]: recorded visitor tracks (CSV, ETH/UCY files).
+//! * [`body`]: holonomic base, head and left arm with their limits.
+//! * [`control`]: typed motor commands and one controller per primitive.
+//! * [`human`]: a human demonstrator's reaction delay and imperfect control.
+//! * [`sim`]: the loop, [`sim::Policy`], [`sim::Trajectory`].
+//! * [`drive`]: Playful scripts (reference interpreter) as policies.
+//! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts.
+//! * [`strategy`]: the paper's two demonstrators as hand-written policies.
+//! * [`record`](mod@record): motion capture (noise, dropouts), mocap and label CSVs.
+//! * [`plot`]: the "states" and "generalization" figures (SVG and PNG).
+//!
+//! Everything random is seeded (ChaCha8): one seed, one run.
+//!
+//! ```
+//! use stand_sim::{record, simulate, AgentConfig, Behavior, Demonstrator1, MocapNoise,
+//!     ScriptedVisitor, StopRule, WorldConfig};
+//!
+//! let world = WorldConfig::default();
+//! let mut visitor = ScriptedVisitor::sampled(Behavior::Approach, &world, 7)?;
+//! let agent = AgentConfig::human(&world, 7);
+//! let run = simulate(&world, &mut visitor, &agent, &mut Demonstrator1,
+//!     &StopRule::visitor_at_stand(0.6, 60.0))?;
+//! let capture = record(&run, &MocapNoise::seeded(7), "sim seed 7")?;
+//! assert_eq!(capture.demonstration.frames.len(), run.ticks.len());
+//! # Ok::<(), stand_sim::ConfigError>(())
+//! ```
+
+pub mod body;
+pub mod control;
+pub mod drive;
+pub mod error;
+pub mod eth_ucy;
+pub mod human;
+pub mod plot;
+pub mod record;
+pub mod scenario;
+pub mod sim;
+pub mod strategy;
+pub mod track;
+pub mod visitor;
+pub mod world;
+
+pub use body::{wrap_angle, BodyParams, BodyState, Pose, Setpoint};
+pub use control::{
+    Arm, Head, Label, MotorCommands, Resource, Rotation, Target, Targets, Translation,
+};
+pub use error::{ConfigError, OutputError, PlotError, TrackError};
+pub use human::{HumanModel, Imperfection};
+pub use plot::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown};
+pub use record::{
+    record, LabelRow, MocapNoise, MocapTable, Recording, LABEL_COLUMNS, MOCAP_COLUMNS,
+};
+pub use sim::{simulate, AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory};
+pub use strategy::{Demonstrator1, Demonstrator2};
+pub use track::{Placement, Track, TrackSample, TrackVisitor};
+pub use visitor::{Behavior, ScriptedVisitor, VisitorMotion, VisitorParams, VisitorVariation};
+pub use world::WorldConfig;
