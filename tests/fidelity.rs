@@ -176,3 +176,43 @@ fn demonstrator_1_strategy() {
     );
     assert_agreement(&o, 0.7, 0.8);
 }
+
+/// The paper's uniform transitions against the sticky default, on the same
+/// recordings: mean frame accuracy over resources and scripts.
+#[test]
+fn activation_accuracy_uniform_vs_sticky() {
+    use lrpd_core::hmm::Transitions;
+    let mut totals = [0.0f64; 2];
+    let mut n = 0.0;
+    for (path, seed) in [
+        ("examples/scripts/greeter.pf", 3),
+        ("examples/scripts/listing2.pf", 1),
+        ("examples/scripts/listing3-stand.pf", 2),
+    ] {
+        let truth = program(path);
+        let rec = scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
+            .expect("demonstration");
+        for (i, transitions) in [
+            Transitions::Uniform,
+            Transitions::Sticky {
+                stay: lrpd_core::activation::DEFAULT_STAY,
+            },
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let options = lrpd_core::LearnOptions {
+                transitions,
+                ..Default::default()
+            };
+            let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &options)
+                .expect("learning succeeds");
+            let acc = accuracy(&rec, &learned);
+            totals[i] += acc.iter().map(|(_, a)| a).sum::<f64>() / acc.len() as f64;
+        }
+        n += 1.0;
+    }
+    let (uniform, sticky) = (totals[0] / n, totals[1] / n);
+    println!("mean frame accuracy: uniform {uniform:.3}, sticky {sticky:.3}");
+    assert!(sticky > uniform, "uniform {uniform} sticky {sticky}");
+}

@@ -72,13 +72,25 @@ pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
                 .0
                 .total_cmp(&entries[b.0].domain.intervals[b.1].0)
         });
-        for w in 1..ivs.len() {
-            let prev = entries[ivs[w - 1].0].domain.intervals[ivs[w - 1].1];
-            let cur = &mut entries[ivs[w].0].domain.intervals[ivs[w].1];
-            // Open ends print as strict comparisons, so `d < x` and `d > x` don't meet.
-            let strict = prev.0 == f64::NEG_INFINITY && cur.1 == f64::INFINITY;
-            if cur.0 <= prev.1 && !(strict && cur.0 == prev.1) {
-                cur.0 = snap(prev.1 + grid, grid);
+        // Sweep by lower end, keeping the furthest upper end seen: an
+        // interval that starts inside an earlier one is trimmed to start one
+        // grid step after it (and vanishes if nothing is left).
+        let mut reach: Option<(f64, bool)> = None; // (upper end, from an open-below interval)
+        for &(ei, ii) in &ivs {
+            let cur = &mut entries[ei].domain.intervals[ii];
+            if let Some((hi, open_below)) = reach {
+                // Open ends print as strict comparisons, so `d < x` and `d > x` don't meet.
+                let strict = (open_below || cur.1 == f64::INFINITY) && cur.0 == hi;
+                if cur.0 <= hi && !strict {
+                    cur.0 = snap(hi + grid, grid);
+                }
+            }
+            if cur.0 <= cur.1 {
+                let open_below = cur.0 == f64::NEG_INFINITY;
+                match reach {
+                    Some((hi, _)) if hi >= cur.1 => {}
+                    _ => reach = Some((cur.1, open_below)),
+                }
             }
         }
     }
@@ -100,8 +112,7 @@ pub fn group(entries: &[FlatEntry], tolerance: f64) -> Vec<Group> {
         let found = groups.iter_mut().find(|g| {
             g.target == t
                 && g.members.iter().all(|&m| entries[m].resource != e.resource)
-                && g
-                    .members
+                && g.members
                     .iter()
                     .all(|&m| entries[m].domain.matches(&e.domain, tolerance))
         });
@@ -125,33 +136,38 @@ pub fn group(entries: &[FlatEntry], tolerance: f64) -> Vec<Group> {
 /// The condition of a domain: `d in [a, b]`, `d > a`, `d < b`, joined by `or`.
 pub fn domain_condition(domain: &Domain, feature: &str) -> Option<Cond> {
     let f = || Ident::new(feature);
-    let mut conds = domain.intervals.iter().filter_map(|&(lo, hi)| {
-        match (lo.is_finite(), hi.is_finite()) {
-            (false, false) => None,
-            (true, false) => Some(Cond::Cmp {
-                feature: f(),
-                op: CmpOp::Gt,
-                value: Number::new(lo),
-            }),
-            (false, true) => Some(Cond::Cmp {
-                feature: f(),
-                op: CmpOp::Lt,
-                value: Number::new(hi),
-            }),
-            (true, true) => Some(Cond::In {
-                feature: f(),
-                lo: Number::new(lo),
-                hi: Number::new(hi),
-                span: Default::default(),
-            }),
-        }
-    });
+    let mut conds =
+        domain
+            .intervals
+            .iter()
+            .filter_map(|&(lo, hi)| match (lo.is_finite(), hi.is_finite()) {
+                (false, false) => None,
+                (true, false) => Some(Cond::Cmp {
+                    feature: f(),
+                    op: CmpOp::Gt,
+                    value: Number::new(lo),
+                }),
+                (false, true) => Some(Cond::Cmp {
+                    feature: f(),
+                    op: CmpOp::Lt,
+                    value: Number::new(hi),
+                }),
+                (true, true) => Some(Cond::In {
+                    feature: f(),
+                    lo: Number::new(lo),
+                    hi: Number::new(hi),
+                    span: Default::default(),
+                }),
+            });
     let first = conds.next()?;
     Some(conds.fold(first, |acc, c| Cond::Or(Box::new(acc), Box::new(c))))
 }
 
 fn upper(d: &Domain) -> f64 {
-    d.intervals.last().map(|iv| iv.1).unwrap_or(f64::NEG_INFINITY)
+    d.intervals
+        .last()
+        .map(|iv| iv.1)
+        .unwrap_or(f64::NEG_INFINITY)
 }
 
 /// Builds the script: root statements for ungrouped associations (by
@@ -163,7 +179,9 @@ fn upper(d: &Domain) -> f64 {
 pub fn build_script(entries: &[FlatEntry], groups: &mut [Group], library: &Library) -> Script {
     let mut script = Script::default();
     let grouped: Vec<usize> = groups.iter().flat_map(|g| g.members.clone()).collect();
-    let mut flat: Vec<usize> = (0..entries.len()).filter(|i| !grouped.contains(i)).collect();
+    let mut flat: Vec<usize> = (0..entries.len())
+        .filter(|i| !grouped.contains(i))
+        .collect();
     flat.sort_by(|&a, &b| {
         entries[a]
             .resource
