@@ -1,0 +1,159 @@
+//! `codegen learn`: a Playful script (and a learning report) from a
+//! demonstration, or from every demonstration in a directory.
+
+use std::path::{Path, PathBuf};
+
+use clap::Parser;
+use lrpd_core::demo::Demonstration;
+use lrpd_core::{LearnOptions, Learned};
+use playful::Library;
+
+use crate::error::{CliError, Result};
+use crate::progress::Progress;
+use crate::{input, output};
+
+/// Learns a Playful script from a demonstration.
+///
+/// DEMO is a CSV, JSON or C3D file (by extension). When DEMO is a
+/// directory, every demonstration file in it is learned, and -o (and
+/// --report) name directories: `NAME.pf` (and `NAME.json`) per input.
+#[derive(Debug, Parser)]
+pub struct Args {
+    /// The demonstration file, or a directory of them.
+    pub demo: PathBuf,
+    /// Where to write the script (a directory when DEMO is one).
+    #[arg(short, long, value_name = "SCRIPT.pf")]
+    pub output: PathBuf,
+    /// Δ: interval domains matching within this many metres are grouped
+    /// into one branch.
+    #[arg(long, value_name = "M", default_value_t = 0.3)]
+    pub tolerance: f64,
+    /// Also write the learning report as JSON (a directory when DEMO is one).
+    #[arg(long, value_name = "REPORT.json")]
+    pub report: Option<PathBuf>,
+}
+
+/// Learns from `demo` with tolerance Δ; `name` names the input in errors.
+pub fn learn(demo: &Demonstration, tolerance: f64, name: &str) -> Result<Learned> {
+    let options = LearnOptions {
+        tolerance,
+        ..LearnOptions::default()
+    };
+    lrpd_core::learn(demo, &Library::pepper(), &options)
+        .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
+}
+
+/// The report as pretty JSON.
+pub fn report_json(learned: &Learned) -> Result<String> {
+    serde_json::to_string_pretty(&learned.report)
+        .map(|s| s + "\n")
+        .map_err(|e| CliError::input(format!("cannot serialize the report: {e}")))
+}
+
+fn learn_file(
+    demo_path: &Path,
+    script: &Path,
+    report: Option<&Path>,
+    tolerance: f64,
+) -> Result<Learned> {
+    let demo = input::demonstration(demo_path)?;
+    let learned = learn(&demo, tolerance, &demo_path.display().to_string())?;
+    let json = report.map(|_| report_json(&learned)).transpose()?;
+    output::write_atomic(script, learned.text.as_bytes())?;
+    if let (Some(path), Some(json)) = (report, json) {
+        output::write_atomic(path, json.as_bytes())?;
+    }
+    Ok(learned)
+}
+
+fn is_demo_file(p: &Path) -> bool {
+    p.is_file()
+        && p.extension()
+            .map(|e| {
+                matches!(
+                    e.to_string_lossy().to_ascii_lowercase().as_str(),
+                    "csv" | "json" | "c3d"
+                )
+            })
+            .unwrap_or(false)
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args) -> Result<()> {
+    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
+        return Err(CliError::usage(format!(
+            "--tolerance {}: expected a non-negative number of metres",
+            args.tolerance
+        )));
+    }
+    if !args.demo.is_dir() {
+        let learned = learn_file(
+            &args.demo,
+            &args.output,
+            args.report.as_deref(),
+            args.tolerance,
+        )?;
+        say_raw!("{}", learned.text);
+        eprintln!(
+            "wrote {} (fit {:.1}%)",
+            args.output.display(),
+            100.0 * learned.report.fit
+        );
+        return Ok(());
+    }
+    let entries = std::fs::read_dir(&args.demo).map_err(|e| CliError::io(&args.demo, e))?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| is_demo_file(p))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: no demonstration files (.csv, .json, .c3d) in this directory",
+            args.demo.display()
+        )));
+    }
+    output::ensure_dir(&args.output)?;
+    if let Some(r) = &args.report {
+        output::ensure_dir(r)?;
+    }
+    let mut progress = Progress::new(files.len());
+    let mut failures = Vec::new();
+    for file in &files {
+        let stem = file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        progress.start(&file.display().to_string());
+        let script = args.output.join(format!("{stem}.pf"));
+        let report = args.report.as_ref().map(|r| r.join(format!("{stem}.json")));
+        match learn_file(file, &script, report.as_deref(), args.tolerance) {
+            Ok(l) => progress.println(&format!(
+                "{} -> {} (fit {:.1}%)",
+                file.display(),
+                script.display(),
+                100.0 * l.report.fit
+            )),
+            Err(e) => {
+                progress.println(&format!("error: {e}"));
+                failures.push(e.message);
+            }
+        }
+        progress.finish_one();
+    }
+    progress.finish();
+    if failures.is_empty() {
+        say!(
+            "learned {} demonstrations into {}",
+            files.len(),
+            args.output.display()
+        );
+        Ok(())
+    } else {
+        Err(CliError::input(format!(
+            "{} of {} demonstrations failed",
+            failures.len(),
+            files.len()
+        )))
+    }
+}

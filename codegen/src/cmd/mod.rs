@@ -1,0 +1,12 @@
+//! One module per subcommand; each has an `Args` (clap) and a `run`.
+
+pub mod check;
+pub mod demonstrate;
+pub mod dot;
+pub mod learn;
+pub mod main_job;
+pub mod plot;
+pub mod rust;
+pub mod score;
+pub mod simulate;
+pub mod trace;

@@ -1,0 +1,481 @@
+//! End-to-end tests of the `codegen` binary, run as a user would.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_codegen"))
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn scripts(name: &str) -> PathBuf {
+    root().join("examples/scripts").join(name)
+}
+
+fn run(args: &[&str]) -> Output {
+    match bin().args(args).output() {
+        Ok(o) => o,
+        Err(e) => panic!("cannot run codegen: {e}"),
+    }
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn assert_status(o: &Output, code: i32) {
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "stdout:\n{}\nstderr:\n{}",
+        stdout(o),
+        stderr(o)
+    );
+    assert!(!stderr(o).contains("panicked"), "{}", stderr(o));
+}
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::tempdir().expect("temp dir")
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+/// The built-in demonstration (shared by the learning tests).
+fn demo_csv(_dir: &Path) -> PathBuf {
+    root().join("codegen/data/demonstrator1.csv")
+}
+
+#[test]
+fn main_job_writes_every_output_and_the_script_checks() {
+    let dir = tmp();
+    let out = dir.path().join("out");
+    let o = run(&["--out", s(&out)]);
+    assert_status(&o, 0);
+    let text = stdout(&o);
+    assert!(text.contains("associations"), "{text}");
+    assert!(text.contains("fit:"), "{text}");
+    for f in [
+        "learned.pf",
+        "learned.rs",
+        "metrics.json",
+        "demonstration-timeline.svg",
+        "demonstration-timeline.png",
+        "robot-timeline.svg",
+        "robot-timeline.png",
+        "robot-approach.svg",
+        "robot-approach.png",
+    ] {
+        let p = out.join(f);
+        assert!(p.is_file(), "{f} missing");
+        assert!(
+            std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0) > 0,
+            "{f} empty"
+        );
+    }
+    let check = run(&["check", s(&out.join("learned.pf"))]);
+    assert_status(&check, 0);
+    let module = std::fs::read_to_string(out.join("learned.rs")).unwrap_or_default();
+    assert!(module.starts_with("//!"), "{module}");
+    assert!(module.contains("learned.pf"));
+    let metrics: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("metrics.json")).unwrap_or_default(),
+    )
+    .expect("metrics.json is JSON");
+    assert!(metrics["report"]["fit"].is_number());
+    assert!(metrics["fidelity"]["structure_match"].is_boolean());
+    // No temporary files left behind.
+    for e in std::fs::read_dir(&out).expect("out dir").flatten() {
+        assert!(!e.file_name().to_string_lossy().starts_with(".codegen-"));
+    }
+}
+
+#[test]
+fn embedded_demonstration_regenerates_with_the_same_seed() {
+    let dir = tmp();
+    let out = dir.path().join("demo.csv");
+    let labels = dir.path().join("labels.csv");
+    let o = run(&[
+        "demonstrate",
+        s(&scripts("listing2.pf")),
+        "--visitor",
+        "approach",
+        "--seed",
+        "1",
+        "-o",
+        s(&out),
+        "--labels",
+        s(&labels),
+    ]);
+    assert_status(&o, 0);
+    let made = std::fs::read_to_string(&out).unwrap_or_default();
+    let stored = std::fs::read_to_string(demo_csv(dir.path())).unwrap_or_default();
+    assert_eq!(made, stored, "codegen/data/demonstrator1.csv is stale");
+    let l = std::fs::read_to_string(&labels).unwrap_or_default();
+    assert!(
+        l.starts_with("t,resource,primitive,target"),
+        "{}",
+        &l[..l.len().min(80)]
+    );
+}
+
+#[test]
+fn check_accepts_good_scripts() {
+    for f in ["listing2.pf", "listing3-stand.pf"] {
+        let o = run(&["check", s(&scripts(f))]);
+        assert_status(&o, 0);
+        assert!(stdout(&o).contains(": ok"));
+    }
+    // Listing 1 needs its own library.
+    let lib = root().join("examples/libraries/grasping.pfl");
+    assert_status(
+        &run(&["check", s(&scripts("listing1.pf")), "--library", s(&lib)]),
+        0,
+    );
+    let o = run(&["check", s(&scripts("listing1.pf"))]);
+    assert_status(&o, 1);
+    assert!(
+        stderr(&o).contains("listing1.pf:3:11: error: unknown target `ball`"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn check_reports_listing3_errors_rustc_style() {
+    let o = run(&["check", s(&scripts("listing3.pf"))]);
+    assert_status(&o, 1);
+    let err = stderr(&o);
+    assert!(err.contains("listing3.pf:8:11: error:"), "{err}");
+    assert!(err.contains("`waving`"), "{err}");
+    assert!(err.contains("not a target"), "{err}");
+    assert!(err.contains('^'), "{err}");
+    assert!(err.contains("targeting waving: pointing_at"), "{err}");
+}
+
+#[test]
+fn check_missing_file_and_bad_library() {
+    let dir = tmp();
+    let o = run(&["check", s(&dir.path().join("nope.pf"))]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("nope.pf"));
+    let lib = dir.path().join("bad.pfl");
+    std::fs::write(&lib, "robot\n!!!\n").expect("write");
+    let o = run(&["check", s(&scripts("listing2.pf")), "--library", s(&lib)]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("bad.pfl:"), "{}", stderr(&o));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    assert_status(&run(&["check"]), 2);
+    assert_status(&run(&["frobnicate"]), 2);
+    assert_status(&run(&["learn", "x.csv"]), 2);
+    assert_status(
+        &run(&["demonstrate", "x.pf", "--visitor", "dance", "-o", "y.csv"]),
+        2,
+    );
+    assert_status(
+        &run(&["trace", s(&scripts("listing2.pf")), "--sweep", "d=1:2"]),
+        2,
+    );
+    assert_status(&run(&["--bogus"]), 2);
+    let help = run(&["--help"]);
+    assert_status(&help, 0);
+    assert!(stdout(&help).contains("Exit status"));
+    for sub in [
+        "learn",
+        "check",
+        "rust",
+        "demonstrate",
+        "simulate",
+        "score",
+        "plot",
+        "dot",
+        "trace",
+    ] {
+        assert_status(&run(&[sub, "--help"]), 0);
+    }
+}
+
+#[test]
+fn learn_a_file_and_a_directory() {
+    let dir = tmp();
+    let script = dir.path().join("learned.pf");
+    let report = dir.path().join("report.json");
+    let o = run(&[
+        "learn",
+        s(&demo_csv(dir.path())),
+        "-o",
+        s(&script),
+        "--tolerance",
+        "0.3",
+        "--report",
+        s(&report),
+    ]);
+    assert_status(&o, 0);
+    assert_status(&run(&["check", s(&script)]), 0);
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap_or_default())
+            .expect("report JSON");
+    assert!(r["associations"].is_array());
+
+    // The report plots as a timeline.
+    let fig = dir.path().join("t.svg");
+    let o = run(&["plot", "timeline", "--report", s(&report), "-o", s(&fig)]);
+    assert_status(&o, 0);
+    assert!(std::fs::read_to_string(&fig)
+        .unwrap_or_default()
+        .contains("<svg"));
+
+    let demos = dir.path().join("demos");
+    std::fs::create_dir(&demos).expect("mkdir");
+    std::fs::copy(demo_csv(dir.path()), demos.join("a.csv")).expect("copy");
+    let outdir = dir.path().join("scripts");
+    let o = run(&["learn", s(&demos), "-o", s(&outdir)]);
+    assert_status(&o, 0);
+    assert!(outdir.join("a.pf").is_file());
+    assert!(stderr(&o).contains("[1/1]"), "{}", stderr(&o));
+}
+
+fn bad_demo(dir: &Path, cell: &str) -> PathBuf {
+    let text = std::fs::read_to_string(demo_csv(dir)).unwrap_or_default();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    // Replace the third column of the fifth data row.
+    let header = lines.iter().position(|l| !l.starts_with('#')).unwrap_or(0);
+    let row = header + 5;
+    let mut cells: Vec<String> = lines[row].split(',').map(str::to_string).collect();
+    cells[2] = cell.to_string();
+    lines[row] = cells.join(",");
+    let p = dir.join(format!("bad-{}.csv", cell.len()));
+    std::fs::write(&p, lines.join("\n") + "\n").expect("write");
+    p
+}
+
+#[test]
+fn learn_rejects_nan_and_non_numeric_cells_with_row_and_column() {
+    let dir = tmp();
+    for cell in ["NaN", "abc"] {
+        let demo = bad_demo(dir.path(), cell);
+        let script = dir.path().join("x.pf");
+        let o = run(&["learn", s(&demo), "-o", s(&script)]);
+        assert_status(&o, 1);
+        let err = stderr(&o);
+        assert!(err.contains(":8:"), "{cell}: {err}");
+        assert!(err.contains("column '"), "{cell}: {err}");
+        assert!(!script.exists());
+    }
+}
+
+#[test]
+fn a_failing_step_leaves_earlier_outputs_untouched() {
+    let dir = tmp();
+    let out = dir.path().join("out.rs");
+    std::fs::write(&out, "previous").expect("write");
+    let o = run(&["rust", s(&scripts("listing3.pf")), "-o", s(&out)]);
+    assert_status(&o, 1);
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap_or_default(),
+        "previous"
+    );
+    let script = dir.path().join("learned.pf");
+    std::fs::write(&script, "previous").expect("write");
+    let demo = bad_demo(dir.path(), "abc");
+    assert_status(&run(&["learn", s(&demo), "-o", s(&script)]), 1);
+    assert_eq!(
+        std::fs::read_to_string(&script).unwrap_or_default(),
+        "previous"
+    );
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(
+        names.iter().all(|n| !n.starts_with(".codegen-")),
+        "{names:?}"
+    );
+}
+
+#[test]
+fn rust_writes_a_formatted_module() {
+    let dir = tmp();
+    let out = dir.path().join("m.rs");
+    let o = run(&["rust", s(&scripts("listing2.pf")), "-o", s(&out)]);
+    assert_status(&o, 0);
+    let text = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(
+        text.starts_with("//! Generated by `codegen`"),
+        "{}",
+        &text[..text.len().min(200)]
+    );
+    assert!(text.contains("pub struct Behavior"));
+    assert!(text.contains("\n    "), "not formatted");
+}
+
+#[test]
+fn simulate_and_plot_trajectory() {
+    let dir = tmp();
+    let traj = dir.path().join("traj.csv");
+    let o = run(&[
+        "simulate",
+        s(&scripts("listing2.pf")),
+        "--visitor",
+        "pass-by",
+        "--seconds",
+        "10",
+        "-o",
+        s(&traj),
+    ]);
+    assert_status(&o, 0);
+    let text = std::fs::read_to_string(&traj).unwrap_or_default();
+    assert!(text.starts_with("t,x,y,"));
+    assert!(text.lines().count() > 10);
+
+    // A recorded track as the visitor.
+    let track = dir.path().join("track.csv");
+    std::fs::write(&track, "t,x,y\n0,0,1.5\n5,2.5,1.5\n10,5,1.5\n").expect("write");
+    let fig = dir.path().join("traj.png");
+    let o = run(&[
+        "plot",
+        "trajectory",
+        s(&scripts("listing2.pf")),
+        "--visitor",
+        s(&track),
+        "-o",
+        s(&fig),
+    ]);
+    assert_status(&o, 0);
+    let png = std::fs::read(&fig).unwrap_or_default();
+    assert!(png.starts_with(b"\x89PNG"));
+
+    // A bad track: row and column.
+    std::fs::write(&track, "t,x,y\n0,0,1.5\n1,zz,1.5\n").expect("write");
+    let o = run(&[
+        "simulate",
+        s(&scripts("listing2.pf")),
+        "--visitor",
+        s(&track),
+        "-o",
+        s(&traj),
+    ]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("row 3, column 2"), "{}", stderr(&o));
+    // A bad figure extension is a usage error.
+    let o = run(&[
+        "plot",
+        "trajectory",
+        s(&scripts("listing2.pf")),
+        "--visitor",
+        "approach",
+        "-o",
+        "x.gif",
+    ]);
+    assert_status(&o, 2);
+}
+
+#[test]
+fn plot_timeline_from_demo_and_script() {
+    let dir = tmp();
+    let fig = dir.path().join("tl.svg");
+    let o = run(&[
+        "plot",
+        "timeline",
+        "--demo",
+        s(&demo_csv(dir.path())),
+        "--script",
+        s(&scripts("listing2.pf")),
+        "-o",
+        s(&fig),
+    ]);
+    assert_status(&o, 0);
+    assert!(std::fs::read_to_string(&fig)
+        .unwrap_or_default()
+        .contains("<svg"));
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["tl.svg".to_string()]);
+}
+
+#[test]
+fn score_truth_against_itself_is_perfect() {
+    let l2 = scripts("listing2.pf");
+    let o = run(&[
+        "score",
+        s(&l2),
+        "--truth",
+        s(&l2),
+        "--visitor",
+        "approach",
+        "--json",
+    ]);
+    assert_status(&o, 0);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert_eq!(v["structure_match"], true);
+    assert_eq!(v["max_boundary_error_m"], 0.0);
+    assert_eq!(v["strategy_reproduced"], true);
+    for r in v["open_loop"].as_array().expect("array") {
+        assert_eq!(r["agreement"], 1.0);
+    }
+    let o = run(&[
+        "score",
+        s(&scripts("listing3-stand.pf")),
+        "--truth",
+        s(&l2),
+        "--visitor",
+        "approach",
+    ]);
+    assert_status(&o, 0);
+    assert!(
+        stdout(&o).contains("structure_match: false"),
+        "{}",
+        stdout(&o)
+    );
+    let o = run(&["score", s(&scripts("listing3.pf")), "--truth", s(&l2)]);
+    assert_status(&o, 1);
+}
+
+#[test]
+fn dot_prints_the_tree() {
+    let o = run(&["dot", s(&scripts("listing2.pf"))]);
+    assert_status(&o, 0);
+    let text = stdout(&o);
+    assert!(text.starts_with("digraph"));
+    assert!(text.contains("whenever d > 2.7"), "{text}");
+    assert!(text.contains("targeting stand"), "{text}");
+    assert!(text.contains("look_at → visitor"), "{text}");
+    assert_status(&run(&["dot", s(&scripts("listing3.pf"))]), 1);
+}
+
+#[test]
+fn trace_sweeps_a_feature() {
+    let o = run(&[
+        "trace",
+        s(&scripts("listing2.pf")),
+        "--sweep",
+        "d=5.5:0.5:0.01",
+    ]);
+    assert_status(&o, 0);
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "tick,d,resource,primitive,target");
+    assert_eq!(lines.len(), 1 + 501 * 4);
+    assert!(lines[1].starts_with("0,5.5,"));
+    assert!(text.contains(",go_toward,intercept"));
+    // Free resources: empty primitive and target.
+    assert!(lines.iter().any(|l| l.ends_with(",,")), "no free resource");
+    let o = run(&["trace", s(&scripts("listing2.pf")), "--sweep", "q=1:0:0.1"]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("no feature `q`"));
+}
