@@ -9,6 +9,11 @@
 use std::fmt;
 use std::path::Path;
 
+/// The exit-status paragraph of every `--help`.
+pub const EXIT_HELP: &str = "Exit status: 0 on success, 1 for bad input (scripts, libraries, \
+demonstrations, tracks, reports: the message names the file and line/row and column) or a failed \
+output, 2 for bad usage. Outputs are written atomically: a failing step leaves earlier files untouched.";
+
 /// Exit status for bad input or a failed step.
 pub const EXIT_INPUT: i32 = 1;
 /// Exit status for bad usage (what clap uses).

@@ -48,9 +48,7 @@ use clap::{Parser, Subcommand};
     name = "codegen",
     args_conflicts_with_subcommands = true,
     version,
-    after_help = "Exit status: 0 on success, 1 for bad input (scripts, libraries, demonstrations, \
-tracks, reports; the message names the file and line/row and column), 2 for bad usage.\n\
-Outputs are written atomically: a failing step leaves earlier files untouched."
+    after_help = error::EXIT_HELP
 )]
 struct Cli {
     #[command(subcommand)]

@@ -38,10 +38,20 @@ fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
         // An ordinary file, not tempfile's private 0600 (the umask applies).
         builder.permissions(std::fs::Permissions::from_mode(0o666));
     }
+    if !dir.is_dir() {
+        return Err(CliError::io(
+            path,
+            format!("cannot write: no directory {}", dir.display()),
+        ));
+    }
     builder.tempfile_in(&dir).map_err(|e| {
         CliError::io(
             path,
-            format!("cannot create a temporary file in {}: {e}", dir.display()),
+            format!(
+                "cannot write in {}: {}",
+                dir.display(),
+                std::io::Error::from(e.kind())
+            ),
         )
     })
 }

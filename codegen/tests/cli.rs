@@ -118,7 +118,7 @@ fn embedded_demonstration_regenerates_with_the_same_seed() {
     assert_status(&o, 0);
     let made = std::fs::read_to_string(&out).unwrap_or_default();
     let stored = std::fs::read_to_string(demo_csv(dir.path())).unwrap_or_default();
-    assert_eq!(made, stored, "codegen/data/demonstrator1.csv is stale");
+    assert_eq!(made, stored, "codegen/data/demonstrator1.csv is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/listing2.pf --visitor approach --seed 1 -o codegen/data/demonstrator1.csv`");
     let l = std::fs::read_to_string(&labels).unwrap_or_default();
     assert!(
         l.starts_with("t,resource,primitive,target"),
@@ -202,7 +202,9 @@ fn usage_errors_exit_2() {
         "dot",
         "trace",
     ] {
-        assert_status(&run(&[sub, "--help"]), 0);
+        let h = run(&[sub, "--help"]);
+        assert_status(&h, 0);
+        assert!(stdout(&h).contains("Exit status"), "{sub}");
     }
 }
 
@@ -244,6 +246,23 @@ fn learn_a_file_and_a_directory() {
     assert_status(&o, 0);
     assert!(outdir.join("a.pf").is_file());
     assert!(stderr(&o).contains("[1/1]"), "{}", stderr(&o));
+
+    // Label files are skipped; a bad file fails alone, naming itself.
+    std::fs::write(
+        demos.join("b.csv"),
+        "t,resource,primitive,target\n0,head,,\n",
+    )
+    .expect("write");
+    std::fs::write(demos.join("c.json"), "{\"frames\": [1,").expect("write");
+    std::fs::write(demos.join("d.c3d"), [0u8; 100]).expect("write");
+    let o = run(&["learn", s(&demos), "-o", s(&outdir)]);
+    assert_status(&o, 1);
+    let err = stderr(&o);
+    assert!(err.contains("skipping") && err.contains("b.csv"), "{err}");
+    assert!(err.contains("c.json:"), "{err}");
+    assert!(err.contains("d.c3d: invalid C3D"), "{err}");
+    assert!(err.contains("2 of 3 demonstrations failed"), "{err}");
+    assert!(!outdir.join("c.pf").exists() && !outdir.join("d.pf").exists());
 }
 
 fn bad_demo(dir: &Path, cell: &str) -> PathBuf {

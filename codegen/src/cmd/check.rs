@@ -13,6 +13,7 @@ use crate::input;
 /// `FILE:LINE:COL: error: ...` with the source line and a caret, and exits
 /// with status 1.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script.
     pub script: PathBuf,

@@ -19,6 +19,7 @@ use crate::output;
 /// (empty cells) and written as a demonstration CSV. Everything is seeded:
 /// one seed, one file.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script the demonstrator executes.
     pub script: PathBuf,

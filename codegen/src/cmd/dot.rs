@@ -15,6 +15,7 @@ use crate::{input, output};
 /// primitive (canonical name and target); `whenever` conditions and
 /// priorities label the edges.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script.
     pub script: PathBuf,

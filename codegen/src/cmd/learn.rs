@@ -18,6 +18,7 @@ use crate::{input, output};
 /// directory, every demonstration file in it is learned, and -o (and
 /// --report) name directories: `NAME.pf` (and `NAME.json`) per input.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The demonstration file, or a directory of them.
     pub demo: PathBuf,
@@ -66,6 +67,18 @@ fn learn_file(
     Ok(learned)
 }
 
+/// Whether `p` is a ground-truth label CSV (`codegen demonstrate --labels`),
+/// which a directory of demonstrations may hold beside them.
+fn is_label_file(p: &Path) -> bool {
+    use std::io::BufRead;
+    let Ok(f) = std::fs::File::open(p) else {
+        return false;
+    };
+    let mut first = String::new();
+    let _ = std::io::BufReader::new(f).read_line(&mut first);
+    first.trim_end() == stand_sim::LABEL_COLUMNS.join(",")
+}
+
 fn is_demo_file(p: &Path) -> bool {
     p.is_file()
         && p.extension()
@@ -107,6 +120,16 @@ pub fn run(args: &Args) -> Result<()> {
         .filter(|p| is_demo_file(p))
         .collect();
     files.sort();
+    files.retain(|f| {
+        let labels = is_label_file(f);
+        if labels {
+            eprintln!(
+                "skipping {}: a label file, not a demonstration",
+                f.display()
+            );
+        }
+        !labels
+    });
     if files.is_empty() {
         return Err(CliError::input(format!(
             "{}: no demonstration files (.csv, .json, .c3d) in this directory",

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
 use lrpd_core::demo::Demonstration;
-use lrpd_core::report::Report;
+use lrpd_core::report::{Report, IDLE};
 use playful::Program;
 use stand_sim::{plot_timeline, plot_top_down, PlotError, Timeline, TimelineSample, TopDown};
 
@@ -16,6 +16,7 @@ use crate::score;
 
 /// Draws a figure (SVG or PNG, by the output's extension).
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// Which figure.
     #[command(subcommand)]
@@ -110,8 +111,10 @@ pub fn report_timeline(report: &Report) -> Timeline {
                     }
                 }
                 if let Some(row) = labels.get_mut(i) {
-                    row[r] = (!seg.association.is_empty() && res.states.contains(&seg.association))
-                        .then(|| seg.association.clone());
+                    row[r] = (!seg.association.is_empty()
+                        && seg.association != IDLE
+                        && res.states.contains(&seg.association))
+                    .then(|| seg.association.clone());
                 }
             }
         }

@@ -13,6 +13,7 @@ use crate::{input, output};
 /// The module (formatted with prettyplease) starts with a header saying
 /// which script it came from. Exit status 1 when the script does not check.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script.
     pub script: PathBuf,

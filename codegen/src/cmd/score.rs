@@ -20,6 +20,7 @@ use crate::score::{self, Score};
 /// distance between the two robots, and whether the strategy is reproduced
 /// (agreement ≥ 0.9 and mean distance ≤ 0.25 m).
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The learned script.
     pub learned: PathBuf,

@@ -16,6 +16,7 @@ use crate::{output, score};
 /// Writes the trajectory as CSV: time, robot pose, head yaw, hand, visitor
 /// position, visitor–stand distance `d`, and the command of every resource.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script.
     pub script: PathBuf,

@@ -15,6 +15,7 @@ use crate::{input, output};
 /// and resource (library order), canonical primitive names, empty primitive
 /// and target when the resource is free.
 #[derive(Debug, Parser)]
+#[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
     /// The script.
     pub script: PathBuf,
