@@ -10,6 +10,8 @@
 //! Every output is written atomically: a failing step leaves no
 //! half-written file and does not touch earlier outputs.
 
+#![warn(missing_docs)]
+
 /// `println!` through [`output::print`] (no panic on a closed pipe).
 macro_rules! say {
     () => {

@@ -54,6 +54,26 @@ fn demo_csv(_dir: &Path) -> PathBuf {
     root().join("codegen/data/demonstrator1.csv")
 }
 
+/// The module compiles on its own as a library crate.
+fn compiles(module: &Path, dir: &Path) {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".to_string());
+    let o = Command::new(rustc)
+        .args([
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "--emit",
+            "metadata",
+            "-o",
+        ])
+        .arg(dir.join("module.rmeta"))
+        .arg(module)
+        .output()
+        .expect("run rustc");
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
 #[test]
 fn main_job_writes_every_output_and_the_script_checks() {
     let dir = tmp();
@@ -86,6 +106,8 @@ fn main_job_writes_every_output_and_the_script_checks() {
     let module = std::fs::read_to_string(out.join("learned.rs")).unwrap_or_default();
     assert!(module.starts_with("//!"), "{module}");
     assert!(module.contains("learned.pf"));
+    assert!(module.contains("demonstrator1.csv"));
+    compiles(&out.join("learned.rs"), dir.path());
     let metrics: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("metrics.json")).unwrap_or_default(),
     )
@@ -338,6 +360,8 @@ fn rust_writes_a_formatted_module() {
     );
     assert!(text.contains("pub struct Behavior"));
     assert!(text.contains("\n    "), "not formatted");
+    assert!(text.contains("listing2.pf"));
+    compiles(&out, dir.path());
 }
 
 #[test]

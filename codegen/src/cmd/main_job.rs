@@ -134,7 +134,10 @@ pub fn run(args: &Args) -> Result<()> {
     let library = Library::pepper();
     let truth = input::compile("examples/scripts/listing2.pf", TRUTH, &library)?;
     let fidelity = score::score(&learned.program, &truth, &score_cmd::all_scenarios(), SEED)?;
-    let module = rust::module_text(&learned.program, "learned.pf")?;
+    let module = rust::module_text(
+        &learned.program,
+        &format!("the script learned from the built-in demonstration `{DEMONSTRATION_NAME}` (`learned.pf` beside this file; `codegen --out DIR`)"),
+    )?;
     let approach = VisitorSpec::Scripted(Behavior::Approach);
     let robot = score::robot_run(&learned.program, &approach, SEED, None)?;
     let metrics = serde_json::to_string_pretty(&Metrics {

@@ -66,8 +66,8 @@ pub fn parse_sweep(s: &str) -> Result<Sweep> {
     if step <= 0.0 {
         return Err(bad("the step must be positive"));
     }
-    if (to - from).abs() / step > 10_000_000.0 {
-        return Err(bad("more than 10 million ticks"));
+    if (to - from).abs() / step > 1_000_000.0 {
+        return Err(bad("more than a million ticks"));
     }
     if feature.trim().is_empty() {
         return Err(bad("no feature name"));
