@@ -10,13 +10,36 @@
 //! drive the same resource with tied priority while their conditions provably
 //! hold at once.
 //!
-//! **Overlap rule.** Overlap is decided on the features alone. Conditions are
-//! evaluated in three-valued (Kleene) logic where every named evaluation is
-//! *unknown*; two statements are reported only when some assignment of the
-//! features makes both conditions *definitely* true. Statements whose overlap
+//! Limits: branches nest at most [`MAX_BRANCH_DEPTH`] deep, the expanded tree
+//! has at most [`MAX_NODES`] nodes, at most [`MAX_AMBIGUITIES`] ambiguities
+//! are reported.
+//!
+//! **No cascades.** A statement whose target is wrong is still expanded, with
+//! a placeholder target, so nothing below it reports a missing target; a
+//! targeted primitive without a target is reported once, not also for its
+//! targeted evaluations; a cycle is reported once and not expanded; one error
+//! inside a branch used several times is reported once. Branch bodies the
+//! expansion never reaches (unused branches, duplicate definitions, bodies
+//! under a statement whose own condition is wrong) are still checked, with
+//! their parameters' defaults and a placeholder target.
+//!
+//! **Overlap rule.** Two motor nodes are *ambiguous* when they drive the same
+//! resource, every node on both paths has a single unconditional priority
+//! `>= 0`, the two priority paths tie (equal element by element from the
+//! root, up to the shorter one — see [`compare_paths`]), and the conditions
+//! along both paths can hold at once. Overlap is decided on the features
+//! alone. Conditions are evaluated in three-valued (Kleene) logic where every
+//! named evaluation is *unknown*; two statements are reported only when some
+//! assignment of the features makes all conditions on both paths
+//! *definitely* true (found exactly, by testing every bound, the midpoints
+//! between bounds and a point beyond each end). Statements whose overlap
 //! depends on named evaluations, or whose priorities are conditional, are
 //! never reported: at run time the tie goes to the statement declared first
-//! (depth-first order), in the interpreter and in compiled code alike.
+//! (depth-first order), in the interpreter and in compiled code alike. The
+//! error points at the later statement (or, for two instances of one
+//! statement through different branch uses, at the use where their paths
+//! part) with a note at the other. Ambiguities are looked for among the
+//! statements that resolved, alongside the other errors.
 
 use std::collections::HashMap;
 
@@ -30,6 +53,21 @@ use crate::suggest;
 /// The most nodes an expanded program may have (branch reuse can multiply).
 pub const MAX_NODES: usize = 10_000;
 
+/// The deepest branch uses may nest (a branch using a branch using ...).
+pub const MAX_BRANCH_DEPTH: usize = 64;
+
+/// The most ambiguity errors reported for one script (each pair of
+/// statements is one error; past this many the search stops).
+pub const MAX_AMBIGUITIES: usize = 50;
+
+/// A motor node's priorities, conditions and node ids along its path, root first.
+type Path<'n> = (Vec<f64>, Vec<&'n Cond>, Vec<usize>);
+
+/// The target given to statements whose own target failed to resolve (the
+/// error was reported) and to branch bodies checked without a use, so that no
+/// "needs a target" error follows from them.
+const PLACEHOLDER_TARGET: usize = usize::MAX;
+
 /// Checks `script` against `library`.
 pub fn check(script: &Script, library: &Library) -> Result<Program, Vec<Diagnostic>> {
     let mut c = Checker {
@@ -40,20 +78,15 @@ pub fn check(script: &Script, library: &Library) -> Result<Program, Vec<Diagnost
         arg_sets: vec![Vec::new()],
         nodes: Vec::new(),
         too_large: false,
+        too_deep: false,
+        expanding: Vec::new(),
     };
     c.collect_branches();
     c.check_cycles();
     let root: Vec<&Statement> = script.statements.iter().collect();
-    if c.errors_fatal_for_expansion() {
-        // Still resolve every statement so that all errors are reported.
-        c.resolve_all_statically();
-    } else {
-        c.expand(&root, None, &[], None, 0, &mut Vec::new());
-        c.resolve_unused_branches();
-    }
-    if c.errors.is_empty() {
-        c.check_overlaps();
-    }
+    c.expand(&root, None, &[], None, 0, &mut Vec::new());
+    c.check_unexpanded_branches();
+    c.check_overlaps();
     dedup(&mut c.errors);
     if c.errors.is_empty() {
         let branches = script
@@ -102,6 +135,9 @@ struct Checker<'a> {
     arg_sets: Vec<Vec<(String, Literal)>>,
     nodes: Vec<Node>,
     too_large: bool,
+    too_deep: bool,
+    /// The branches whose bodies are being expanded (innermost last).
+    expanding: Vec<usize>,
 }
 
 /// What a statement's name resolves to.
@@ -125,9 +161,7 @@ impl<'a> Checker<'a> {
                     Diagnostic::error(b.name.span, format!("branch `{name}` is defined twice"))
                         .note("first defined here", Some(first_span)),
                 );
-                continue;
-            }
-            if let Some(kind) = self.lib.lookup(name) {
+            } else if let Some(kind) = self.lib.lookup(name) {
                 self.err(
                     Diagnostic::error(
                         b.name.span,
@@ -138,9 +172,9 @@ impl<'a> Checker<'a> {
                     )
                     .help("rename the branch"),
                 );
-                continue;
+            } else {
+                self.branch_index.insert(name.clone(), i);
             }
-            self.branch_index.insert(name.clone(), i);
             let mut seen: Vec<&str> = Vec::new();
             for p in &b.params {
                 if seen.contains(&p.name.name.as_str()) {
@@ -160,88 +194,63 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// Reports each cycle once, at the use that closes it.
+    /// Reports each cycle once, at the use that closes it. Iterative, so a
+    /// long chain of branches cannot overflow the stack.
     fn check_cycles(&mut self) {
-        // 0 = unvisited, 1 = on stack, 2 = done
-        let n = self.script.branches.len();
+        let script = self.script;
+        let n = script.branches.len();
+        // 0 = unvisited, 1 = on the stack, 2 = done
         let mut state = vec![0u8; n];
-        let mut stack: Vec<usize> = Vec::new();
         for start in 0..n {
-            if state[start] == 0 {
-                self.cycle_dfs(start, &mut state, &mut stack);
-            }
-        }
-    }
-
-    fn cycle_dfs(&mut self, b: usize, state: &mut [u8], stack: &mut Vec<usize>) {
-        state[b] = 1;
-        stack.push(b);
-        let body = &self.script.branches[b].body;
-        for s in body {
-            let Some(&callee) = self.branch_index.get(&s.name.name) else {
+            if state[start] != 0 {
                 continue;
-            };
-            match state[callee] {
-                0 => self.cycle_dfs(callee, state, stack),
-                1 => {
-                    let pos = stack.iter().position(|&x| x == callee).unwrap_or(0);
-                    let mut names: Vec<&str> = stack[pos..]
-                        .iter()
-                        .map(|&i| self.script.branches[i].name.name.as_str())
-                        .collect();
-                    names.push(self.script.branches[callee].name.name.as_str());
-                    let chain = names.join(" -> ");
-                    let msg = format!(
-                        "branch `{}` uses itself: {}",
-                        self.script.branches[callee].name.name, chain
-                    );
-                    self.err(Diagnostic::error(s.name.span, msg).help(
-                        "a branch cannot contain itself, directly or through other branches",
-                    ));
+            }
+            state[start] = 1;
+            // (branch, index of the next statement of its body to visit)
+            let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
+            while let Some(top) = stack.last_mut() {
+                let (b, i) = *top;
+                let body = &script.branches[b].body;
+                let Some(s) = body.get(i) else {
+                    state[b] = 2;
+                    stack.pop();
+                    continue;
+                };
+                top.1 += 1;
+                let Some(&callee) = self.branch_index.get(&s.name.name) else {
+                    continue;
+                };
+                match state[callee] {
+                    0 => {
+                        state[callee] = 1;
+                        stack.push((callee, 0));
+                    }
+                    1 => {
+                        let pos = stack.iter().position(|&(x, _)| x == callee).unwrap_or(0);
+                        let mut names: Vec<&str> = stack[pos..]
+                            .iter()
+                            .map(|&(x, _)| script.branches[x].name.name.as_str())
+                            .collect();
+                        names.push(script.branches[callee].name.name.as_str());
+                        let msg = format!(
+                            "branch `{}` uses itself: {}",
+                            script.branches[callee].name.name,
+                            names.join(" -> ")
+                        );
+                        self.err(Diagnostic::error(s.name.span, msg).help(
+                            "a branch cannot contain itself, directly or through other branches",
+                        ));
+                    }
+                    _ => {}
                 }
-                _ => {}
-            }
-        }
-        stack.pop();
-        state[b] = 2;
-    }
-
-    fn errors_fatal_for_expansion(&self) -> bool {
-        !self.errors.is_empty()
-    }
-
-    /// Resolves every statement without expanding (used when the branch
-    /// structure itself is broken), so name errors are still all reported.
-    fn resolve_all_statically(&mut self) {
-        let lib = self.lib;
-        for s in &self.script.statements {
-            self.static_statement(s, None, lib);
-        }
-        for (i, b) in self.script.branches.iter().enumerate() {
-            for s in &b.body {
-                self.static_statement(s, Some(i), lib);
             }
         }
     }
 
-    fn static_statement(&mut self, s: &Statement, branch: Option<usize>, lib: &Library) {
-        let target = self.resolve_target(s);
-        let _ = target;
-        let _ = self.resolve_callee(s, lib);
-        let env = self.default_env(branch);
-        if let Some(c) = &s.condition {
-            let _ = self.cond(c, Some(0), &env);
-        }
-        for p in &s.priority {
-            if let Some(c) = &p.condition {
-                let _ = self.cond(c, Some(0), &env);
-            }
-        }
-    }
-
-    fn default_env(&self, branch: Option<usize>) -> Vec<(String, Literal)> {
-        branch
-            .and_then(|b| self.script.branches.get(b))
+    fn default_env(&self, branch: usize) -> Vec<(String, Literal)> {
+        self.script
+            .branches
+            .get(branch)
             .map(|b| {
                 b.params
                     .iter()
@@ -251,8 +260,11 @@ impl<'a> Checker<'a> {
             .unwrap_or_default()
     }
 
-    /// Branches no statement uses are still checked, with their defaults and no target.
-    fn resolve_unused_branches(&mut self) {
+    /// Bodies the expansion never reached (unused branches, duplicate
+    /// definitions, branches with a library name, bodies under a statement
+    /// whose condition was wrong) are still checked, with their defaults and a
+    /// placeholder target; the nodes they produce are thrown away.
+    fn check_unexpanded_branches(&mut self) {
         let used: Vec<usize> = self
             .nodes
             .iter()
@@ -261,20 +273,29 @@ impl<'a> Checker<'a> {
                 _ => None,
             })
             .collect();
-        let lib = self.lib;
-        for (i, b) in self.script.branches.iter().enumerate() {
-            if used.contains(&i) || self.branch_index.get(&b.name.name) != Some(&i) {
+        let script = self.script;
+        let kept_nodes = std::mem::take(&mut self.nodes);
+        let kept_sets = self.arg_sets.len();
+        for (i, b) in script.branches.iter().enumerate() {
+            if used.contains(&i) {
                 continue;
             }
-            for s in &b.body {
-                let env = self.default_env(Some(i));
-                let _ = self.resolve_callee(s, lib);
-                let _ = self.resolve_target(s);
-                if let Some(c) = &s.condition {
-                    let _ = self.cond(c, Some(0), &env);
-                }
-            }
+            let env = self.default_env(i);
+            let body: Vec<&Statement> = b.body.iter().collect();
+            self.expanding.push(i);
+            self.expand(
+                &body,
+                Some(PLACEHOLDER_TARGET),
+                &env,
+                None,
+                1,
+                &mut Vec::new(),
+            );
+            self.expanding.pop();
+            self.nodes.clear();
         }
+        self.nodes = kept_nodes;
+        self.arg_sets.truncate(kept_sets);
     }
 
     fn resolve_target(&mut self, s: &Statement) -> Result<Option<usize>, ()> {
@@ -296,18 +317,16 @@ impl<'a> Checker<'a> {
                 Err(())
             }
             None => {
-                let kind = if self.branch_index.contains_key(&t.name) {
-                    Some("a branch")
-                } else {
-                    None
-                };
-                if let Some(k) = kind {
+                if self.branch_index.contains_key(&t.name) {
                     self.err(
-                        Diagnostic::error(t.span, format!("`{}` is {k}, not a target", t.name))
-                            .help(format!(
-                                "the targets are {}",
-                                list(&self.lib.target_names())
-                            )),
+                        Diagnostic::error(
+                            t.span,
+                            format!("`{}` is a branch, not a target", t.name),
+                        )
+                        .help(format!(
+                            "the targets are {}",
+                            list(&self.lib.target_names())
+                        )),
                     );
                 } else {
                     let help = suggest::did_you_mean(&t.name, self.lib.target_names())
@@ -384,28 +403,37 @@ impl<'a> Checker<'a> {
                 return;
             }
             let own = self.resolve_target(s);
-            let Ok(callee) = self.resolve_callee(s, lib) else {
-                continue;
-            };
+            let callee = self.resolve_callee(s, lib);
             // A target that failed to resolve was reported already; carry a
             // placeholder so no "needs a target" error follows from it.
             let target_failed = own.is_err();
             let own = own.unwrap_or(None);
             let target = if target_failed {
-                Some(usize::MAX)
+                Some(PLACEHOLDER_TARGET)
             } else {
                 own.or(inherited)
             };
+            // A targeted primitive without a target gets one error; its
+            // targeted evaluations are not also reported as lacking one.
+            let missing_target = target.is_none()
+                && matches!(callee, Ok(Callee::Motor(m)) if lib.motors[m].targeted);
+            let cond_target = if missing_target {
+                Some(PLACEHOLDER_TARGET)
+            } else {
+                target
+            };
+            // The conditions are checked even when the name is wrong: their
+            // errors are independent of it.
             let condition = s
                 .condition
                 .as_ref()
-                .and_then(|c| self.cond(c, target, env).ok());
+                .and_then(|c| self.cond(c, cond_target, env).ok());
             let condition_ok = s.condition.is_none() || condition.is_some();
             let mut priority = Vec::new();
             let mut prio_ok = true;
             for p in &s.priority {
                 let cond = match &p.condition {
-                    Some(c) => match self.cond(c, target, env) {
+                    Some(c) => match self.cond(c, cond_target, env) {
                         Ok(c) => Some(c),
                         Err(()) => {
                             prio_ok = false;
@@ -425,10 +453,14 @@ impl<'a> Checker<'a> {
                     condition: None,
                 });
             }
+            let Ok(callee) = callee else {
+                continue;
+            };
             let kind = match callee {
                 Callee::Motor(m) => {
                     let decl = &lib.motors[m];
-                    if own.is_some() && !decl.targeted && !target_failed {
+                    let mut ok = true;
+                    if own.is_some() && !decl.targeted {
                         let tspan = s.target.as_ref().map(|t| t.span).unwrap_or(s.name.span);
                         self.err(
                             Diagnostic::error(
@@ -438,6 +470,7 @@ impl<'a> Checker<'a> {
                             .note("the target is given here", Some(tspan))
                             .help(format!("remove `targeting ...:` before `{}`", s.name.name)),
                         );
+                        ok = false;
                     }
                     if decl.targeted && target.is_none() {
                         let mut d = Diagnostic::error(
@@ -456,15 +489,17 @@ impl<'a> Checker<'a> {
                             );
                         }
                         self.err(d);
-                        continue;
+                        ok = false;
                     }
-                    let Ok(args) = self.args(&s.args, &decl.params, env, &s.name.name) else {
+                    let args = self.args(&s.args, &decl.params, env, &s.name.name);
+                    let (true, Ok(args)) = (ok, args) else {
                         continue;
                     };
                     NodeKind::Motor { motor: m, args }
                 }
                 Callee::Sensor(x) => {
                     let decl = &lib.sensors[x];
+                    let mut ok = true;
                     if let Some(t) = &s.target {
                         self.err(
                             Diagnostic::error(
@@ -476,63 +511,80 @@ impl<'a> Checker<'a> {
                             )
                             .help(format!("write `{} | out=TARGET`", s.name.name)),
                         );
-                        continue;
+                        ok = false;
                     }
                     let mut out = decl.feeds.first().copied();
                     let mut rest = Vec::new();
+                    let mut out_given: Option<Span> = None;
                     for a in &s.args {
-                        if a.name.name == "out" {
-                            match &a.value {
-                                Value::Name(t) => match lib.lookup(&t.name) {
-                                    Some(NameKind::Target(ti)) if decl.feeds.contains(&ti) => {
-                                        out = Some(ti)
-                                    }
-                                    Some(NameKind::Target(_)) => {
-                                        let fed: Vec<&str> = decl
-                                            .feeds
-                                            .iter()
-                                            .map(|&f| lib.targets[f].name.as_str())
-                                            .collect();
-                                        self.err(
-                                            Diagnostic::error(
-                                                t.span,
-                                                format!(
-                                                    "sensor `{}` does not feed target `{}`",
-                                                    decl.name, t.name
-                                                ),
-                                            )
-                                            .help(format!("it feeds {}", list(&fed))),
-                                        );
-                                    }
-                                    Some(k) => self.err(Diagnostic::error(
+                        if a.name.name != "out" {
+                            rest.push(a.clone());
+                            continue;
+                        }
+                        if out_given.is_some() {
+                            self.err(Diagnostic::error(
+                                a.name.span,
+                                "argument `out` is given twice",
+                            ));
+                            ok = false;
+                            continue;
+                        }
+                        out_given = Some(a.name.span);
+                        match &a.value {
+                            Value::Name(t) => match lib.lookup(&t.name) {
+                                Some(NameKind::Target(ti)) if decl.feeds.contains(&ti) => {
+                                    out = Some(ti)
+                                }
+                                Some(NameKind::Target(_)) => {
+                                    let fed: Vec<&str> = decl
+                                        .feeds
+                                        .iter()
+                                        .map(|&f| lib.targets[f].name.as_str())
+                                        .collect();
+                                    self.err(
+                                        Diagnostic::error(
+                                            t.span,
+                                            format!(
+                                                "sensor `{}` does not feed target `{}`",
+                                                decl.name, t.name
+                                            ),
+                                        )
+                                        .help(format!("it feeds {}", list(&fed))),
+                                    );
+                                    ok = false;
+                                }
+                                Some(k) => {
+                                    self.err(Diagnostic::error(
                                         t.span,
                                         format!("`{}` is {}, not a target", t.name, k.describe()),
-                                    )),
-                                    None => {
-                                        let help =
-                                            suggest::did_you_mean(&t.name, lib.target_names());
-                                        self.err(
-                                            Diagnostic::error(
-                                                t.span,
-                                                format!("unknown target `{}`", t.name),
-                                            )
-                                            .maybe_help(help),
+                                    ));
+                                    ok = false;
+                                }
+                                None => {
+                                    let help = suggest::did_you_mean(&t.name, lib.target_names());
+                                    self.err(
+                                        Diagnostic::error(
+                                            t.span,
+                                            format!("unknown target `{}`", t.name),
                                         )
-                                    }
-                                },
-                                v => self.err(Diagnostic::error(
+                                        .maybe_help(help),
+                                    );
+                                    ok = false;
+                                }
+                            },
+                            v => {
+                                self.err(Diagnostic::error(
                                     v.span(),
                                     "`out` names the target the sensor feeds",
-                                )),
+                                ));
+                                ok = false;
                             }
-                        } else {
-                            rest.push(a.clone());
                         }
                     }
-                    let Ok(args) = self.args(&rest, &decl.params, env, &s.name.name) else {
+                    let args = self.args(&rest, &decl.params, env, &s.name.name);
+                    let (true, Ok(args), Some(out)) = (ok, args, out) else {
                         continue;
                     };
-                    let Some(out) = out else { continue };
                     NodeKind::Sensor {
                         sensor: x,
                         out,
@@ -558,11 +610,7 @@ impl<'a> Checker<'a> {
             if let NodeKind::Branch(b) = kind {
                 let def = &self.script.branches[b];
                 // The branch's parameters: defaults overridden by the call.
-                let mut benv: Vec<(String, Literal)> = def
-                    .params
-                    .iter()
-                    .filter_map(|a| literal_of(&a.value).map(|l| (a.name.name.clone(), l)))
-                    .collect();
+                let mut benv: Vec<(String, Literal)> = self.default_env(b);
                 let decls: Vec<ParamDecl> = benv
                     .iter()
                     .map(|(n, l)| ParamDecl {
@@ -573,9 +621,30 @@ impl<'a> Checker<'a> {
                 if let Ok(set) = self.args(&s.args, &decls, env, &s.name.name) {
                     benv = self.arg_sets[set].clone();
                 }
+                if self.expanding.contains(&b) {
+                    // A cycle, reported by `check_cycles`: do not recurse.
+                    continue;
+                }
+                if depth + 1 >= MAX_BRANCH_DEPTH {
+                    if !self.too_deep {
+                        self.too_deep = true;
+                        self.err(
+                            Diagnostic::error(
+                                s.name.span,
+                                format!(
+                                    "branches are nested more than {MAX_BRANCH_DEPTH} deep here"
+                                ),
+                            )
+                            .help("flatten some branches"),
+                        );
+                    }
+                    continue;
+                }
                 let body: Vec<&Statement> = def.body.iter().collect();
                 uses.push(s.name.span);
+                self.expanding.push(b);
                 self.expand(&body, target, &benv, Some(id), depth + 1, uses);
+                self.expanding.pop();
                 uses.pop();
                 let end = self.nodes.len();
                 self.nodes[id].end = end;
@@ -778,6 +847,16 @@ impl<'a> Checker<'a> {
                     ));
                     Err(())
                 }
+                None if self.branch_index.contains_key(&name.name) => {
+                    self.err(
+                        Diagnostic::error(
+                            name.span,
+                            format!("`{}` is a branch, not an evaluation", name.name),
+                        )
+                        .help("a condition names an evaluation or compares a feature"),
+                    );
+                    Err(())
+                }
                 None => {
                     let mut cands: Vec<&str> = self
                         .lib
@@ -846,23 +925,51 @@ impl<'a> Checker<'a> {
     }
 
     fn check_overlaps(&mut self) {
+        // A statement naming a branch that was rejected for having a
+        // library name resolved to the library's primitive instead; its
+        // ambiguities would be follow-on errors.
+        let shadowed: Vec<&str> = self
+            .script
+            .branches
+            .iter()
+            .filter(|b| self.lib.lookup(&b.name.name).is_some())
+            .map(|b| b.name.name.as_str())
+            .collect();
         let nres = self.lib.resources.len();
-        let prog_nodes = &self.nodes;
+        // Each motor node's priority path and conditions, computed once.
+        let paths: Vec<Option<Path>> = (0..self.nodes.len())
+            .map(|n| match self.nodes[n].kind {
+                NodeKind::Motor { motor, .. }
+                    if !shadowed.contains(&self.lib.motors[motor].name.as_str())
+                        && !self.lib.aliases.iter().any(|a| {
+                            a.of == self.lib.motors[motor].name
+                                && shadowed.contains(&a.name.as_str())
+                        }) =>
+                {
+                    self.path_of(n)
+                }
+                _ => None,
+            })
+            .collect();
         let mut found = Vec::new();
-        for r in 0..nres {
-            let motors: Vec<usize> = prog_nodes
-                .iter()
-                .enumerate()
-                .filter(|(_, n)| match n.kind {
+        let mut budget = MAX_OVERLAP_WORK;
+        'resources: for r in 0..nres {
+            let motors: Vec<usize> = (0..self.nodes.len())
+                .filter(|&n| paths[n].is_some())
+                .filter(|&n| match self.nodes[n].kind {
                     NodeKind::Motor { motor, .. } => self.lib.motors[motor].resource == r,
                     _ => false,
                 })
-                .map(|(i, _)| i)
                 .collect();
             for (ai, &a) in motors.iter().enumerate() {
                 for &b in &motors[ai + 1..] {
-                    if let Some(d) = self.overlap(a, b, r) {
-                        found.push(d);
+                    if found.len() >= MAX_AMBIGUITIES || budget == 0 {
+                        break 'resources;
+                    }
+                    if let (Some(pa), Some(pb)) = (&paths[a], &paths[b]) {
+                        if let Some(d) = self.overlap(a, pa, b, pb, r, &mut budget) {
+                            found.push(d);
+                        }
                     }
                 }
             }
@@ -870,20 +977,26 @@ impl<'a> Checker<'a> {
         self.errors.extend(found);
     }
 
-    /// The path of a node: its priorities (when all static) and its conditions.
-    fn path_of(&self, n: usize) -> Option<(Vec<f64>, Vec<&Cond>, Vec<usize>)> {
+    /// The path of a node: its priorities (when all static and none
+    /// negative), its conditions and its node ids, root first.
+    fn path_of(&self, n: usize) -> Option<Path<'_>> {
+        let nodes = &self.nodes;
         let mut ids = vec![n];
-        let mut cur = self.nodes[n].parent;
+        let mut cur = nodes[n].parent;
         while let Some(c) = cur {
             ids.push(c);
-            cur = self.nodes[c].parent;
+            cur = nodes[c].parent;
         }
         ids.reverse();
         let mut prios = Vec::new();
         let mut conds = Vec::new();
         for &i in &ids {
-            let node = &self.nodes[i];
-            prios.push(node.static_priority()?);
+            let node = &nodes[i];
+            let p = node.static_priority()?;
+            if p < 0.0 {
+                return None;
+            }
+            prios.push(p);
             if let Some(c) = &node.condition {
                 conds.push(c);
             }
@@ -891,19 +1004,22 @@ impl<'a> Checker<'a> {
         Some((prios, conds, ids))
     }
 
-    fn overlap(&self, a: usize, b: usize, resource: usize) -> Option<Diagnostic> {
-        let (pa, ca, ia) = self.path_of(a)?;
-        let (pb, cb, ib) = self.path_of(b)?;
-        if pa.iter().chain(&pb).any(|p| *p < 0.0) {
+    fn overlap(
+        &self,
+        a: usize,
+        (pa, ca, ia): &Path,
+        b: usize,
+        (pb, cb, ib): &Path,
+        resource: usize,
+        budget: &mut usize,
+    ) -> Option<Diagnostic> {
+        if compare_paths(pa, pb) != std::cmp::Ordering::Equal {
             return None;
         }
-        if compare_paths(&pa, &pb) != std::cmp::Ordering::Equal {
-            return None;
-        }
-        let witness = find_overlap(&ca, &cb, self.lib.features.len())?;
+        let witness = find_overlap(ca, cb, self.lib.features.len(), budget)?;
         // Point at the later instance; if both come from the same statement,
         // at the use where their paths part.
-        let split = ia.iter().zip(&ib).take_while(|(x, y)| x == y).count();
+        let split = ia.iter().zip(ib.iter()).take_while(|(x, y)| x == y).count();
         let (sa, sb) = (self.nodes[a].span, self.nodes[b].span);
         let at = if sa.start == sb.start {
             ib.get(split).map(|&i| self.nodes[i].span).unwrap_or(sb)
@@ -1004,16 +1120,25 @@ fn breakpoints(c: &Cond, out: &mut [Vec<f64>]) {
     }
 }
 
-/// The most sample points the overlap search visits before giving up (and
-/// reporting nothing).
+/// The most sample points the overlap search visits for one pair of
+/// statements before giving up (and reporting nothing for that pair).
 const MAX_SAMPLES: usize = 100_000;
+
+/// The most sample points the overlap search visits for a whole script; past
+/// that it stops, reporting what it found (only huge expanded trees get there).
+const MAX_OVERLAP_WORK: usize = 2_000_000;
 
 /// A feature assignment where all conditions of `a` and all of `b` are
 /// definitely true, if there is one. Exact for conditions made of
 /// comparisons and intervals: truth only changes at the bounds, so testing
 /// every bound, the midpoints between them and a point beyond each end
 /// covers every cell.
-pub(crate) fn find_overlap(a: &[&Cond], b: &[&Cond], nfeatures: usize) -> Option<Vec<Option<f64>>> {
+pub(crate) fn find_overlap(
+    a: &[&Cond],
+    b: &[&Cond],
+    nfeatures: usize,
+    budget: &mut usize,
+) -> Option<Vec<Option<f64>>> {
     let mut bps: Vec<Vec<f64>> = vec![Vec::new(); nfeatures];
     for c in a.iter().chain(b) {
         breakpoints(c, &mut bps);
@@ -1026,13 +1151,16 @@ pub(crate) fn find_overlap(a: &[&Cond], b: &[&Cond], nfeatures: usize) -> Option
         let mut s = Vec::new();
         if let (Some(first), Some(last)) = (v.first(), v.last()) {
             used[f] = true;
-            s.push(first - 1.0);
+            // Beyond each end by at least 1 (more for large bounds, where
+            // adding 1 would round back to the bound).
+            s.push(first - first.abs().max(1.0));
             for w in v.windows(2) {
                 s.push(w[0]);
-                s.push((w[0] + w[1]) / 2.0);
+                // Halves first, so huge bounds do not overflow.
+                s.push(w[0] / 2.0 + w[1] / 2.0);
             }
             s.push(*last);
-            s.push(last + 1.0);
+            s.push(last + last.abs().max(1.0));
         } else {
             s.push(0.0);
         }
@@ -1044,6 +1172,11 @@ pub(crate) fn find_overlap(a: &[&Cond], b: &[&Cond], nfeatures: usize) -> Option
     if total > MAX_SAMPLES {
         return None;
     }
+    if total > *budget {
+        *budget = 0;
+        return None;
+    }
+    *budget -= total;
     let mut idx = vec![0usize; nfeatures];
     let mut x = vec![0.0; nfeatures];
     for _ in 0..total {

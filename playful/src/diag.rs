@@ -60,11 +60,11 @@ impl Diagnostic {
     /// Renders the diagnostic against its source, rustc style:
     ///
     /// ```text
-    /// listing3.pf:7:11: error: `waving` is a primitive, not a target
+    /// listing3.pf:8:11: error: `waving` is a primitive, not a target
     ///   |
-    /// 7 | targeting waving: pointing_at, whenever d in [0.8,3.7]
+    /// 8 | targeting waving: pointing_at, whenever d in [0.8,3.7]
     ///   |           ^^^^^^
-    ///   = help: did you mean `visitor`?
+    ///   = help: the targets are `visitor`, `stand`, `intercept`
     /// ```
     pub fn render(&self, source: &Source) -> String {
         let mut out = String::new();
@@ -74,22 +74,24 @@ impl Diagnostic {
             source.name, self.span.line, self.span.col, self.message
         );
         render_snippet(&mut out, source, self.span);
+        // `=` lines up with the gutter's `|`, whatever the line number's width.
+        let pad = " ".repeat(self.span.line.to_string().len());
         for (note, span) in &self.notes {
             match span {
                 Some(s) => {
                     let _ = writeln!(
                         out,
-                        "  = note: {} (at {}:{}:{})",
+                        "{pad} = note: {} (at {}:{}:{})",
                         note, source.name, s.line, s.col
                     );
                 }
                 None => {
-                    let _ = writeln!(out, "  = note: {}", note);
+                    let _ = writeln!(out, "{pad} = note: {}", note);
                 }
             }
         }
         if let Some(h) = &self.help {
-            let _ = writeln!(out, "  = help: {}", h);
+            let _ = writeln!(out, "{pad} = help: {}", h);
         }
         out
     }

@@ -3,8 +3,9 @@
 //!
 //! Comments run from `#` to the end of the line. Blank and comment-only lines
 //! produce no tokens. Inside `(...)` and `[...]` line breaks are ignored, so a
-//! long interval or argument list may wrap. A tab in indentation counts as
-//! four columns.
+//! long interval or argument list may wrap. A tab in indentation advances to
+//! the next multiple of four columns; a carriage return is blank space. A
+//! byte-order mark at the start of the text is skipped.
 
 use crate::diag::Diagnostic;
 use crate::span::Span;
@@ -105,6 +106,7 @@ impl Keyword {
     ];
 
     /// The keyword spelled `s`, if any.
+    #[allow(clippy::should_implement_trait)] // returns an `Option`, not a `Result`
     pub fn from_str(s: &str) -> Option<Keyword> {
         Keyword::ALL
             .iter()
@@ -170,7 +172,12 @@ struct Cursor<'a> {
 
 impl<'a> Cursor<'a> {
     fn peek(&self) -> Option<char> {
-        self.src.get(self.pos..).and_then(|s| s.chars().next())
+        match self.src.as_bytes().get(self.pos) {
+            // ASCII fast path.
+            Some(&b) if b < 0x80 => Some(b as char),
+            Some(_) => self.src.get(self.pos..).and_then(|s| s.chars().next()),
+            None => None,
+        }
     }
 
     fn peek2(&self) -> Option<char> {
@@ -211,7 +218,8 @@ impl<'a> Cursor<'a> {
 pub fn lex(src: &str) -> Result<Vec<Token>, Vec<Diagnostic>> {
     let mut cur = Cursor {
         src,
-        pos: 0,
+        // A byte-order mark at the very start is not part of the text.
+        pos: if src.starts_with('\u{FEFF}') { 3 } else { 0 },
         line: 1,
         col: 1,
     };
@@ -236,12 +244,17 @@ pub fn lex(src: &str) -> Result<Vec<Token>, Vec<Diagnostic>> {
                         width = (width / 4 + 1) * 4;
                         cur.bump();
                     }
+                    // A carriage return (of a CRLF line break, or a stray
+                    // one) is blank space of no width.
+                    Some('\r') => {
+                        cur.bump();
+                    }
                     _ => break,
                 }
             }
             match cur.peek() {
                 None => break,
-                Some('\n') | Some('\r') | Some('#') => {
+                Some('\n') | Some('#') => {
                     skip_to_eol(&mut cur);
                     if cur.peek() == Some('\n') {
                         cur.bump();
@@ -316,19 +329,38 @@ pub fn lex(src: &str) -> Result<Vec<Token>, Vec<Diagnostic>> {
                             closed = true;
                             break;
                         }
-                        '\\' => match cur.bump() {
-                            Some('n') => s.push('\n'),
-                            Some('t') => s.push('\t'),
-                            Some('"') => s.push('"'),
-                            Some('\\') => s.push('\\'),
-                            Some(other) => {
-                                errors.push(Diagnostic::error(
-                                    cur.span_from(start),
-                                    format!("unknown escape `\\{other}` in string"),
-                                ));
+                        '\\' => {
+                            // A backslash at the end of the line escapes
+                            // nothing: the string is unterminated.
+                            if matches!(cur.peek(), None | Some('\n')) {
+                                break;
                             }
-                            None => break,
-                        },
+                            let esc = cur.here();
+                            match cur.bump() {
+                                Some('n') => s.push('\n'),
+                                Some('t') => s.push('\t'),
+                                Some('"') => s.push('"'),
+                                Some('\\') => s.push('\\'),
+                                Some(other) => {
+                                    let at = Span {
+                                        start: esc.start - 1,
+                                        col: esc.col - 1,
+                                        ..cur.span_from(esc)
+                                    };
+                                    errors.push(
+                                        Diagnostic::error(
+                                            at,
+                                            format!(
+                                                "unknown escape `\\{}` in string",
+                                                other.escape_debug()
+                                            ),
+                                        )
+                                        .help("the escapes are `\\\"`, `\\\\`, `\\n` and `\\t`"),
+                                    );
+                                }
+                                None => break,
+                            }
+                        }
                         c => s.push(c),
                     }
                 }
@@ -421,7 +453,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, Vec<Diagnostic>> {
                     }),
                     None => {
                         let msg = match c {
-                            '=' | '!' => "comparisons `==` and `!=` are not supported on numbers; use an interval such as `d in [a, b]`".to_string(),
+                            '!' if cur.peek() == Some('=') => "comparisons `==` and `!=` are not supported on numbers; use an interval such as `d in [a, b]`".to_string(),
                             _ => format!("unexpected character `{}`", c.escape_debug()),
                         };
                         errors.push(Diagnostic::error(cur.span_from(start), msg));

@@ -192,12 +192,9 @@ impl Library {
     /// targets visitor, stand, intercept; feature `d`; the aliases used by
     /// Listings 2 and 3).
     pub fn pepper() -> Library {
-        match Library::parse(PEPPER_SOURCE) {
-            Ok(lib) => lib,
-            // The built-in file is checked by a unit test; an empty library
-            // is the only way to not panic here.
-            Err(_) => Library::default(),
-        }
+        // The built-in file is checked by a unit test; an empty library is
+        // the only way to not panic here.
+        Library::parse(PEPPER_SOURCE).unwrap_or_default()
     }
 
     /// Reads a library declaration file.
@@ -368,6 +365,11 @@ impl LibraryReader {
             }
         }
         for (name, of, span, of_span) in pending_aliases {
+            // An alias of an earlier alias stands for the same primitive.
+            let of = match r.lib.aliases.iter().find(|a| a.name == of) {
+                Some(a) => a.of.clone(),
+                None => of,
+            };
             match r.lib.lookup_canonical(&of) {
                 Some(NameKind::Motor(_)) | Some(NameKind::Sensor(_)) => {
                     if r.declare(&name, span).is_ok() {
@@ -394,6 +396,8 @@ impl LibraryReader {
         if r.p.errors.is_empty() {
             Ok(r.lib)
         } else {
+            // Alias errors are found last; report in source order.
+            r.p.errors.sort_by_key(|d| (d.span.line, d.span.col));
             Err(r.p.errors)
         }
     }

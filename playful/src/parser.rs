@@ -38,6 +38,15 @@ pub fn parse_condition(src: &str) -> Result<Cond, Vec<Diagnostic>> {
     Err(p.errors)
 }
 
+/// The deepest a condition or a list may nest. A condition has at most this
+/// many levels as written: an atom is one level, and each `not`, each
+/// `and` / `or` operator and each pair of parentheses adds one level above
+/// what it encloses (so a chain `a and b and c` is three levels: the chain
+/// is a left-nested tree). A list value has at most this many nested
+/// brackets. Deeper input gets an error instead of overflowing the stack of
+/// the recursive-descent parser, the checker or the printer.
+pub const MAX_NESTING: usize = 100;
+
 /// A recursive-descent parser over a token vector; also used by the library
 /// declaration reader.
 pub(crate) struct Parser {
@@ -45,6 +54,10 @@ pub(crate) struct Parser {
     pos: usize,
     /// Errors found so far.
     pub(crate) errors: Vec<Diagnostic>,
+    /// Open parentheses and `not`s around the condition being parsed.
+    nesting: usize,
+    /// Open brackets around the value being parsed.
+    list_depth: usize,
 }
 
 /// Marker for "an error was recorded; recover".
@@ -58,7 +71,37 @@ impl Parser {
             tokens,
             pos: 0,
             errors: Vec::new(),
+            nesting: 0,
+            list_depth: 0,
         }
+    }
+
+    /// Records the "nested too deeply" error at `span`.
+    fn too_deep<T>(&mut self, span: Span) -> PResult<T> {
+        self.errors.push(
+            Diagnostic::error(
+                span,
+                format!("nested too deeply: more than {MAX_NESTING} levels"),
+            )
+            .help("split the condition or the value into simpler parts"),
+        );
+        Err(Failed)
+    }
+
+    /// Enters a `(` or a `not` at the current token. Whatever follows is at
+    /// least one level deeper still, so this fails when that would pass
+    /// [`MAX_NESTING`].
+    fn enter(&mut self) -> PResult<()> {
+        if self.nesting + 2 > MAX_NESTING {
+            let span = self.peek().span;
+            return self.too_deep(span);
+        }
+        self.nesting += 1;
+        Ok(())
+    }
+
+    fn leave(&mut self) {
+        self.nesting = self.nesting.saturating_sub(1);
     }
 
     pub(crate) fn peek(&self) -> &Token {
@@ -111,6 +154,34 @@ impl Parser {
         } else {
             self.error_here(expected)
         }
+    }
+
+    /// Expects the bracket closing the one opened at `open`. When the input
+    /// ends first, the error points at the unclosed bracket.
+    fn close(&mut self, kind: &TokenKind, open: Span, expected: &str) -> PResult<Token> {
+        if self.at(kind) {
+            return Ok(self.bump());
+        }
+        let t = self.peek().clone();
+        let (opening, closing) = match kind {
+            TokenKind::RParen => ("(", ")"),
+            _ => ("[", "]"),
+        };
+        let d = if matches!(
+            t.kind,
+            TokenKind::Newline | TokenKind::Eof | TokenKind::Dedent
+        ) {
+            Diagnostic::error(open, format!("unclosed `{opening}`"))
+                .help(format!("close it with `{closing}`"))
+        } else {
+            Diagnostic::error(
+                t.span,
+                format!("expected {expected}, found {}", t.kind.describe()),
+            )
+            .note(format!("to close the `{opening}` here"), Some(open))
+        };
+        self.errors.push(d);
+        Err(Failed)
     }
 
     pub(crate) fn ident(&mut self, what: &str) -> PResult<Ident> {
@@ -443,60 +514,101 @@ impl Parser {
                 Ok(Value::Name(Ident { name, span: t.span }))
             }
             TokenKind::LBracket => {
-                self.bump();
-                let mut items = Vec::new();
-                if !self.at(&TokenKind::RBracket) {
-                    loop {
-                        items.push(self.value()?);
-                        if !self.eat(&TokenKind::Comma) {
-                            break;
-                        }
-                    }
+                if self.list_depth >= MAX_NESTING {
+                    return self.too_deep(t.span);
                 }
-                let close = self.expect(&TokenKind::RBracket, "`,` or `]`")?;
+                self.bump();
+                self.list_depth += 1;
+                let items = self.list_items();
+                self.list_depth -= 1;
+                let items = items?;
+                let close = self.close(&TokenKind::RBracket, t.span, "`,` or `]`")?;
                 Ok(Value::List(items, t.span.to(close.span)))
             }
             _ => self.error_here("a value (number, string, `true`, `false`, list or name)"),
         }
     }
 
+    /// The items of a list, after its `[`.
+    fn list_items(&mut self) -> PResult<Vec<Value>> {
+        let mut items = Vec::new();
+        if !self.at(&TokenKind::RBracket) {
+            loop {
+                items.push(self.value()?);
+                if !self.eat(&TokenKind::Comma) {
+                    break;
+                }
+            }
+        }
+        Ok(items)
+    }
+
     /// condition := or
     pub(crate) fn condition(&mut self) -> PResult<Cond> {
-        let mut left = self.and_cond()?;
-        while self.eat(&TokenKind::Keyword(Keyword::Or)) {
-            let right = self.and_cond()?;
+        self.or_cond().map(|(c, _)| c)
+    }
+
+    /// Checks a condition of `levels` levels (see [`MAX_NESTING`]) built
+    /// inside the currently open parentheses and `not`s, each of which adds
+    /// at least one more level.
+    fn check_levels(&mut self, levels: usize, at: Span) -> PResult<()> {
+        if levels + self.nesting > MAX_NESTING {
+            return self.too_deep(at);
+        }
+        Ok(())
+    }
+
+    /// Each of these returns the condition and its number of levels.
+    fn or_cond(&mut self) -> PResult<(Cond, usize)> {
+        let (mut left, mut height) = self.and_cond()?;
+        while self.at_kw(Keyword::Or) {
+            let op = self.bump();
+            let (right, h) = self.and_cond()?;
+            height = height.max(h) + 1;
+            self.check_levels(height, op.span)?;
             left = Cond::Or(Box::new(left), Box::new(right));
         }
-        Ok(left)
+        Ok((left, height))
     }
 
-    fn and_cond(&mut self) -> PResult<Cond> {
-        let mut left = self.unary()?;
-        while self.eat(&TokenKind::Keyword(Keyword::And)) {
-            let right = self.unary()?;
+    fn and_cond(&mut self) -> PResult<(Cond, usize)> {
+        let (mut left, mut height) = self.unary()?;
+        while self.at_kw(Keyword::And) {
+            let op = self.bump();
+            let (right, h) = self.unary()?;
+            height = height.max(h) + 1;
+            self.check_levels(height, op.span)?;
             left = Cond::And(Box::new(left), Box::new(right));
         }
-        Ok(left)
+        Ok((left, height))
     }
 
-    fn unary(&mut self) -> PResult<Cond> {
+    fn unary(&mut self) -> PResult<(Cond, usize)> {
         if self.at_kw(Keyword::Not) {
+            self.enter()?;
             let t = self.bump();
-            let inner = self.unary()?;
-            return Ok(Cond::Not(Box::new(inner), t.span));
+            let inner = self.unary();
+            self.leave();
+            let (inner, h) = inner?;
+            self.check_levels(h + 1, t.span)?;
+            return Ok((Cond::Not(Box::new(inner), t.span), h + 1));
         }
-        self.primary()
+        if self.at(&TokenKind::LParen) {
+            self.enter()?;
+            let open = self.bump();
+            let c = self.or_cond();
+            self.leave();
+            let (c, h) = c?;
+            self.close(&TokenKind::RParen, open.span, "`)`")?;
+            self.check_levels(h + 1, open.span)?;
+            return Ok((c, h + 1));
+        }
+        self.primary().map(|c| (c, 1))
     }
 
     fn primary(&mut self) -> PResult<Cond> {
         let t = self.peek().clone();
         match t.kind {
-            TokenKind::LParen => {
-                self.bump();
-                let c = self.condition()?;
-                self.expect(&TokenKind::RParen, "`)`")?;
-                Ok(c)
-            }
             TokenKind::Keyword(Keyword::True) => {
                 self.bump();
                 Ok(Cond::Bool(true, t.span))
@@ -523,12 +635,24 @@ impl Parser {
                         value,
                     });
                 }
+                if self.at(&TokenKind::Eq) {
+                    let t = self.peek().clone();
+                    self.errors.push(
+                        Diagnostic::error(
+                            t.span,
+                            "expected `<`, `<=`, `>`, `>=` or `in` after a feature, found `=`",
+                        )
+                        .help("equality is not supported on numbers; use an interval such as `d in [a, b]`"),
+                    );
+                    return Err(Failed);
+                }
                 if self.eat(&TokenKind::Keyword(Keyword::In)) {
                     let open = self.expect(&TokenKind::LBracket, "`[` after `in`")?;
                     let lo = self.number("the lower bound of the interval")?;
                     self.expect(&TokenKind::Comma, "`,` between the interval bounds")?;
                     let hi = self.number("the upper bound of the interval")?;
-                    let close = self.expect(&TokenKind::RBracket, "`]` closing the interval")?;
+                    let close =
+                        self.close(&TokenKind::RBracket, open.span, "`]` closing the interval")?;
                     return Ok(Cond::In {
                         feature: name,
                         lo,
@@ -537,7 +661,8 @@ impl Parser {
                     });
                 }
                 let mut args = Vec::new();
-                if self.eat(&TokenKind::LParen) {
+                if self.at(&TokenKind::LParen) {
+                    let open = self.bump();
                     if !self.at(&TokenKind::RParen) {
                         loop {
                             let n = self.ident("an argument name")?;
@@ -549,7 +674,7 @@ impl Parser {
                             }
                         }
                     }
-                    self.expect(&TokenKind::RParen, "`,` or `)`")?;
+                    self.close(&TokenKind::RParen, open.span, "`,` or `)`")?;
                 }
                 Ok(Cond::Eval { name, args })
             }

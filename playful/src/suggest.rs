@@ -18,19 +18,26 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 
 /// The candidate closest to `name`, if it is close enough to be a likely typo
 /// (distance at most a third of the name's length, at least 1, or one is a
-/// prefix/suffix of the other). Ties go to the earlier candidate.
+/// prefix of the other and the name is at least three characters long). Ties
+/// go to the earlier candidate.
 pub fn closest<'a, I>(name: &str, candidates: I) -> Option<&'a str>
 where
     I: IntoIterator<Item = &'a str>,
 {
-    let limit = (name.chars().count() / 3).max(1);
+    let len = name.chars().count();
+    let limit = (len / 3).max(1);
     let mut best: Option<(usize, &'a str)> = None;
     for c in candidates {
         if c == name {
             continue;
         }
-        let d = edit_distance(name, c);
         let related = name.len() >= 3 && (c.starts_with(name) || name.starts_with(c));
+        // The distance is at least the difference in length: skip the
+        // computation for candidates that cannot be within the limit.
+        if !related && c.chars().count().abs_diff(len) > limit {
+            continue;
+        }
+        let d = edit_distance(name, c);
         if d <= limit || related {
             let d = if related { d.min(limit) } else { d };
             if best.is_none_or(|(bd, _)| d < bd) {
@@ -65,5 +72,13 @@ mod tests {
         let names = ["turn_toward", "turn_stop", "go_toward"];
         assert_eq!(closest("turn_towrd", names), Some("turn_toward"));
         assert_eq!(closest("fly", names), None);
+        // A prefix of at least three characters is related.
+        assert_eq!(closest("turn", names), Some("turn_toward"));
+        assert_eq!(closest("go_toward_visitor", names), Some("go_toward"));
+        // A short candidate that starts the name is related too.
+        assert_eq!(closest("dist", ["d", "A"]), Some("d"));
+        assert_eq!(closest("dd", ["d", "A"]), Some("d"));
+        // A name shorter than three characters only by distance.
+        assert_eq!(closest("tu", names), None);
     }
 }
