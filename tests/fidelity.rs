@@ -156,9 +156,19 @@ fn escort_agreement() {
     );
 }
 
-/// Demonstrator 2 (Listing 3, pointing at the stand).
+/// Demonstrator 2's strategy as a complete script: recovered to the bar.
 #[test]
-fn demonstrator_2_strategy() {
+fn demonstrator_2_strategy_is_recovered() {
+    for seed in [1, 3, 4] {
+        assert_recovered(&run("examples/scripts/demonstrator2.pf", seed));
+    }
+}
+
+/// The paper's Listing 3 verbatim (pointing at the stand): where it leaves a
+/// resource free, the demonstrator stands still, which the learner reads as
+/// the stop primitives; agreement stays high.
+#[test]
+fn listing_3_agreement() {
     let o = run("examples/scripts/listing3-stand.pf", 2);
     assert_agreement(&o, 0.7, 0.8);
 }
@@ -168,7 +178,7 @@ fn demonstrator_2_strategy() {
 /// after arrival, so the learner cannot tell them apart (see the issue note).
 #[test]
 fn demonstrator_1_strategy() {
-    let o = run("examples/scripts/listing2.pf", 1);
+    let o = run("examples/scripts/demonstrator1.pf", 1);
     assert_eq!(
         o.comparison.branches[0], o.comparison.branches[1],
         "{}",
@@ -190,8 +200,9 @@ fn activation_accuracy_uniform_vs_sticky() {
         ("examples/scripts/listing3-stand.pf", 2),
     ] {
         let truth = program(path);
-        let rec = scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
-            .expect("demonstration");
+        let rec =
+            scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
+                .expect("demonstration");
         for (i, transitions) in [
             Transitions::Uniform,
             Transitions::Sticky {

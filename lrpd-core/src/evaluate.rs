@@ -23,23 +23,23 @@ impl Domain {
     /// Whether `x` lies in the domain (ends included, open ends strict).
     pub fn contains(&self, x: f64) -> bool {
         self.intervals.iter().any(|&(lo, hi)| {
-            let above = if lo == f64::NEG_INFINITY { true } else { x >= lo };
+            let above = if lo == f64::NEG_INFINITY {
+                true
+            } else {
+                x >= lo
+            };
             let below = if hi == f64::INFINITY { true } else { x <= hi };
             above && below && !x.is_nan()
         })
     }
 
-    /// Whether the two domains match within `tolerance`: the same number of
-    /// intervals, and each pair of ends either both open or both finite and
-    /// within `tolerance` of each other.
-    pub fn matches(&self, other: &Domain, tolerance: f64) -> bool {
-        let close = |a: f64, b: f64| {
-            if a.is_infinite() || b.is_infinite() {
-                a == b
-            } else {
-                (a - b).abs() <= tolerance + 1e-9
-            }
-        };
+    /// Whether the two domains match within `tolerance` on the range
+    /// `[lo, hi]` the demonstration covered: the same number of intervals,
+    /// and each pair of ends within `tolerance` of each other once clipped
+    /// to the range (an open end counts as the range's end).
+    pub fn matches(&self, other: &Domain, tolerance: f64, range: (f64, f64)) -> bool {
+        let clip = |x: f64| x.clamp(range.0, range.1);
+        let close = |a: f64, b: f64| (clip(a) - clip(b)).abs() <= tolerance + 1e-9;
         self.intervals.len() == other.intervals.len()
             && self
                 .intervals
@@ -106,7 +106,7 @@ pub struct IntervalClassifier {
     pub bin: f64,
     /// Narrowest island kept and widest hole closed, m.
     pub min_width: f64,
-    /// Share of a bin's frames that must be active for the bin to be.
+    /// A bin is active when more than this share of its frames are.
     pub min_share: f64,
 }
 
@@ -130,7 +130,7 @@ impl Classifier for IntervalClassifier {
         let finite = xs.iter().filter(|x| x.is_finite());
         let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
         let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-        if !(lo.is_finite() && hi.is_finite()) || !active.iter().any(|a| *a) {
+        if !(lo.is_finite() && hi.is_finite() && active.iter().any(|a| *a)) {
             return None;
         }
         let bin = self.bin.max(1e-6);
@@ -150,7 +150,7 @@ impl Classifier for IntervalClassifier {
         // Bins with no frames take their nearest non-empty neighbour's value.
         let mut state: Vec<Option<bool>> = (0..n)
             .map(|i| {
-                (total[i] > 0).then(|| f64::from(on[i]) >= self.min_share * f64::from(total[i]))
+                (total[i] > 0).then(|| f64::from(on[i]) > self.min_share * f64::from(total[i]))
             })
             .collect();
         fill_empty(&mut state);
@@ -283,8 +283,16 @@ mod tests {
         let b = Domain {
             intervals: vec![(2.9, f64::INFINITY)],
         };
-        assert!(a.matches(&b, 0.3));
-        assert!(!a.matches(&b, 0.1));
+        assert!(a.matches(&b, 0.3, (0.0, 6.0)));
+        assert!(!a.matches(&b, 0.1, (0.0, 6.0)));
+        let open = Domain {
+            intervals: vec![(f64::NEG_INFINITY, f64::INFINITY)],
+        };
+        let almost = Domain {
+            intervals: vec![(f64::NEG_INFINITY, 5.6)],
+        };
+        assert!(open.matches(&almost, 0.3, (0.5, 5.8)));
+        assert!(!open.matches(&almost, 0.1, (0.5, 5.8)));
         assert_eq!(a.intersect(&b).intervals, vec![(2.9, f64::INFINITY)]);
     }
 }

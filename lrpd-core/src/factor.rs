@@ -102,8 +102,9 @@ pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
 }
 
 /// Groups associations sharing a target whose domains match within
-/// `tolerance` (one per resource per group). Groups of one are not groups.
-pub fn group(entries: &[FlatEntry], tolerance: f64) -> Vec<Group> {
+/// `tolerance` on the covered `range` of `d` (one per resource per group).
+/// Groups of one are not groups.
+pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64)) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
     for (i, e) in entries.iter().enumerate() {
         let Some(t) = e.association.target else {
@@ -114,7 +115,7 @@ pub fn group(entries: &[FlatEntry], tolerance: f64) -> Vec<Group> {
                 && g.members.iter().all(|&m| entries[m].resource != e.resource)
                 && g.members
                     .iter()
-                    .all(|&m| entries[m].domain.matches(&e.domain, tolerance))
+                    .all(|&m| entries[m].domain.matches(&e.domain, tolerance, range))
         });
         match found {
             Some(g) => {

@@ -16,7 +16,7 @@ pub const TARGETS: [&str; 3] = ["visitor", "stand", "intercept"];
 pub const DERIVATIVE_WINDOW_S: f64 = 0.1;
 
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
-pub const WAVING_WINDOW_S: f64 = 1.0;
+pub const WAVING_WINDOW_S: f64 = 0.6;
 
 /// Wraps an angle to (-π, π].
 pub fn wrap(a: f64) -> f64 {
@@ -60,6 +60,10 @@ pub struct FrameFeatures {
     /// Mean body-relative hand displacement over the waving window per
     /// second (drift), m/s: separates steady arm motion from oscillation.
     pub hand_drift_speed: f64,
+    /// RMS distance of the body-relative hand position from its mean over
+    /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
+    /// amplitude/√2 for a waving one.
+    pub hand_spread: f64,
 }
 
 impl FrameFeatures {
@@ -84,11 +88,7 @@ impl FrameFeatures {
 fn shoulder_of(f: &Frame) -> Point3<f64> {
     let (s, c) = f.body_yaw.sin_cos();
     let [fx, ly, z] = SHOULDER_OFFSET;
-    Point3::new(
-        f.body.x + c * fx - s * ly,
-        f.body.y + s * fx + c * ly,
-        z,
-    )
+    Point3::new(f.body.x + c * fx - s * ly, f.body.y + s * fx + c * ly, z)
 }
 
 /// Hand position in the body frame (forward, left, up), relative to the body centre.
@@ -151,21 +151,29 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
             hand_rel_velocity,
             hand_rms_speed: 0.0,
             hand_drift_speed: 0.0,
+            hand_spread: 0.0,
         });
     }
     // Sliding-window hand statistics, centred, with prefix sums: O(n).
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let mut sq = vec![0.0; n + 1];
-    for i in 0..n {
-        sq[i + 1] = sq[i] + out[i].hand_rel_velocity.norm_squared();
+    let mut pos = vec![Vector3::zeros(); n + 1];
+    let mut pos_sq = vec![0.0; n + 1];
+    for (i, (f, r)) in out.iter().zip(&rel).enumerate() {
+        sq[i + 1] = sq[i] + f.hand_rel_velocity.norm_squared();
+        pos[i + 1] = pos[i] + r;
+        pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
     }
-    for i in 0..n {
+    for (i, o) in out.iter_mut().enumerate() {
         let a = i.saturating_sub(w / 2);
         let b = (i + w / 2).min(n - 1);
         let count = (b - a + 1) as f64;
-        out[i].hand_rms_speed = ((sq[b + 1] - sq[a]) / count).sqrt();
+        o.hand_rms_speed = ((sq[b + 1] - sq[a]) / count).sqrt();
+        let mean = (pos[b + 1] - pos[a]) / count;
+        let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
+        o.hand_spread = var.max(0.0).sqrt();
         let span = (frames[b].t - frames[a].t).max(1e-9);
-        out[i].hand_drift_speed = if b > a {
+        o.hand_drift_speed = if b > a {
             (rel[b] - rel[a]).norm() / span
         } else {
             0.0

@@ -86,12 +86,12 @@ pub struct InverseParams {
     pub point_reach: f64,
     /// σ of the reach shortfall, m.
     pub sigma_reach: f64,
-    /// Body-relative RMS hand speed of waving, m/s.
-    pub waving_rms: f64,
-    /// σ of the waving RMS shortfall, m/s.
-    pub sigma_waving: f64,
-    /// σ of the body-relative hand speed of `arm_freeze`, m/s.
-    pub sigma_freeze: f64,
+    /// Spread of the body-relative hand position of waving, m.
+    pub waving_spread: f64,
+    /// Steady hand drift that rules waving out, m/s.
+    pub waving_drift: f64,
+    /// σ of the hand spread (`arm_freeze`, and waving's shortfall), m.
+    pub sigma_spread: f64,
     /// Residual added to `arm_freeze` when the still arm is aimed at a
     /// target (then pointing explains the pose better).
     pub freeze_aimed_penalty: f64,
@@ -121,9 +121,9 @@ impl Default for InverseParams {
             sigma_point: 0.2,
             point_reach: 0.4,
             sigma_reach: 0.1,
-            waving_rms: 0.35,
-            sigma_waving: 0.12,
-            sigma_freeze: 0.08,
+            waving_spread: 0.07,
+            waving_drift: 0.25,
+            sigma_spread: 0.02,
             freeze_aimed_penalty: 1.5,
             idle_residual: 3.0,
         }
@@ -201,21 +201,21 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
             let short = (p.point_reach - reach).max(0.0);
             ((e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)).sqrt()
         }
-        // φ: oscillation energy of the hand relative to the body (RMS speed
-        // over a sliding window), with the hand raised and not drifting.
+        // φ: oscillation of the hand relative to the body: its spread over
+        // a sliding window, with the hand raised and not drifting steadily.
         Primitive::Waving => {
-            let short = (p.waving_rms - f.hand_rms_speed).max(0.0);
+            let short = (p.waving_spread - f.hand_spread).max(0.0);
             let low = (-0.3 - f.arm.z).max(0.0);
             let drift = f.hand_drift_speed;
-            ((short / p.sigma_waving).powi(2)
+            ((short / p.sigma_spread).powi(2)
                 + (low / 0.1).powi(2)
-                + (drift / (0.5 * p.waving_rms)).powi(2))
+                + (drift / p.waving_drift).powi(2))
             .sqrt()
         }
-        // φ: body-relative hand speed; ideal 0. A still arm aimed at a target
-        // is better explained by `point_toward`.
+        // φ: spread of the body-relative hand position; ideal 0. A still arm
+        // aimed at a target is better explained by `point_toward`.
         Primitive::ArmFreeze => {
-            let still = f.hand_rms_speed.min(f.hand_rel_velocity.norm() * 2.0) / p.sigma_freeze;
+            let still = f.hand_spread / p.sigma_spread;
             let reach = (f.arm.x * f.arm.x + f.arm.y * f.arm.y).sqrt();
             let mut aimed = 0.0f64;
             if reach >= p.point_reach {

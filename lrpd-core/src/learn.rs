@@ -8,7 +8,7 @@
 //! 5. factorization into branches (tolerance Δ);
 //! 6. the script, printed by the language's canonical printer and checked.
 
-use crate::activation::{self, ActivationError, ResourceActivations, DEFAULT_STAY};
+use crate::activation::{self, ActivationError, ResourceActivations, SegmentMerge, DEFAULT_STAY};
 use crate::demo::Demonstration;
 use crate::evaluate::{Classifier, IntervalClassifier, Samples};
 use crate::factor::{self, FlatEntry};
@@ -37,6 +37,11 @@ pub struct LearnOptions {
     /// The demonstrator's reaction delay, s: activations are matched with
     /// the value of `d` this long before (0 = none).
     pub reaction_delay_s: f64,
+    /// Decoded segments shorter than this are relabelled to a neighbour
+    /// when it explains them almost as well (see [`SegmentMerge`]), s.
+    pub merge_below_s: f64,
+    /// The largest mean loss per frame accepted for that, nats.
+    pub merge_max_loss: f64,
 }
 
 impl Default for LearnOptions {
@@ -47,8 +52,10 @@ impl Default for LearnOptions {
             classifier: IntervalClassifier::default(),
             tolerance: 0.3,
             grid: 0.1,
-            min_active_s: 1.0,
+            min_active_s: 0.5,
             reaction_delay_s: 0.4,
+            merge_below_s: 2.0,
+            merge_max_loss: 1.0,
         }
     }
 }
@@ -97,9 +104,23 @@ pub fn learn(
         return Err(LearnError::TooShort(demo.frames.len()));
     }
     let feats = features::compute(demo);
-    let acts = activation::detect(&feats, library, &options.inverse, &options.transitions)?;
     let n = feats.len();
     let dt = (feats[n - 1].t - feats[0].t) / (n as f64 - 1.0);
+    let merge = SegmentMerge {
+        min_frames: if dt > 0.0 {
+            (options.merge_below_s / dt).round() as usize
+        } else {
+            0
+        },
+        max_loss: options.merge_max_loss,
+    };
+    let acts = activation::detect(
+        &feats,
+        library,
+        &options.inverse,
+        &options.transitions,
+        &merge,
+    )?;
     let shift = if dt > 0.0 {
         (options.reaction_delay_s / dt).round() as usize
     } else {
@@ -137,7 +158,12 @@ pub fn learn(
     }
     factor::round_and_separate(&mut flat, options.grid);
     flat.retain(|e| !e.domain.intervals.is_empty());
-    let mut groups = factor::group(&flat, options.tolerance);
+    let range = feats
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
+            (a.min(f.d), b.max(f.d))
+        });
+    let mut groups = factor::group(&flat, options.tolerance, range);
     let script = factor::build_script(&flat, &mut groups, library);
     let text = playful::print(&script);
     let program = playful::compile_str("<learned>", &text, library).map_err(LearnError::Check)?;

@@ -57,7 +57,12 @@ pub fn demonstrate_with<V: VisitorMotion + ?Sized>(
     seed: u64,
     noise: &MocapNoise,
 ) -> Result<Recording, ScenarioError> {
-    let agent = AgentConfig::human(world, seed);
+    let mut agent = AgentConfig::human(world, seed);
+    // The demonstrator waits beside the stand facing the end wall (+x), a
+    // pose no association explains, so that resources the script leaves
+    // free look free in the recording instead of looking like tracking the
+    // visitor by chance.
+    agent.start.yaw = 0.0;
     let mut policy = ScriptPolicy::new(truth.clone())?;
     let stop = StopRule {
         max_duration: DEMONSTRATION_MAX_S,
