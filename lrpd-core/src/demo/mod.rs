@@ -1,5 +1,19 @@
 //! Demonstrations: the recorded frames, their file formats and their validation.
 
+mod c3d;
+mod csv;
+mod error;
 mod frame;
+mod gaps;
+mod json;
+mod load;
 
+pub use self::c3d::{edit_distance, read_c3d, MarkerMap, YawMarkers};
+pub use self::csv::{read_csv, save_csv, VERSION_TAG};
+pub use error::{DemoError, Location, Row};
 pub use frame::{Demonstration, Frame, INTERCEPT_OFFSET, SCHEMA_VERSION};
+pub use gaps::{
+    is_angle_column, validate, wrap_angle, RawRow, RawTable, COLUMNS, DEFAULT_MAX_GAP, NUM_COLUMNS,
+};
+pub use json::{read_json, save_json, SCHEMA_NAME};
+pub use load::{check_writable, flat_values, load, Format, LoadOptions};

@@ -1,0 +1,304 @@
+//! The O(T·K) Viterbi decoder for structured transitions (uniform and sticky).
+//!
+//! When every off-diagonal transition has the same log-probability `o` and
+//! every self-transition the same `s`, the best predecessor of state `j` is
+//! either `j` itself or the best *other* state, that is the overall best
+//! state at `t − 1` (or the second best when `j` is the best). Tracking the
+//! best two states makes one time step cost O(K) instead of O(K²).
+//!
+//! Tie-breaking is the same as [`viterbi_dense`](super::viterbi_dense): the
+//! lowest state index wins, both among predecessors and for the final
+//! state. To agree *exactly* with the dense decoder, candidate scores are
+//! compared after the same floating-point additions the dense decoder does
+//! (`delta[i] + o` and `delta[j] + s`), so two distinct `delta` values that
+//! round to the same sum tie here exactly as they do there.
+
+use super::error::HmmError;
+use super::model::{check_inputs, structured_log_probs, Emissions, Transitions, ViterbiPath};
+
+/// A backpointer storage type (`u16` for K ≤ 65 536, `u32` otherwise).
+pub(crate) trait BackPointer: Copy + Default {
+    /// Converts a state index (callers guarantee it fits the type).
+    fn from_index(i: usize) -> Self;
+    /// The state index.
+    fn index(self) -> usize;
+}
+
+impl BackPointer for u16 {
+    fn from_index(i: usize) -> Self {
+        // Only used when K <= 65 536, so every state index fits.
+        i as u16
+    }
+    fn index(self) -> usize {
+        usize::from(self)
+    }
+}
+
+impl BackPointer for u32 {
+    fn from_index(i: usize) -> Self {
+        // K <= MAX_STATES = 2^32 is checked by the decoders.
+        i as u32
+    }
+    fn index(self) -> usize {
+        // u32 -> usize is lossless on every supported target.
+        self as usize
+    }
+}
+
+/// Viterbi decoding with [`Transitions::Uniform`] or [`Transitions::Sticky`]
+/// in O(T·K) time and O(T·K) backpointer memory (`u16` when K ≤ 65 536).
+///
+/// Returns [`HmmError::NotStructured`] for [`Transitions::Dense`]. Ties are
+/// broken towards the lowest state index; the result is identical to
+/// [`viterbi_dense`](super::viterbi_dense) on
+/// [`Transitions::to_dense`].
+pub fn viterbi_structured(
+    log_pi: &[f64],
+    emissions: &Emissions,
+    transitions: &Transitions,
+) -> Result<ViterbiPath, HmmError> {
+    check_inputs(log_pi, emissions)?;
+    let k = emissions.k();
+    let (stay, other) = structured_log_probs(transitions, k)?;
+    if k <= usize::from(u16::MAX) + 1 {
+        Ok(dispatch::<u16>(log_pi, emissions, stay, other))
+    } else {
+        Ok(dispatch::<u32>(log_pi, emissions, stay, other))
+    }
+}
+
+/// Runs [`decode`] compiled for the best instruction set of this CPU (the
+/// results are identical: the same IEEE operations in the same order).
+fn dispatch<B: BackPointer>(
+    log_pi: &[f64],
+    emissions: &Emissions,
+    stay: f64,
+    other: f64,
+) -> ViterbiPath {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { decode_avx2::<B>(log_pi, emissions, stay, other) };
+        }
+    }
+    decode::<B>(log_pi, emissions, stay, other)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn decode_avx2<B: BackPointer>(
+    log_pi: &[f64],
+    emissions: &Emissions,
+    stay: f64,
+    other: f64,
+) -> ViterbiPath {
+    decode::<B>(log_pi, emissions, stay, other)
+}
+
+/// A `(value, index)` maximum; ties go to the lowest index.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Best {
+    /// The maximum.
+    pub value: f64,
+    /// Its lowest index.
+    pub index: usize,
+}
+
+#[inline(always)]
+fn decode<B: BackPointer>(
+    log_pi: &[f64],
+    emissions: &Emissions,
+    stay: f64,
+    other: f64,
+) -> ViterbiPath {
+    let k = emissions.k();
+    let t_len = emissions.t();
+    let mut delta: Vec<f64> = Vec::with_capacity(k);
+    let mut next: Vec<f64> = vec![0.0; k];
+    let mut moved: Vec<f64> = vec![0.0; k];
+    let mut back: Vec<B> = vec![B::default(); t_len.saturating_sub(1).saturating_mul(k)];
+
+    let mut rows = emissions.as_slice().chunks_exact(k);
+    if let Some(first) = rows.next() {
+        delta.extend(log_pi.iter().zip(first).map(|(p, b)| p + b));
+    }
+    for (row, bp) in rows.zip(back.chunks_exact_mut(k)) {
+        // Score of arriving from i into any state other than i; best two.
+        for (m, d) in moved.iter_mut().zip(&delta) {
+            *m = d + other;
+        }
+        let (best1, best2) = top_two(&moved);
+        let j1 = best1.index;
+        // Every state j except j1 takes j1 as its best other predecessor;
+        // on a tie the lower index wins, so j < j1 keeps itself and j > j1
+        // switches. Two branch-free loops, then j1 itself.
+        let v1 = best1.value;
+        let split = j1.min(k);
+        let (next_lo, next_hi) = next.split_at_mut(split);
+        let (bp_lo, bp_hi) = bp.split_at_mut(split);
+        let (row_lo, row_hi) = row.split_at(split);
+        let (delta_lo, delta_hi) = delta.split_at(split);
+        let lo = next_lo
+            .iter_mut()
+            .zip(bp_lo.iter_mut())
+            .zip(row_lo)
+            .zip(delta_lo);
+        for (j, (((out, p), b), d)) in lo.enumerate() {
+            let own = d + stay;
+            // max / index select written so that the compiler emits no branch.
+            let take = usize::from(v1 > own);
+            *out = if v1 > own { v1 } else { own } + b;
+            *p = B::from_index(j ^ ((j ^ j1) & take.wrapping_neg()));
+        }
+        let hi = next_hi
+            .iter_mut()
+            .zip(bp_hi.iter_mut())
+            .zip(row_hi)
+            .zip(delta_hi);
+        for (j, (((out, p), b), d)) in hi.enumerate().skip(1) {
+            let j = j + split;
+            let own = d + stay;
+            let take = usize::from(v1 >= own);
+            *out = if own > v1 { own } else { v1 } + b;
+            *p = B::from_index(j ^ ((j ^ j1) & take.wrapping_neg()));
+        }
+        // j1's best other predecessor is best2 (none when K = 1).
+        if let (Some(out), Some(p), Some(b), Some(&d)) =
+            (next.get_mut(j1), bp.get_mut(j1), row.get(j1), delta.get(j1))
+        {
+            let own = d + stay;
+            let (value, index) = match best2 {
+                Some(o) if o.value > own || (o.value == own && o.index < j1) => (o.value, o.index),
+                _ => (own, j1),
+            };
+            *out = value + b;
+            *p = B::from_index(index);
+        }
+        std::mem::swap(&mut delta, &mut next);
+    }
+
+    let last = argmax(&delta);
+    let mut states = vec![0usize; t_len];
+    let mut state = last.index;
+    if let Some(s) = states.last_mut() {
+        *s = state;
+    }
+    for (slot, bp) in states
+        .iter_mut()
+        .rev()
+        .skip(1)
+        .zip(back.chunks_exact(k).rev())
+    {
+        state = bp.get(state).map_or(0, |b| b.index());
+        *slot = state;
+    }
+    ViterbiPath {
+        states,
+        log_prob: last.value,
+    }
+}
+
+/// Lowest-index maximum of a slice (`(-inf, 0)` when empty).
+pub(crate) fn argmax(values: &[f64]) -> Best {
+    let mut best = Best {
+        value: values.first().copied().unwrap_or(f64::NEG_INFINITY),
+        index: 0,
+    };
+    for (i, &v) in values.iter().enumerate().skip(1) {
+        if v > best.value {
+            best = Best { value: v, index: i };
+        }
+    }
+    best
+}
+
+/// Maximum of a slice (−∞ when empty), in a form the compiler vectorises:
+/// four independent accumulators (`max` is exact, so grouping is free).
+#[inline(always)]
+pub(crate) fn max_of(values: &[f64]) -> f64 {
+    let mut acc = [f64::NEG_INFINITY; 4];
+    let mut chunks = values.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (a, &v) in acc.iter_mut().zip(chunk) {
+            *a = if v > *a { v } else { *a };
+        }
+    }
+    for &v in chunks.remainder() {
+        acc[0] = if v > acc[0] { v } else { acc[0] };
+    }
+    let [a, b, c, d] = acc;
+    let ab = if b > a { b } else { a };
+    let cd = if d > c { d } else { c };
+    if cd > ab {
+        cd
+    } else {
+        ab
+    }
+}
+
+/// The best and second-best entries (lowest index on ties); the second is
+/// the best among all indices other than the first's (`None` when there is
+/// only one entry).
+#[inline(always)]
+fn top_two(values: &[f64]) -> (Best, Option<Best>) {
+    let first_value = max_of(values);
+    let first_index = values.iter().position(|&v| v == first_value).unwrap_or(0);
+    let (before, after) = values.split_at(first_index.min(values.len()));
+    let after = after.get(1..).unwrap_or_default();
+    if values.len() < 2 {
+        return (
+            Best {
+                value: first_value,
+                index: first_index,
+            },
+            None,
+        );
+    }
+    let m_before = max_of(before);
+    let m_after = max_of(after);
+    let second = if m_before >= m_after {
+        // Ties prefer the lower indices, i.e. `before`, unless it is empty.
+        match before.iter().position(|&v| v == m_before) {
+            Some(i) => Best {
+                value: m_before,
+                index: i,
+            },
+            None => Best {
+                value: m_after,
+                index: first_index + 1 + after.iter().position(|&v| v == m_after).unwrap_or(0),
+            },
+        }
+    } else {
+        Best {
+            value: m_after,
+            index: first_index + 1 + after.iter().position(|&v| v == m_after).unwrap_or(0),
+        }
+    };
+    (
+        Best {
+            value: first_value,
+            index: first_index,
+        },
+        Some(second),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn top_two_breaks_ties_towards_low_indices() {
+        let (a, b) = top_two(&[5.0, 3.0, 5.0]);
+        assert_eq!((a.index, b.map(|b| b.index)), (0, Some(2)));
+        let (a, b) = top_two(&[3.0, 5.0, 5.0]);
+        assert_eq!((a.index, b.map(|b| b.index)), (1, Some(2)));
+        let (a, b) = top_two(&[5.0, 5.0, 3.0]);
+        assert_eq!((a.index, b.map(|b| b.index)), (0, Some(1)));
+        let (a, b) = top_two(&[f64::NEG_INFINITY; 3]);
+        assert_eq!((a.index, b.map(|b| b.index)), (0, Some(1)));
+        let (a, b) = top_two(&[1.0]);
+        assert_eq!((a.index, b.map(|b| b.index)), (0, None));
+    }
+}
