@@ -89,6 +89,27 @@ fn forward_with<const W: usize>(
             *d = p + b;
         }
     }
+    if let Some([a00, a01, a10, a11]) = two_state_matrix(a, k) {
+        // The paper's binary activation HMM: registers only, no blocks.
+        let (mut d0, mut d1) = match *first {
+            [d0, d1] => (d0, d1),
+            _ => return,
+        };
+        for (cur, b) in rest.chunks_exact_mut(2).zip(rows) {
+            let (Some(&b0), Some(&b1)) = (b.first(), b.get(1)) else {
+                break;
+            };
+            let (x, y) = (d0 + a00, d1 + a10);
+            let n0 = if y > x { y } else { x } + b0;
+            let (x, y) = (d0 + a01, d1 + a11);
+            let n1 = if y > x { y } else { x } + b1;
+            if let [c0, c1] = cur {
+                (*c0, *c1) = (n0, n1);
+            }
+            (d0, d1) = (n0, n1);
+        }
+        return;
+    }
     let mut prev: &[f64] = first;
     for b in rows {
         let Some((cur, tail)) = std::mem::take(&mut rest).split_at_mut_checked(k) else {
@@ -101,6 +122,15 @@ fn forward_with<const W: usize>(
         prev = cur;
         rest = tail;
     }
+}
+
+/// The four log-probabilities of a 2-state matrix, `None` for other sizes.
+#[inline(always)]
+fn two_state_matrix(a: &[f64], k: usize) -> Option<[f64; 4]> {
+    if k != 2 {
+        return None;
+    }
+    a.try_into().ok()
 }
 
 /// Recovers the path from the lattice (see the module documentation).

@@ -48,7 +48,9 @@ impl BackPointer for u32 {
 /// Viterbi decoding with [`Transitions::Uniform`] or [`Transitions::Sticky`]
 /// in O(T·K) time and O(T·K) backpointer memory (`u16` when K ≤ 65 536).
 ///
-/// Returns [`HmmError::NotStructured`] for [`Transitions::Dense`]. Ties are
+/// With K = 2 the work is delegated to the dense two-state kernel (same
+/// result, less overhead). Returns [`HmmError::NotStructured`] for
+/// [`Transitions::Dense`]. Ties are
 /// broken towards the lowest state index; the result is identical to
 /// [`viterbi_dense`](super::viterbi_dense) on
 /// [`Transitions::to_dense`].
@@ -60,6 +62,13 @@ pub fn viterbi_structured(
     check_inputs(log_pi, emissions)?;
     let k = emissions.k();
     let (stay, other) = structured_log_probs(transitions, k)?;
+    if k == 2 {
+        // Two states (the paper's binary activations): the dense decoder's
+        // register-only two-state kernel is faster than any bookkeeping, and
+        // gives the identical result on the equivalent matrix.
+        let dense = transitions.to_dense(k)?;
+        return super::dense::viterbi_dense(log_pi, emissions, &dense);
+    }
     if k <= usize::from(u16::MAX) + 1 {
         Ok(dispatch::<u16>(log_pi, emissions, stay, other))
     } else {
