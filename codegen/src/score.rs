@@ -8,15 +8,12 @@
 //!   ends count when the association is active there); the error is the
 //!   Hausdorff distance between the two boundary sets, and
 //!   `max_boundary_error_m` the largest over the associations;
-//! * **open loop**, per resource: the share of a sweep of `d` from 6.0 down
-//!   to 0.0 in steps of 0.01 m where both scripts command the same
-//!   primitive and target (or both leave the resource free);
-//! * **closed loop**, per scenario: the Pepper runs each script against the
-//!   same seeded visitor; the share of ticks in which both robots command the
-//!   same thing on every resource, and the mean distance between the two
-//!   robots' positions. The strategy is **reproduced** when that share is at
-//!   least [`REPRODUCED_AGREEMENT`] and the mean distance at most
-//!   [`REPRODUCED_DISTANCE_M`].
+//! * **open loop** and **closed loop**: [`stand_sim::metrics`] (per resource,
+//!   the share of a sweep of `d` from 6.0 down to 0.0 in steps of 0.005 m
+//!   where both scripts command the same; per scenario, the Pepper running
+//!   each script against the same seeded visitor: per-resource and all-four
+//!   agreement, mean and max distance between the robots, and whether the
+//!   strategy is reproduced under [`stand_sim::metrics::Thresholds`]).
 
 use std::collections::BTreeSet;
 
@@ -25,17 +22,14 @@ use playful::ir::NodeKind;
 use playful::Program;
 use serde::Serialize;
 use stand_sim::drive::ScriptPolicy;
+use stand_sim::metrics::{self, ClosedLoop, ResourceAgreement, Scenario, Sweep, Thresholds};
 use stand_sim::scenario::run_robot;
-use stand_sim::WorldConfig;
+use stand_sim::{Track, WorldConfig};
 
 use crate::error::{CliError, Result};
 use crate::input::VisitorSpec;
 
-/// Closed-loop agreement needed for "strategy reproduced".
-pub const REPRODUCED_AGREEMENT: f64 = 0.9;
-/// Largest mean robot–robot distance for "strategy reproduced", m.
-pub const REPRODUCED_DISTANCE_M: f64 = 0.25;
-/// The open-loop sweep: from, to, step (m).
+/// The boundary sweep: from, to, step (m).
 pub const SWEEP: (f64, f64, f64) = (6.0, 0.0, 0.01);
 
 /// A command by names: primitive and target (`""` when untargeted).
@@ -172,30 +166,6 @@ fn branch_uses(program: &Program) -> Vec<(String, Vec<Assoc>)> {
     uses
 }
 
-/// Open-loop agreement on one resource.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OpenLoop {
-    /// Resource name.
-    pub resource: String,
-    /// Share of the sweep where both scripts command the same thing.
-    pub agreement: f64,
-}
-
-/// Closed-loop agreement in one scenario.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ClosedLoop {
-    /// The visitor.
-    pub scenario: String,
-    /// Ticks simulated.
-    pub ticks: usize,
-    /// Share of ticks where both robots command the same on every resource.
-    pub agreement: f64,
-    /// Mean distance between the two robots, m.
-    pub mean_distance_m: f64,
-    /// Agreement and distance within the thresholds.
-    pub strategy_reproduced: bool,
-}
-
 /// The boundary error of one association present in both scripts.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BoundaryError {
@@ -219,7 +189,7 @@ pub struct Score {
     /// Per shared association.
     pub boundaries: Vec<BoundaryError>,
     /// Per resource.
-    pub open_loop: Vec<OpenLoop>,
+    pub open_loop: Vec<ResourceAgreement>,
     /// Per scenario.
     pub closed_loop: Vec<ClosedLoop>,
     /// Every scenario reproduced.
@@ -318,26 +288,16 @@ pub fn score(
     }
     let max_boundary_error_m = boundary_errors.iter().map(|b| b.error_m).reduce(f64::max);
 
-    let mut open_loop = Vec::new();
-    for (ti, name) in tres.iter().enumerate() {
-        let li = lres.iter().position(|r| r == name);
-        let same = ls
-            .iter()
-            .zip(&ts)
-            .filter(|(l, t)| {
-                let lc = li.and_then(|i| l.get(i).cloned()).flatten();
-                lc == t.get(ti).cloned().flatten()
-            })
-            .count();
-        open_loop.push(OpenLoop {
-            resource: name.clone(),
-            agreement: same as f64 / values.len().max(1) as f64,
-        });
-    }
-
+    let open_loop = metrics::open_loop(learned, truth, &Sweep::default())
+        .map_err(|e| CliError::input(e.to_string()))?;
+    let thresholds = Thresholds::default();
     let mut closed_loop = Vec::new();
     for spec in scenarios {
-        closed_loop.push(closed(learned, truth, spec, seed)?);
+        let scenario = scenario_of(spec)?;
+        closed_loop.push(
+            metrics::closed_loop(learned, truth, &scenario, seed, &thresholds)
+                .map_err(|e| CliError::input(e.to_string()))?,
+        );
     }
     let strategy_reproduced = closed_loop.iter().all(|c| c.strategy_reproduced);
     Ok(Score {
@@ -372,28 +332,14 @@ pub fn robot_run(
     .map_err(|e| CliError::input(e.to_string()))
 }
 
-fn closed(learned: &Program, truth: &Program, spec: &VisitorSpec, seed: u64) -> Result<ClosedLoop> {
-    let a = robot_run(learned, spec, seed, None)?;
-    let b = robot_run(truth, spec, seed, None)?;
-    let n = a.ticks.len().min(b.ticks.len());
-    let mut same = 0usize;
-    let mut dist = 0.0;
-    for (x, y) in a.ticks.iter().zip(&b.ticks) {
-        if x.commands.labels() == y.commands.labels() {
-            same += 1;
+/// The metrics' scenario for a command-line visitor (a track file is read
+/// and placed automatically).
+pub fn scenario_of(spec: &VisitorSpec) -> Result<Scenario> {
+    Ok(match spec {
+        VisitorSpec::Scripted(b) => Scenario::Scripted(*b),
+        VisitorSpec::Track(path) => {
+            let track = Track::from_csv_path(path).map_err(|e| CliError::input(e.to_string()))?;
+            Scenario::track(spec.name(), track, &WorldConfig::default())
         }
-        let dx = x.pose.position.x - y.pose.position.x;
-        let dy = x.pose.position.y - y.pose.position.y;
-        dist += (dx * dx + dy * dy).sqrt();
-    }
-    let agreement = same as f64 / n.max(1) as f64;
-    let mean_distance_m = dist / n.max(1) as f64;
-    Ok(ClosedLoop {
-        scenario: spec.name(),
-        ticks: n,
-        agreement,
-        mean_distance_m,
-        strategy_reproduced: agreement >= REPRODUCED_AGREEMENT
-            && mean_distance_m <= REPRODUCED_DISTANCE_M,
     })
 }

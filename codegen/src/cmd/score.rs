@@ -1,5 +1,5 @@
 //! `codegen score`: fidelity of a learned script to a ground-truth script
-//! (see [`crate::score`] for the metrics).
+//! (see [`crate::score`] and [`stand_sim::metrics`] for the metrics).
 
 use std::path::PathBuf;
 
@@ -14,11 +14,12 @@ use crate::score::{self, Score};
 ///
 /// `structure_match`: same associations and branch uses; `max_boundary_error_m`:
 /// largest distance between matching activation boundaries over a sweep of
-/// d; open loop: per resource, share of a sweep of d (6.0 → 0.0 by 0.01)
+/// d; open loop: per resource, share of a sweep of d (6.0 → 0.0 by 0.005)
 /// where both scripts command the same; closed loop: per scenario, share of
-/// ticks in which the Pepper running each script does the same, the mean
-/// distance between the two robots, and whether the strategy is reproduced
-/// (agreement ≥ 0.9 and mean distance ≤ 0.25 m).
+/// ticks in which the Pepper running each script does the same (per
+/// resource and on all four), the mean and max distance between the two
+/// robots, and whether the strategy is reproduced (every resource agrees on
+/// ≥ 85 % of the ticks and the mean distance is ≤ 0.3 m).
 #[derive(Debug, Parser)]
 #[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
@@ -59,7 +60,7 @@ pub fn render(s: &Score) -> String {
         Some(e) => out.push_str(&format!("max_boundary_error_m: {e:.2}\n")),
         None => out.push_str("max_boundary_error_m: none (no shared association)\n"),
     }
-    out.push_str("open loop (sweep of d 6.0 -> 0.0):\n");
+    out.push_str("open loop (sweep of d 6.0 -> 0.0 by 0.005):\n");
     for o in &s.open_loop {
         out.push_str(&format!(
             "  {:<20} {:5.1}%\n",
@@ -70,10 +71,12 @@ pub fn render(s: &Score) -> String {
     out.push_str("closed loop:\n");
     for c in &s.closed_loop {
         out.push_str(&format!(
-            "  {:<10} agreement {:5.1}%  mean distance {:.2} m  strategy reproduced: {}\n",
+            "  {:<10} agreement {:5.1}% (lowest resource {:5.1}%)  mean distance {:.2} m (max {:.2} m)  strategy reproduced: {}\n",
             c.scenario,
             100.0 * c.agreement,
+            100.0 * c.min_resource_agreement(),
             c.mean_distance_m,
+            c.max_distance_m,
             c.strategy_reproduced
         ));
     }
