@@ -16,6 +16,7 @@ pub mod lexer;
 pub mod library;
 pub mod parser;
 pub mod printer;
+pub mod rustgen;
 pub mod span;
 pub mod suggest;
 

@@ -1,0 +1,30 @@
+// A branch defined twice.
+use playful_macro::playful;
+
+playful! {
+    mod behavior;
+    library = pepper;
+    script {
+        targeting visitor: A
+
+        A:
+            look_at
+
+        A:
+            waving
+    }
+}
+
+struct Robot;
+
+impl behavior::World for Robot {
+    fn d(&self) -> f64 {
+        1.0
+    }
+}
+
+fn main() {
+    let mut b = behavior::Behavior::new();
+    let step: behavior::Step = b.tick(&Robot);
+    let _ = step.commands.head;
+}

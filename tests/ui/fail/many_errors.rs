@@ -1,0 +1,26 @@
+// Every error is reported at once, each at its token.
+use playful_macro::playful;
+
+playful! {
+    mod behavior;
+    library = pepper;
+    script {
+        targeting visiter: look_at, whenever d > 2.0
+        wavin, whenever d > 1.0
+        arm_freeze, whenever d in [3.0, 1.0]
+    }
+}
+
+struct Robot;
+
+impl behavior::World for Robot {
+    fn d(&self) -> f64 {
+        1.0
+    }
+}
+
+fn main() {
+    let mut b = behavior::Behavior::new();
+    let step: behavior::Step = b.tick(&Robot);
+    let _ = step.commands.head;
+}

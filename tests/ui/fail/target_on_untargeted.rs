@@ -1,0 +1,24 @@
+// A target given to a primitive that takes none.
+use playful_macro::playful;
+
+playful! {
+    mod behavior;
+    library = pepper;
+    script {
+        targeting visitor: waving, whenever d > 2.0
+    }
+}
+
+struct Robot;
+
+impl behavior::World for Robot {
+    fn d(&self) -> f64 {
+        1.0
+    }
+}
+
+fn main() {
+    let mut b = behavior::Behavior::new();
+    let step: behavior::Step = b.tick(&Robot);
+    let _ = step.commands.head;
+}

@@ -1,0 +1,24 @@
+// An evaluation the library does not declare.
+use playful_macro::playful;
+
+playful! {
+    mod behavior;
+    library = pepper;
+    script {
+        waving, whenever visitor_seen
+    }
+}
+
+struct Robot;
+
+impl behavior::World for Robot {
+    fn d(&self) -> f64 {
+        1.0
+    }
+}
+
+fn main() {
+    let mut b = behavior::Behavior::new();
+    let step: behavior::Step = b.tick(&Robot);
+    let _ = step.commands.head;
+}
