@@ -146,7 +146,8 @@ pub struct SegmentMerge {
     pub max_loss: f64,
 }
 
-/// Relabels short segments (see [`SegmentMerge`]) until nothing changes.
+/// Relabels short segments (see [`SegmentMerge`]) to their cheaper
+/// neighbour until no short segment can be relabelled within the loss bound.
 pub fn merge_short_segments(
     path: &mut [usize],
     log_b: &[f64],
@@ -154,54 +155,76 @@ pub fn merge_short_segments(
     min_frames: usize,
     max_loss: f64,
 ) {
-    if path.is_empty() || k == 0 {
+    if path.is_empty() || k == 0 || min_frames == 0 {
         return;
     }
-    for _ in 0..path.len() {
-        // Segments as (start, end exclusive).
-        let mut segs: Vec<(usize, usize)> = Vec::new();
-        let mut start = 0;
-        for i in 1..=path.len() {
-            if i == path.len() || path[i] != path[start] {
-                segs.push((start, i));
-                start = i;
+    // Segments as (start, end exclusive, label).
+    let mut segs: Vec<(usize, usize, usize)> = Vec::new();
+    let mut start = 0;
+    for i in 1..=path.len() {
+        if i == path.len() || path[i] != path[start] {
+            segs.push((start, i, path[start]));
+            start = i;
+        }
+    }
+    let loss_of = |a: usize, b: usize, from: usize, to: usize| -> f64 {
+        (a..b)
+            .map(|t| {
+                let row = t * k;
+                log_b.get(row + from).copied().unwrap_or(0.0)
+                    - log_b.get(row + to).copied().unwrap_or(0.0)
+            })
+            .sum::<f64>()
+            / (b - a) as f64
+    };
+    // The cheapest relabelling of segment `si`, if within bounds.
+    let candidate = |segs: &[(usize, usize, usize)], si: usize| -> Option<(f64, usize)> {
+        let (a, b, label) = segs[si];
+        if b - a >= min_frames {
+            return None;
+        }
+        let mut best: Option<(f64, usize)> = None;
+        let neighbours = [si.checked_sub(1), (si + 1 < segs.len()).then_some(si + 1)];
+        for n in neighbours.into_iter().flatten() {
+            let c = segs[n].2;
+            let loss = loss_of(a, b, label, c);
+            if loss <= max_loss && best.is_none_or(|(l, _)| loss < l) {
+                best = Some((loss, c));
             }
         }
-        let mut best: Option<(f64, usize, usize)> = None; // (loss, segment, new label)
-        for (si, &(a, b)) in segs.iter().enumerate() {
-            if b - a >= min_frames {
-                continue;
+        best
+    };
+    // Passes from left to right: relabel each short segment that a
+    // neighbour explains within the bound, fuse equal neighbours; stop when
+    // a pass changes nothing. Each pass is linear in the number of frames.
+    loop {
+        let mut changed = false;
+        let mut out: Vec<(usize, usize, usize)> = Vec::with_capacity(segs.len());
+        let mut i = 0;
+        while i < segs.len() {
+            let mut seg = segs[i];
+            // Neighbours as they are now: the fused one on the left.
+            let view = [out.last().copied(), Some(seg), segs.get(i + 1).copied()];
+            let window: Vec<(usize, usize, usize)> = view.iter().flatten().copied().collect();
+            let at = usize::from(out.last().is_some());
+            if let Some((_, label)) = candidate(&window, at) {
+                seg.2 = label;
+                changed = true;
             }
-            let label = path[a];
-            let mut candidates = Vec::new();
-            if si > 0 {
-                candidates.push(path[segs[si - 1].0]);
+            match out.last_mut() {
+                Some(last) if last.2 == seg.2 => last.1 = seg.1,
+                _ => out.push(seg),
             }
-            if si + 1 < segs.len() {
-                candidates.push(path[segs[si + 1].0]);
-            }
-            for c in candidates {
-                let loss: f64 = (a..b)
-                    .map(|t| {
-                        let row = t * k;
-                        log_b.get(row + label).copied().unwrap_or(0.0)
-                            - log_b.get(row + c).copied().unwrap_or(0.0)
-                    })
-                    .sum::<f64>()
-                    / (b - a) as f64;
-                if loss <= max_loss && best.is_none_or(|(l, _, _)| loss < l) {
-                    best = Some((loss, si, c));
-                }
-            }
+            i += 1;
         }
-        match best {
-            Some((_, si, c)) => {
-                let (a, b) = segs[si];
-                for s in &mut path[a..b] {
-                    *s = c;
-                }
-            }
-            None => return,
+        segs = out;
+        if !changed {
+            break;
+        }
+    }
+    for (a, b, label) in segs {
+        for s in &mut path[a..b] {
+            *s = label;
         }
     }
 }

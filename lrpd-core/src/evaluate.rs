@@ -83,14 +83,13 @@ pub struct Evaluation {
     pub domain: Option<Domain>,
 }
 
-/// The training data of one association: feature values per frame and
-/// whether the association was active.
+/// The training data: feature values per frame, one column per feature.
 #[derive(Debug, Clone, Copy)]
 pub struct Samples<'a> {
     /// Feature names, in column order.
     pub names: &'a [&'a str],
-    /// One row per frame, one column per feature.
-    pub rows: &'a [Vec<f64>],
+    /// One column per feature, one value per frame.
+    pub columns: &'a [Vec<f64>],
 }
 
 /// A binary classifier over the features.
@@ -122,11 +121,7 @@ impl Default for IntervalClassifier {
 
 impl Classifier for IntervalClassifier {
     fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain> {
-        let xs: Vec<f64> = samples
-            .rows
-            .iter()
-            .map(|r| r.first().copied().unwrap_or(f64::NAN))
-            .collect();
+        let xs: &[f64] = samples.columns.first().map(|c| c.as_slice()).unwrap_or(&[]);
         let finite = xs.iter().filter(|x| x.is_finite());
         let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
         let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
@@ -240,11 +235,11 @@ mod tests {
     use super::*;
 
     fn fit(xs: &[f64], active: &[bool]) -> Option<Domain> {
-        let rows: Vec<Vec<f64>> = xs.iter().map(|x| vec![*x]).collect();
+        let columns = vec![xs.to_vec()];
         IntervalClassifier::default().fit(
             Samples {
                 names: &["d"],
-                rows: &rows,
+                columns: &columns,
             },
             active,
         )

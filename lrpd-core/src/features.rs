@@ -19,8 +19,20 @@ pub const DERIVATIVE_WINDOW_S: f64 = 0.1;
 pub const WAVING_WINDOW_S: f64 = 0.6;
 
 /// Wraps an angle to (-π, π].
+#[inline]
 pub fn wrap(a: f64) -> f64 {
-    let two_pi = std::f64::consts::TAU;
+    use std::f64::consts::{PI, TAU};
+    // Differences of two wrapped angles lie in (-2π, 2π]: one step suffices.
+    if a > -PI && a <= PI {
+        return a;
+    }
+    if a > PI && a <= 3.0 * PI {
+        return a - TAU;
+    }
+    if a <= -PI && a > -3.0 * PI {
+        return a + TAU;
+    }
+    let two_pi = TAU;
     let mut x = a % two_pi;
     if x <= -std::f64::consts::PI {
         x += two_pi;
@@ -64,24 +76,32 @@ pub struct FrameFeatures {
     /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
     /// amplitude/√2 for a waving one.
     pub hand_spread: f64,
+    /// Bearing from the body to each target (cached for [`Self::bearing`]).
+    pub bearings: [f64; 3],
+    /// Distance from the body to each target.
+    pub distances: [f64; 3],
+    /// Horizontal bearing from the shoulder to each target.
+    pub shoulder_bearings: [f64; 3],
+    /// Horizontal direction of the shoulder→hand vector.
+    pub arm_azimuth: f64,
+    /// Horizontal length of the shoulder→hand vector, m.
+    pub arm_reach: f64,
 }
 
 impl FrameFeatures {
     /// Bearing from the body to target `i`.
     pub fn bearing(&self, i: usize) -> f64 {
-        let v = self.targets[i] - self.body;
-        v.y.atan2(v.x)
+        self.bearings.get(i).copied().unwrap_or(f64::NAN)
     }
 
     /// Distance from the body to target `i`.
     pub fn distance(&self, i: usize) -> f64 {
-        nalgebra::distance(&self.targets[i], &self.body)
+        self.distances.get(i).copied().unwrap_or(f64::NAN)
     }
 
     /// Bearing from the shoulder to target `i` (horizontal).
     pub fn shoulder_bearing(&self, i: usize) -> f64 {
-        let v = self.targets[i] - Point2::new(self.shoulder.x, self.shoulder.y);
-        v.y.atan2(v.x)
+        self.shoulder_bearings.get(i).copied().unwrap_or(f64::NAN)
     }
 }
 
@@ -137,6 +157,18 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
         };
         let f = &frames[i];
         let shoulder = shoulder_of(f);
+        let targets = [f.visitor, f.stand, f.intercept()];
+        let arm = f.hand - shoulder;
+        let mut bearings = [0.0; 3];
+        let mut distances = [0.0; 3];
+        let mut shoulder_bearings = [0.0; 3];
+        for (k, t) in targets.iter().enumerate() {
+            let v = t - f.body;
+            bearings[k] = fast_atan2(v.y, v.x);
+            distances[k] = v.norm();
+            let w = t - Point2::new(shoulder.x, shoulder.y);
+            shoulder_bearings[k] = fast_atan2(w.y, w.x);
+        }
         out.push(FrameFeatures {
             t: f.t,
             d: f.d(),
@@ -145,13 +177,18 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
             velocity,
             yaw_rate,
             head_yaw: f.head_yaw,
-            targets: [f.visitor, f.stand, f.intercept()],
+            targets,
             shoulder,
-            arm: f.hand - shoulder,
+            arm,
             hand_rel_velocity,
             hand_rms_speed: 0.0,
             hand_drift_speed: 0.0,
             hand_spread: 0.0,
+            bearings,
+            distances,
+            shoulder_bearings,
+            arm_azimuth: fast_atan2(arm.y, arm.x),
+            arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
         });
     }
     // Sliding-window hand statistics, centred, with prefix sums: O(n).
@@ -182,9 +219,59 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
     out
 }
 
+/// `atan2(y, x)` to within 2e-5 rad, several times faster than the libm
+/// call (a minimax polynomial on [0, 1] plus octant reduction). The inverse
+/// models' σ are a hundred times coarser.
+#[inline]
+pub fn fast_atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    let (num, den) = if ax >= ay { (ay, ax) } else { (ax, ay) };
+    if den == 0.0 {
+        return if x.is_sign_negative() && y == 0.0 {
+            PI.copysign(y)
+        } else {
+            0.0f64.copysign(y)
+        };
+    }
+    if !(num.is_finite() && den.is_finite()) {
+        return y.atan2(x);
+    }
+    let z = num / den;
+    let z2 = z * z;
+    // atan(z) on [0, 1] (Abramowitz & Stegun 4.4.49), error <= 1e-5.
+    let a = z
+        * (0.999_866_0
+            + z2 * (-0.330_299_5 + z2 * (0.180_141_0 + z2 * (-0.085_133_0 + z2 * 0.020_835_1))));
+    let mut a = a;
+    if ay > ax {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    a.copysign(y)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_atan2_is_accurate() {
+        let mut worst = 0.0f64;
+        for i in 0..2000 {
+            for j in 0..50 {
+                let a = i as f64 * std::f64::consts::TAU / 2000.0;
+                let r = 0.001 + j as f64 * 0.7;
+                let (y, x) = (r * a.sin(), r * a.cos());
+                worst = worst.max(wrap(fast_atan2(y, x) - y.atan2(x)).abs());
+            }
+        }
+        assert!(worst < 2e-5, "{worst}");
+        assert_eq!(fast_atan2(0.0, -1.0), std::f64::consts::PI);
+        assert_eq!(fast_atan2(0.0, 0.0), 0.0);
+    }
 
     #[test]
     fn wrap_range() {

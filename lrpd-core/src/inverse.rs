@@ -172,7 +172,7 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
         // `approach_speed`; within the safety distance (plus a band) it stands still.
         Primitive::GoToward => {
             let to = f.targets[t] - f.body;
-            let dist = to.norm();
+            let dist = f.distance(t);
             let safety = if t == 0 {
                 p.safety_person
             } else {
@@ -195,9 +195,8 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
         // φ: shoulder→hand direction; ideal: horizontal, toward the target,
         // with the arm reaching out.
         Primitive::PointToward => {
-            let az = f.arm.y.atan2(f.arm.x);
-            let e = wrap(f.shoulder_bearing(t) - az);
-            let reach = (f.arm.x * f.arm.x + f.arm.y * f.arm.y).sqrt();
+            let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
+            let reach = f.arm_reach;
             let short = (p.point_reach - reach).max(0.0);
             ((e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)).sqrt()
         }
@@ -216,12 +215,10 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
         // aimed at a target is better explained by `point_toward`.
         Primitive::ArmFreeze => {
             let still = f.hand_spread / p.sigma_spread;
-            let reach = (f.arm.x * f.arm.x + f.arm.y * f.arm.y).sqrt();
             let mut aimed = 0.0f64;
-            if reach >= p.point_reach {
-                let az = f.arm.y.atan2(f.arm.x);
+            if f.arm_reach >= p.point_reach {
                 for i in 0..TARGETS.len() {
-                    let e = wrap(f.shoulder_bearing(i) - az) / p.sigma_point;
+                    let e = wrap(f.shoulder_bearing(i) - f.arm_azimuth) / p.sigma_point;
                     aimed = aimed.max((-0.5 * e * e).exp());
                 }
             }

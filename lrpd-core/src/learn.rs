@@ -126,13 +126,13 @@ pub fn learn(
     } else {
         0
     };
-    let rows: Vec<Vec<f64>> = (0..n)
-        .map(|i| vec![feats[i.saturating_sub(shift)].d])
-        .collect();
+    let columns = vec![(0..n)
+        .map(|i| feats[i.saturating_sub(shift)].d)
+        .collect::<Vec<f64>>()];
     let names = ["d"];
     let samples = Samples {
         names: &names,
-        rows: &rows,
+        columns: &columns,
     };
     let min_frames = if dt > 0.0 {
         (options.min_active_s / dt).ceil() as usize

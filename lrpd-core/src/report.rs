@@ -115,33 +115,9 @@ pub fn build(
         Some(t) => format!("{} {}", library.motors[motor].name, TARGETS[t]),
         None => library.motors[motor].name.clone(),
     };
-    // Replay the script on the demonstration's d.
-    let mut interp = Interpreter::new(program.clone());
-    let mut world = SimpleWorld {
-        features: vec![0.0; library.features.len().max(1)],
-        evaluations: Vec::new(),
-    };
-    let mut replay: Vec<Vec<Option<String>>> = Vec::with_capacity(feats.len());
-    for f in feats {
-        world.features[0] = f.d;
-        let step = interp.tick(&world);
-        replay.push(
-            step.commands
-                .iter()
-                .map(|c| {
-                    c.map(|c| {
-                        let t = c.target.map(|t| {
-                            TARGETS
-                                .iter()
-                                .position(|n| *n == library.targets[t].name)
-                                .unwrap_or(0)
-                        });
-                        label(c.motor, t)
-                    })
-                })
-                .collect(),
-        );
-    }
+    // Replay the script on the demonstration's d: per frame and resource,
+    // the command as (motor, target index into TARGETS).
+    let replay = replay_on_d(program, feats);
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
@@ -168,9 +144,12 @@ pub fn build(
             .iter()
             .zip(&replay)
             .filter(|(s, r)| {
-                let commanded = r.get(ra.resource).cloned().flatten();
+                let commanded = r.get(ra.resource).copied().flatten();
                 match commanded {
-                    Some(c) => names.get(**s) == Some(&c),
+                    Some((m, t)) => ra
+                        .states
+                        .get(**s)
+                        .is_some_and(|(sm, a)| *sm == m && a.target == t),
                     None => **s == ra.states.len(),
                 }
             })
@@ -231,5 +210,152 @@ pub fn build(
         branches,
         fit: agree_total as f64 / count_total.max(1) as f64,
         script: text.to_string(),
+    }
+}
+
+/// A command as (motor index, target index into [`TARGETS`]).
+type Replayed = Option<(usize, Option<usize>)>;
+
+/// The script's commands at every frame's `d`. The learner's scripts read
+/// only `d`, so their commands are constant between the bounds their
+/// conditions name: the interpreter is ticked once per bound and once
+/// between each pair of bounds, and each frame takes the value of its cell
+/// (exact, and O(frames · log bounds)). Other programs are ticked frame by frame.
+fn replay_on_d(program: &Program, feats: &[FrameFeatures]) -> Vec<Vec<Replayed>> {
+    let lib = &program.library;
+    let target_index = |t: usize| {
+        lib.targets
+            .get(t)
+            .and_then(|x| TARGETS.iter().position(|n| *n == x.name))
+    };
+    let mut interp = Interpreter::new(program.clone());
+    let mut world = SimpleWorld {
+        features: vec![0.0; lib.features.len().max(1)],
+        evaluations: vec![false; lib.evaluations.len()],
+    };
+    let mut eval_at = |d: f64| -> Vec<Replayed> {
+        world.features[0] = d;
+        interp
+            .tick(&world)
+            .commands
+            .iter()
+            .map(|c| c.map(|c| (c.motor, c.target.and_then(target_index))))
+            .collect()
+    };
+    let mut bounds = Vec::new();
+    let mut piecewise = lib.features.len() == 1 && lib.evaluations.is_empty();
+    for n in &program.nodes {
+        let conds = n
+            .condition
+            .iter()
+            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
+        for c in conds {
+            collect_bounds(c, &mut bounds, &mut piecewise);
+        }
+    }
+    if !piecewise {
+        return feats.iter().map(|f| eval_at(f.d)).collect();
+    }
+    bounds.sort_by(|a, b| a.total_cmp(b));
+    bounds.dedup();
+    // Cell 2i: below/between bounds; cell 2i+1: exactly bounds[i].
+    let mut cells = Vec::with_capacity(2 * bounds.len() + 1);
+    for i in 0..=bounds.len() {
+        let x = match (i.checked_sub(1).map(|j| bounds[j]), bounds.get(i)) {
+            (None, Some(b)) => b - 1.0,
+            (Some(a), Some(b)) => (a + b) / 2.0,
+            (Some(a), None) => a + 1.0,
+            (None, None) => 0.0,
+        };
+        cells.push(eval_at(x));
+        if let Some(b) = bounds.get(i) {
+            cells.push(eval_at(*b));
+        }
+    }
+    let nan = eval_at(f64::NAN);
+    feats
+        .iter()
+        .map(|f| {
+            if f.d.is_nan() {
+                return nan.clone();
+            }
+            let i = bounds.partition_point(|b| *b < f.d);
+            let cell = if bounds.get(i) == Some(&f.d) {
+                2 * i + 1
+            } else {
+                2 * i
+            };
+            cells.get(cell).cloned().unwrap_or_default()
+        })
+        .collect()
+}
+
+fn collect_bounds(c: &playful::ir::Cond, out: &mut Vec<f64>, piecewise: &mut bool) {
+    use playful::ir::Cond;
+    match c {
+        Cond::Cmp { value, .. } => out.push(*value),
+        Cond::In { lo, hi, .. } => {
+            out.push(*lo);
+            out.push(*hi);
+        }
+        Cond::Eval { .. } => *piecewise = false,
+        Cond::Not(c) => collect_bounds(c, out, piecewise),
+        Cond::And(a, b) | Cond::Or(a, b) => {
+            collect_bounds(a, out, piecewise);
+            collect_bounds(b, out, piecewise);
+        }
+        Cond::Const(_) => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn piecewise_replay_equals_ticking() {
+        let lib = Library::pepper();
+        let text = "waving, whenever d in [1.0, 2.0]\narm_freeze, whenever d > 2.0 or d < 0.5\ntargeting stand: look_at, whenever not d > 3.5 and d >= 2.5\n";
+        let program = playful::compile_str("t", text, &lib).unwrap();
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..700)
+                .map(|i| crate::demo::Frame {
+                    t: i as f64 * 0.01,
+                    body: nalgebra::Point2::new(0.0, 0.0),
+                    body_yaw: 0.0,
+                    head_yaw: 0.0,
+                    hand: nalgebra::Point3::new(0.0, 0.0, 1.0),
+                    visitor: nalgebra::Point2::new(i as f64 * 0.01, 0.0),
+                    stand: nalgebra::Point2::new(0.0, 0.0),
+                })
+                .collect(),
+        };
+        let feats = crate::features::compute(&demo);
+        let fast = replay_on_d(&program, &feats);
+        let mut interp = Interpreter::new(program.clone());
+        for (f, got) in feats.iter().zip(&fast) {
+            let world = SimpleWorld {
+                features: vec![f.d],
+                evaluations: vec![],
+            };
+            let want: Vec<Replayed> = interp
+                .tick(&world)
+                .commands
+                .iter()
+                .map(|c| {
+                    c.map(|c| {
+                        (
+                            c.motor,
+                            c.target.and_then(|t| {
+                                TARGETS.iter().position(|n| *n == lib.targets[t].name)
+                            }),
+                        )
+                    })
+                })
+                .collect();
+            assert_eq!(got, &want, "at d = {}", f.d);
+        }
     }
 }

@@ -1,0 +1,53 @@
+//! Learning time against demonstration length: 1, 10 and 60 minutes at
+//! 100 Hz (issue target: the 60-minute learn under 150 ms on one core, cost
+//! linear in length).
+//!
+//! `cargo bench --bench learn`
+//!
+//! The long demonstrations tile one simulated 30–60 s demonstration of
+//! demonstrator 2's strategy end to end (time shifted), so every minute holds
+//! the same mix of activity as a real recording.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use lrpd_core::demo::Demonstration;
+use playful::Library;
+use stand_sim::{record::MocapNoise, scenario, visitor::Behavior};
+
+fn tiled(base: &Demonstration, minutes: f64) -> Demonstration {
+    let period = base.frames.len();
+    let dt = (base.frames[period - 1].t - base.frames[0].t) / (period as f64 - 1.0);
+    let n = (minutes * 60.0 / dt).round() as usize;
+    let frames = (0..n)
+        .map(|i| {
+            let mut f = base.frames[i % period];
+            f.t = i as f64 * dt;
+            f
+        })
+        .collect();
+    Demonstration {
+        frames,
+        ..base.clone()
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let lib = Library::pepper();
+    let text = include_str!("../examples/scripts/demonstrator2.pf");
+    let truth = playful::compile_str("demonstrator2.pf", text, &lib).expect("truth checks");
+    let rec = scenario::demonstrate(&truth, Behavior::Approach, 1, &MocapNoise::seeded(1))
+        .expect("demonstration");
+    let options = lrpd_core::LearnOptions::default();
+    let mut group = c.benchmark_group("learn");
+    group.sample_size(10);
+    for minutes in [1.0, 10.0, 60.0] {
+        let demo = tiled(&rec.demonstration, minutes);
+        group.throughput(Throughput::Elements(demo.frames.len() as u64));
+        group.bench_with_input(BenchmarkId::from_parameter(minutes), &demo, |b, demo| {
+            b.iter(|| lrpd_core::learn(demo, &lib, &options).expect("learns"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
