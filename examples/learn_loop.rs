@@ -6,7 +6,10 @@ use stand_sim::{record::MocapNoise, scenario, visitor::Behavior};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let path = args.get(1).cloned().unwrap_or("examples/scripts/listing2.pf".into());
+    let path = args
+        .get(1)
+        .cloned()
+        .unwrap_or("examples/scripts/listing2.pf".into());
     let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let lib = playful::Library::pepper();
     let text = std::fs::read_to_string(&path).expect("script");
