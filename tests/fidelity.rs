@@ -127,19 +127,10 @@ fn greeter_is_recovered() {
     assert_recovered(&run("examples/scripts/greeter.pf", 3));
 }
 
-/// Same structure; the arm's switch from pointing to waving lags by about
-/// 0.2 m of `d` (the hand needs time to reach the waving pose), above the
-/// 0.15 m bar, so only structure and agreement are asserted.
+/// Meets the bar.
 #[test]
-fn pointer_structure_is_recovered() {
-    let o = run("examples/scripts/pointer.pf", 5);
-    assert!(o.comparison.structure_match, "{}", o.learned);
-    assert!(
-        o.comparison.max_boundary_error_m <= 0.25,
-        "{}",
-        o.comparison.max_boundary_error_m
-    );
-    assert_agreement(&o, 0.9, 0.9);
+fn pointer_is_recovered() {
+    assert_recovered(&run("examples/scripts/pointer.pf", 5));
 }
 
 /// Following a moving visitor at the safety distance looks like going toward

@@ -107,6 +107,10 @@ pub struct IntervalClassifier {
     pub min_width: f64,
     /// A bin is active when more than this share of its frames are.
     pub min_share: f64,
+    /// An interval end this close to the end of the covered range is left
+    /// open: the first and last moments of a recording show the
+    /// demonstrator still reacting, not a boundary of the behavior, m.
+    pub edge_margin: f64,
 }
 
 impl Default for IntervalClassifier {
@@ -115,6 +119,7 @@ impl Default for IntervalClassifier {
             bin: 0.02,
             min_width: 0.1,
             min_share: 0.5,
+            edge_margin: 0.2,
         }
     }
 }
@@ -165,15 +170,16 @@ impl Classifier for IntervalClassifier {
             while i < n && bins[i] {
                 i += 1;
             }
-            let a = if start == 0 {
+            let (a, b) = (lo + start as f64 * bin, lo + i as f64 * bin);
+            let a = if start == 0 || a - lo <= self.edge_margin {
                 f64::NEG_INFINITY
             } else {
-                lo + start as f64 * bin
+                a
             };
-            let b = if i == n {
+            let b = if i == n || hi - b <= self.edge_margin {
                 f64::INFINITY
             } else {
-                lo + i as f64 * bin
+                b
             };
             intervals.push((a, b));
         }
