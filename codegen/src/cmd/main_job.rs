@@ -2,11 +2,12 @@
 //! built-in demonstration of demonstrator 1.
 //!
 //! The demonstration (`codegen/data/demonstrator1.csv`) is the simulator's
-//! human demonstrator executing the paper's Listing 2
-//! (`examples/scripts/listing2.pf`) for an approaching visitor, made with
+//! human demonstrator executing demonstrator 1's strategy — the paper's
+//! Listing 2 as a complete script (`examples/scripts/demonstrator1.pf`) —
+//! for an approaching visitor, made with
 //!
 //! ```text
-//! cargo run -p codegen -- demonstrate examples/scripts/listing2.pf \
+//! cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf \
 //!     --visitor approach --seed 1 -o codegen/data/demonstrator1.csv
 //! ```
 //!
@@ -21,7 +22,7 @@
 //! | `demonstration-timeline.{svg,png}` | the decoded activations of the demonstration |
 //! | `robot-timeline.{svg,png}` | what the Pepper running the learned script does, approach scenario |
 //! | `robot-approach.{svg,png}` | its trajectory, from above |
-//! | `metrics.json` | the learning report and the fidelity to Listing 2 |
+//! | `metrics.json` | the learning report and the fidelity to demonstrator 1's strategy |
 
 use std::path::{Path, PathBuf};
 
@@ -42,8 +43,8 @@ use crate::score::{self, Score};
 pub const DEMONSTRATION: &str = include_str!("../../data/demonstrator1.csv");
 /// Its name in messages.
 pub const DEMONSTRATION_NAME: &str = "codegen/data/demonstrator1.csv";
-/// The ground truth: the paper's Listing 2 (demonstrator 1).
-pub const TRUTH: &str = include_str!("../../../examples/scripts/listing2.pf");
+/// The ground truth: demonstrator 1's strategy (the paper's Listing 2 as a complete script).
+pub const TRUTH: &str = include_str!("../../../examples/scripts/demonstrator1.pf");
 /// The seed the built-in demonstration was made with.
 pub const SEED: u64 = 1;
 
@@ -63,7 +64,7 @@ pub struct Args {
 struct Metrics<'a> {
     /// The learning report.
     report: &'a Report,
-    /// Fidelity to Listing 2.
+    /// Fidelity to demonstrator 1's strategy.
     fidelity: &'a Score,
 }
 
@@ -109,7 +110,7 @@ fn summary(report: &Report, fidelity: &Score) -> String {
         "fit: {:.1}% of frames agree with the decoded activations\n",
         100.0 * report.fit
     ));
-    out.push_str("fidelity to Listing 2:\n");
+    out.push_str("fidelity to demonstrator 1's strategy (examples/scripts/demonstrator1.pf):\n");
     for line in score_cmd::render(fidelity).lines() {
         out.push_str(&format!("  {line}\n"));
     }
@@ -132,7 +133,7 @@ pub fn run(args: &Args) -> Result<()> {
         .map_err(|e| CliError::input(format!("{DEMONSTRATION_NAME}: {e}")))?;
     let learned = learn::learn(&demo, args.tolerance, DEMONSTRATION_NAME)?;
     let library = Library::pepper();
-    let truth = input::compile("examples/scripts/listing2.pf", TRUTH, &library)?;
+    let truth = input::compile("examples/scripts/demonstrator1.pf", TRUTH, &library)?;
     let fidelity = score::score(&learned.program, &truth, &score_cmd::all_scenarios(), SEED)?;
     let module = rust::module_text(
         &learned.program,
