@@ -18,6 +18,11 @@ pub const DERIVATIVE_WINDOW_S: f64 = 0.1;
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
 pub const WAVING_WINDOW_S: f64 = 0.6;
 
+/// Length of the window over which the hand's steady drift (the slope of a
+/// least-squares line through its body-frame positions) is measured,
+/// seconds: long enough to hold two waving periods, whose slope averages out.
+pub const DRIFT_WINDOW_S: f64 = 1.4;
+
 /// Wraps an angle to (-π, π].
 #[inline]
 pub fn wrap(a: f64) -> f64 {
@@ -69,8 +74,9 @@ pub struct FrameFeatures {
     pub hand_rel_velocity: Vector3<f64>,
     /// RMS of the hand's body-relative speed over the waving window, m/s.
     pub hand_rms_speed: f64,
-    /// Mean body-relative hand displacement over the waving window per
-    /// second (drift), m/s: separates steady arm motion from oscillation.
+    /// Speed of the body-relative hand's steady drift: the slope of a
+    /// least-squares line through its positions over [`DRIFT_WINDOW_S`], m/s.
+    /// Separates raising or lowering the arm from oscillating it.
     pub hand_drift_speed: f64,
     /// RMS distance of the body-relative hand position from its mean over
     /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
@@ -196,11 +202,19 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
     let mut sq = vec![0.0; n + 1];
     let mut pos = vec![Vector3::zeros(); n + 1];
     let mut pos_sq = vec![0.0; n + 1];
+    let mut kpos = vec![Vector3::zeros(); n + 1];
+    let mut ik = vec![0.0; n + 1];
+    let mut ik2 = vec![0.0; n + 1];
     for (i, (f, r)) in out.iter().zip(&rel).enumerate() {
+        let k = i as f64;
         sq[i + 1] = sq[i] + f.hand_rel_velocity.norm_squared();
         pos[i + 1] = pos[i] + r;
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
+        kpos[i + 1] = kpos[i] + r * k;
+        ik[i + 1] = ik[i] + k;
+        ik2[i + 1] = ik2[i] + k * k;
     }
+    let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     for (i, o) in out.iter_mut().enumerate() {
         let a = i.saturating_sub(w / 2);
         let b = (i + w / 2).min(n - 1);
@@ -209,12 +223,16 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
         let mean = (pos[b + 1] - pos[a]) / count;
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
-        let span = (frames[b].t - frames[a].t).max(1e-9);
-        o.hand_drift_speed = if b > a {
-            (rel[b] - rel[a]).norm() / span
-        } else {
-            0.0
-        };
+        let (a, b) = (i.saturating_sub(dw / 2), (i + dw / 2).min(n - 1));
+        let m = (b - a + 1) as f64;
+        // Slope over frame indices (uniform sampling), per axis.
+        let sk = (ik[b + 1] - ik[a]) / m; // mean index
+        let var_k = (ik2[b + 1] - ik2[a]) / m - sk * sk;
+        if var_k > 0.0 {
+            let mean = (pos[b + 1] - pos[a]) / m;
+            let cov = (kpos[b + 1] - kpos[a]) / m - mean * sk;
+            o.hand_drift_speed = (cov / var_k).norm() / dt.max(1e-9);
+        }
     }
     out
 }

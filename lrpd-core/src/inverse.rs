@@ -152,79 +152,114 @@ impl Association {
     }
 }
 
-/// The normalised residual r_i of association `a` at frame `f`.
+/// The normalised residual r_i of association `a` at frame `f`: dispatches
+/// to the primitive's inverse model below.
 pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
     let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);
     match a.primitive {
-        // φ: yaw rate. The ideal controller turns at k·(bearing − heading),
-        // limited; a tolerance grows with the commanded rate because people
-        // turn with their own gain.
-        Primitive::TurnToward => {
-            let e = wrap(f.bearing(t) - f.body_yaw);
-            let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
-            let rate = (f.yaw_rate - ideal) / (p.sigma_yaw_rate + 0.5 * ideal.abs());
-            (rate * rate + (e / p.sigma_heading).powi(2)).sqrt()
-        }
-        // φ: yaw rate; ideal 0.
-        Primitive::TurnStop => f.yaw_rate.abs() / p.sigma_yaw_rate,
-        // φ: body velocity, split along and across the bearing to the target.
-        // Away from the target the body moves along the bearing at least at
-        // `approach_speed`; within the safety distance (plus a band) it stands still.
-        Primitive::GoToward => {
-            let to = f.targets[t] - f.body;
-            let dist = f.distance(t);
-            let safety = if t == 0 {
-                p.safety_person
-            } else {
-                p.safety_point
-            };
-            if dist <= safety + p.arrival_band || dist < 1e-9 {
-                let still = f.velocity.norm() / p.sigma_stop;
-                return (still * still + p.arrival_penalty * p.arrival_penalty).sqrt();
-            }
-            let u = to / dist;
-            let along = f.velocity.dot(&u);
-            let across = (f.velocity - u * along).norm();
-            let short = (p.approach_speed - along).max(0.0);
-            ((across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)).sqrt()
-        }
-        // φ: speed; ideal 0.
-        Primitive::GoStop => f.velocity.norm() / p.sigma_stop,
-        // φ: head yaw; ideal: the bearing to the target.
-        Primitive::LookAt => wrap(f.bearing(t) - f.head_yaw).abs() / p.sigma_head,
-        // φ: shoulder→hand direction; ideal: horizontal, toward the target,
-        // with the arm reaching out.
-        Primitive::PointToward => {
-            let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
-            let reach = f.arm_reach;
-            let short = (p.point_reach - reach).max(0.0);
-            ((e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)).sqrt()
-        }
-        // φ: oscillation of the hand relative to the body: its spread over
-        // a sliding window, with the hand raised and not drifting steadily.
-        Primitive::Waving => {
-            let short = (p.waving_spread - f.hand_spread).max(0.0);
-            let low = (-0.3 - f.arm.z).max(0.0);
-            let drift = f.hand_drift_speed;
-            ((short / p.sigma_spread).powi(2)
-                + (low / 0.1).powi(2)
-                + (drift / p.waving_drift).powi(2))
-            .sqrt()
-        }
-        // φ: spread of the body-relative hand position; ideal 0. A still arm
-        // aimed at a target is better explained by `point_toward`.
-        Primitive::ArmFreeze => {
-            let still = f.hand_spread / p.sigma_spread;
-            let mut aimed = 0.0f64;
-            if f.arm_reach >= p.point_reach {
-                for i in 0..TARGETS.len() {
-                    let e = wrap(f.shoulder_bearing(i) - f.arm_azimuth) / p.sigma_point;
-                    aimed = aimed.max((-0.5 * e * e).exp());
-                }
-            }
-            (still * still + (p.freeze_aimed_penalty * aimed).powi(2)).sqrt()
+        Primitive::TurnToward => turn_toward(f, t, p),
+        Primitive::TurnStop => turn_stop(f, p),
+        Primitive::GoToward => go_toward(f, t, p),
+        Primitive::GoStop => go_stop(f, p),
+        Primitive::LookAt => look_at(f, t, p),
+        Primitive::PointToward => point_toward(f, t, p),
+        Primitive::Waving => waving(f, p),
+        Primitive::ArmFreeze => arm_freeze(f, p),
+    }
+}
+
+/// `turn_toward T`. Geometry: the heading error e = bearing(body → T) − body
+/// yaw. φ is the yaw rate; the ideal one is the turning controller's
+/// k·e, limited to `max_yaw_rate` (turning that reduces the error). The
+/// rate residual is scaled by σ_ω (`sigma_yaw_rate`) plus half the ideal
+/// rate, because people turn with their own gain, and the heading error
+/// itself counts with the wide σ_heading so that facing away from T never fits.
+pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    let e = wrap(f.bearing(t) - f.body_yaw);
+    let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
+    let rate = (f.yaw_rate - ideal) / (p.sigma_yaw_rate + 0.5 * ideal.abs());
+    (rate * rate + (e / p.sigma_heading).powi(2)).sqrt()
+}
+
+/// `turn_stop`. Geometry: the body's yaw rate ω; ideal 0; r = |ω| / σ_ω.
+pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    f.yaw_rate.abs() / p.sigma_yaw_rate
+}
+
+/// `go_toward T`. Geometry: the body velocity v split along and across the
+/// unit bearing u from the body to T. Away from T the body moves along u
+/// at least at `approach_speed` with no sideways component (σ_forward,
+/// σ_lateral); within the safety distance (0.5 m to the visitor, 0.3 m to a
+/// point) plus `arrival_band` it stands still (σ_stop).
+pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    let to = f.targets[t] - f.body;
+    let dist = f.distance(t);
+    let safety = if t == 0 {
+        p.safety_person
+    } else {
+        p.safety_point
+    };
+    if dist <= safety + p.arrival_band || dist < 1e-9 {
+        let still = f.velocity.norm() / p.sigma_stop;
+        return (still * still + p.arrival_penalty * p.arrival_penalty).sqrt();
+    }
+    let u = to / dist;
+    let along = f.velocity.dot(&u);
+    let across = (f.velocity - u * along).norm();
+    let short = (p.approach_speed - along).max(0.0);
+    ((across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)).sqrt()
+}
+
+/// `go_stop`. Geometry: the body's speed |v|; ideal 0; r = |v| / σ_stop.
+pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    f.velocity.norm() / p.sigma_stop
+}
+
+/// `look_at T`. Geometry: the head's world heading against the bearing from
+/// the body to T; r = |wrap(bearing − head yaw)| / σ_head.
+pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    wrap(f.bearing(t) - f.head_yaw).abs() / p.sigma_head
+}
+
+/// `point_toward T`. Geometry: the horizontal direction of the
+/// shoulder→hand vector against the bearing from the shoulder to T
+/// (σ_point), with the arm reaching out horizontally at least
+/// `point_reach` (σ_reach).
+pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
+    let short = (p.point_reach - f.arm_reach).max(0.0);
+    ((e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)).sqrt()
+}
+
+/// `waving`. Geometry: the oscillation energy of the hand relative to the
+/// body — the RMS spread of its body-frame position over a sliding window
+/// of [`crate::features::WAVING_WINDOW_S`] — must reach `waving_spread`
+/// (σ_spread), with the hand no more than 0.3 m below the shoulder and no
+/// steady drift (raising or lowering the arm is not waving; `waving_drift`).
+pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    let short = (p.waving_spread - f.hand_spread).max(0.0);
+    let low = (-0.3 - f.arm.z).max(0.0);
+    ((short / p.sigma_spread).powi(2)
+        + (low / 0.1).powi(2)
+        + (f.hand_drift_speed / p.waving_drift).powi(2))
+    .sqrt()
+}
+
+/// `arm_freeze`. Geometry: the hand is still relative to the body — the
+/// spread of its body-frame position over the sliding window is ~0
+/// (σ_spread). A still arm that reaches out aimed at a target is better
+/// explained by `point_toward`, so it adds `freeze_aimed_penalty` weighted
+/// by how well it is aimed.
+pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    let still = f.hand_spread / p.sigma_spread;
+    let mut aimed = 0.0f64;
+    if f.arm_reach >= p.point_reach {
+        for i in 0..TARGETS.len() {
+            let e = wrap(f.shoulder_bearing(i) - f.arm_azimuth) / p.sigma_point;
+            aimed = aimed.max((-0.5 * e * e).exp());
         }
     }
+    (still * still + (p.freeze_aimed_penalty * aimed).powi(2)).sqrt()
 }
 
 /// The log emission density `-r²/2` of association `a` at frame `f`.
@@ -234,5 +269,126 @@ pub fn log_emission(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64
         -0.5 * r * r
     } else {
         -1e6
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::demo::{Demonstration, Frame};
+    use nalgebra::{Point2, Point3};
+
+    /// 2 s at 100 Hz; `make(t)` gives each frame. Returns the middle frame's features.
+    fn mid(make: impl Fn(f64) -> Frame) -> FrameFeatures {
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..200).map(|i| make(i as f64 * 0.01)).collect(),
+        };
+        crate::features::compute(&demo)[100]
+    }
+
+    fn still(t: f64) -> Frame {
+        Frame {
+            t,
+            body: Point2::new(2.0, 1.5),
+            body_yaw: 0.0,
+            head_yaw: 0.0,
+            hand: Point3::new(2.0, 1.7, 0.8),
+            visitor: Point2::new(0.0, 1.5),
+            stand: Point2::new(4.7, 2.7),
+        }
+    }
+
+    fn r(p: Primitive, t: Option<usize>, f: &FrameFeatures) -> f64 {
+        residual(
+            Association {
+                primitive: p,
+                target: t,
+            },
+            f,
+            &InverseParams::default(),
+        )
+    }
+
+    #[test]
+    fn turning_toward_the_visitor() {
+        // The visitor is behind (bearing π); the body turns left toward it.
+        let f = mid(|t| Frame {
+            body_yaw: 1.0 + 1.5 * t,
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(0), &f) < 3.0);
+        assert!(r(Primitive::TurnToward, Some(0), &f) < r(Primitive::TurnToward, Some(1), &f));
+        assert!(r(Primitive::TurnStop, None, &f) > 5.0);
+        let s = mid(still);
+        assert!(r(Primitive::TurnStop, None, &s) < 0.5);
+    }
+
+    #[test]
+    fn going_toward_the_stand() {
+        let f = mid(|t| {
+            let dir = (Point2::new(4.7, 2.7) - Point2::new(2.0, 1.5)).normalize();
+            Frame {
+                body: Point2::new(2.0, 1.5) + dir * (0.8 * t),
+                ..still(t)
+            }
+        });
+        assert!(r(Primitive::GoToward, Some(1), &f) < 0.5);
+        assert!(r(Primitive::GoToward, Some(0), &f) > 5.0);
+        assert!(r(Primitive::GoStop, None, &f) > 5.0);
+        let s = mid(still);
+        assert!(r(Primitive::GoStop, None, &s) < 0.5);
+        assert!(r(Primitive::GoToward, Some(1), &s) > 1.5);
+    }
+
+    #[test]
+    fn looking_at_the_visitor() {
+        let f = mid(|t| Frame {
+            head_yaw: std::f64::consts::PI,
+            ..still(t)
+        });
+        assert!(r(Primitive::LookAt, Some(0), &f) < 0.1);
+        assert!(r(Primitive::LookAt, Some(1), &f) > 5.0);
+    }
+
+    #[test]
+    fn pointing_at_the_stand() {
+        // Shoulder at body + (0, 0.2, 1.4); reach 0.6 m toward the stand.
+        let shoulder = Point2::new(2.0, 1.7);
+        let dir = (Point2::new(4.7, 2.7) - shoulder).normalize();
+        let f = mid(|t| Frame {
+            hand: Point3::new(shoulder.x + 0.6 * dir.x, shoulder.y + 0.6 * dir.y, 1.4),
+            ..still(t)
+        });
+        assert!(r(Primitive::PointToward, Some(1), &f) < 0.1);
+        assert!(r(Primitive::PointToward, Some(0), &f) > 5.0);
+        // Held still and aimed: pointing explains it better than a frozen arm.
+        assert!(r(Primitive::ArmFreeze, None, &f) > r(Primitive::PointToward, Some(1), &f));
+        // A hand hanging at rest does not point.
+        assert!(r(Primitive::PointToward, Some(1), &mid(still)) > 3.0);
+    }
+
+    #[test]
+    fn waving_and_freezing() {
+        let w = mid(|t| Frame {
+            hand: Point3::new(
+                2.1,
+                1.8 + 0.16 * (std::f64::consts::TAU * 1.5 * t).sin(),
+                1.8,
+            ),
+            ..still(t)
+        });
+        assert!(r(Primitive::Waving, None, &w) < 0.5);
+        assert!(r(Primitive::ArmFreeze, None, &w) > 3.0);
+        let s = mid(still);
+        assert!(r(Primitive::ArmFreeze, None, &s) < 0.5);
+        assert!(r(Primitive::Waving, None, &s) > 2.0);
+        // Raising the arm steadily is not waving.
+        let raise = mid(|t| Frame {
+            hand: Point3::new(2.0, 1.7, 0.8 + 0.5 * t),
+            ..still(t)
+        });
+        assert!(r(Primitive::Waving, None, &raise) > 1.0);
     }
 }
