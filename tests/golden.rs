@@ -1,9 +1,11 @@
 //! The `codegen` path: `playful::rustgen` writes Listing 2's module as a file
 //! (checked in as `tests/golden/listing2_behavior.rs`), which compiles as an
 //! ordinary module and behaves exactly like the `playful!` expansion of the
-//! same script. A second test regenerates the file and compares tokens, so
-//! it cannot go stale: run with `PLAYFUL_BLESS=1` to rewrite it.
+//! same script. A second test regenerates the file and compares it, so it
+//! cannot go stale: run with `PLAYFUL_BLESS=1` to rewrite it.
 
+// Kept exactly as `prettyplease` (the `codegen` path) prints it.
+#[rustfmt::skip]
 #[path = "golden/listing2_behavior.rs"]
 mod golden;
 
@@ -41,13 +43,6 @@ fn generate() -> String {
     prettyplease::unparse(&file)
 }
 
-/// Token text of a Rust file, independent of its formatting.
-fn tokens_of(src: &str) -> String {
-    use quote::ToTokens;
-    let file: syn::File = syn::parse_str(src).expect("parses");
-    file.to_token_stream().to_string()
-}
-
 #[test]
 fn golden_file_is_up_to_date() {
     let fresh = generate();
@@ -56,10 +51,9 @@ fn golden_file_is_up_to_date() {
         std::fs::write(&path, &fresh).expect("write the golden file");
     }
     let checked_in = std::fs::read_to_string(&path).expect("golden file");
-    assert_eq!(
-        tokens_of(&checked_in),
-        tokens_of(&fresh),
-        "{GOLDEN} is stale: regenerate it with `PLAYFUL_BLESS=1 cargo test --test golden` (then `cargo fmt`)"
+    assert!(
+        checked_in == fresh,
+        "{GOLDEN} is stale: regenerate it with `PLAYFUL_BLESS=1 cargo test --test golden`"
     );
 }
 

@@ -20,6 +20,29 @@ const CUSTOM: &str = include_str!("custom.pfl");
 
 const DEFAULT_SEED: u64 = 0x5EED_2024_0BEE_F00D;
 
+/// Scripts always included (library 0: Pepper, 1: custom), before the random
+/// ones: shapes the generator must get right that random draws hit rarely.
+const FIXED: &[(usize, &str)] = &[
+    // Paths [1,2], [1], [1,3]: the prefix rule makes ties that no fixed
+    // order reproduces, so the resource needs the run-time fold.
+    (
+        1,
+        "B1\nspin, whenever busy | rate=1.0\nB2\n\nB1:\n    spin, whenever calm, priority of 2 | rate=2.0\n\nB2:\n    spin, priority of 3 | rate=3.0\n",
+    ),
+    // A nested `targeting` replaces the inherited target; `not` over an
+    // interval and an evaluation; a conditional chain with no fallback.
+    (
+        1,
+        "targeting ball: B0, whenever not d in [1.0, 2.0]\n\nB0:\n    look\n    targeting cup: reach, whenever not near(threshold=1.5), priority of 2 if type > 0.5\n",
+    ),
+    // Priority 0 runs; a negative one never does; ties between equal
+    // commands on one resource.
+    (
+        0,
+        "waving, whenever d > 1.0, priority of 0\narm_freeze, whenever d > 2.0, priority of -1\ntargeting visitor: look_at, whenever d < 3.0\ntargeting visitor: A, whenever d >= 3.0\n\nA:\n    looking_at\n",
+    ),
+];
+
 /// SplitMix64: small, seedable, good enough to draw scripts.
 struct Rng(u64);
 
@@ -423,11 +446,25 @@ fn main() {
     let mut fold_modules = 0usize;
     while accepted < count && attempts < count * 400 {
         attempts += 1;
-        let which = usize::from(rng.chance(55));
+        let (which, text) = match FIXED.get(accepted) {
+            Some((which, text)) => (*which, text.to_string()),
+            None => {
+                let which = usize::from(rng.chance(55));
+                (
+                    which,
+                    Gen {
+                        rng: &mut rng,
+                        lib: &libs[which],
+                    }
+                    .script(),
+                )
+            }
+        };
         let lib = &libs[which];
-        let text = Gen { rng: &mut rng, lib }.script();
-        let Ok(program) = playful::compile_diagnostics(&text, lib) else {
-            continue;
+        let program = match playful::compile_diagnostics(&text, lib) {
+            Ok(p) => p,
+            Err(e) if accepted < FIXED.len() => panic!("fixed script {accepted} fails: {e:?}"),
+            Err(_) => continue,
         };
         let m = format!("m{accepted}");
         let tokens = rustgen::generate(

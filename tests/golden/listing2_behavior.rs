@@ -4,6 +4,13 @@
 #![allow(
     dead_code,
     unused,
+    unused_results,
+    unused_qualifications,
+    unreachable_pub,
+    missing_docs,
+    missing_copy_implementations,
+    trivial_casts,
+    trivial_numeric_casts,
     non_camel_case_types,
     non_snake_case,
     non_upper_case_globals,
@@ -22,7 +29,7 @@ pub const SCRIPT: &str = "\nwheels_translation_freeze, whenever d in [2.1,2.5]\n
     ::core::cmp::Eq,
     ::core::hash::Hash,
     ::core::cmp::PartialOrd,
-    ::core::cmp::Ord,
+    ::core::cmp::Ord
 )]
 pub enum Target {
     /// the human detected by the cameras
@@ -34,7 +41,11 @@ pub enum Target {
 }
 impl Target {
     /// Every target, in library order.
-    pub const ALL: [Target; 3usize] = [Target::Visitor, Target::Stand, Target::Intercept];
+    pub const ALL: [Target; 3usize] = [
+        Target::Visitor,
+        Target::Stand,
+        Target::Intercept,
+    ];
     /// The target's name in the library.
     pub const fn name(self) -> &'static str {
         match self {
@@ -54,7 +65,10 @@ impl Target {
 }
 /// The primitives of resource `wheels_rotation` (the base's angular velocity).
 #[derive(
-    ::core::fmt::Debug, ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+    ::core::fmt::Debug,
+    ::core::clone::Clone,
+    ::core::marker::Copy,
+    ::core::cmp::PartialEq
 )]
 pub enum WheelsRotation {
     /// rotates the body to face the target
@@ -73,14 +87,19 @@ impl WheelsRotation {
     /// The target the primitive is associated with, for targeted primitives.
     pub const fn target(&self) -> ::core::option::Option<Target> {
         match *self {
-            WheelsRotation::TurnToward { target, .. } => ::core::option::Option::Some(target),
+            WheelsRotation::TurnToward { target, .. } => {
+                ::core::option::Option::Some(target)
+            }
             WheelsRotation::TurnStop => ::core::option::Option::None,
         }
     }
 }
 /// The primitives of resource `wheels_translation` (the base's linear velocity (holonomic)).
 #[derive(
-    ::core::fmt::Debug, ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+    ::core::fmt::Debug,
+    ::core::clone::Clone,
+    ::core::marker::Copy,
+    ::core::cmp::PartialEq
 )]
 pub enum WheelsTranslation {
     /// moves toward the target, keeping a safety distance
@@ -99,14 +118,19 @@ impl WheelsTranslation {
     /// The target the primitive is associated with, for targeted primitives.
     pub const fn target(&self) -> ::core::option::Option<Target> {
         match *self {
-            WheelsTranslation::GoToward { target, .. } => ::core::option::Option::Some(target),
+            WheelsTranslation::GoToward { target, .. } => {
+                ::core::option::Option::Some(target)
+            }
             WheelsTranslation::GoStop => ::core::option::Option::None,
         }
     }
 }
 /// The primitives of resource `head` (head yaw).
 #[derive(
-    ::core::fmt::Debug, ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+    ::core::fmt::Debug,
+    ::core::clone::Clone,
+    ::core::marker::Copy,
+    ::core::cmp::PartialEq
 )]
 pub enum Head {
     /// keeps the target in the centre of the field of view
@@ -128,7 +152,10 @@ impl Head {
 }
 /// The primitives of resource `arm` (the left arm).
 #[derive(
-    ::core::fmt::Debug, ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+    ::core::fmt::Debug,
+    ::core::clone::Clone,
+    ::core::marker::Copy,
+    ::core::cmp::PartialEq
 )]
 pub enum Arm {
     /// points the left arm toward the target
@@ -162,7 +189,7 @@ impl Arm {
     ::core::clone::Clone,
     ::core::marker::Copy,
     ::core::cmp::PartialEq,
-    ::core::default::Default,
+    ::core::default::Default
 )]
 pub struct Commands {
     /// Resource `wheels_rotation`.
@@ -190,7 +217,7 @@ impl Commands {
     ::core::marker::Copy,
     ::core::cmp::PartialEq,
     ::core::cmp::Eq,
-    ::core::default::Default,
+    ::core::default::Default
 )]
 pub struct Sensors {
     /// `human_detection` runs, feeding `visitor`.
@@ -214,7 +241,7 @@ impl Sensors {
     ::core::clone::Clone,
     ::core::marker::Copy,
     ::core::cmp::PartialEq,
-    ::core::default::Default,
+    ::core::default::Default
 )]
 pub struct Step {
     /// Per resource, the winning primitive (or none).
@@ -234,7 +261,7 @@ pub struct Step {
     ::core::clone::Clone,
     ::core::marker::Copy,
     ::core::cmp::PartialEq,
-    ::core::cmp::Eq,
+    ::core::cmp::Eq
 )]
 pub struct Node {
     /// The primitive's (canonical) or branch's name.
@@ -353,7 +380,10 @@ pub const NODES: &[Node] = &[
 /// what started and stopped), nothing else. `const`-constructible,
 /// no heap.
 #[derive(
-    ::core::fmt::Debug, ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+    ::core::fmt::Debug,
+    ::core::clone::Clone,
+    ::core::marker::Copy,
+    ::core::cmp::PartialEq
 )]
 pub struct Behavior {
     commands: Commands,

@@ -247,6 +247,13 @@ fn prelude(options: &Options) -> TokenStream {
         #![allow(
             dead_code,
             unused,
+            unused_results,
+            unused_qualifications,
+            unreachable_pub,
+            missing_docs,
+            missing_copy_implementations,
+            trivial_casts,
+            trivial_numeric_casts,
             non_camel_case_types,
             non_snake_case,
             non_upper_case_globals,
@@ -278,5 +285,107 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
                 pub const SCRIPT: &str = #t;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interp::Command;
+
+    const LISTING2: &str = include_str!("../../../examples/scripts/listing2.pf");
+
+    fn code(script: &str, lib: &Library) -> String {
+        let p = crate::compile_str("test.pf", script, lib).expect("checks");
+        generate(&p, &Options::default()).to_string()
+    }
+
+    #[test]
+    fn listing2_is_straight_line_core_only_code() {
+        let c = code(LISTING2, &Library::pepper());
+        // Static priorities in a total order: `if` chains, no run-time fold.
+        assert!(!c.contains("__playful_pick"), "{c}");
+        assert!(c.contains(
+            "pub trait World { # [doc = \" distance from the visitor to the stand, metres\"]"
+        ));
+        assert!(c.contains("fn d (& self) -> f64 ;"), "{c}");
+        for banned in [
+            "std ::", "alloc ::", "Box", "Vec", "dyn ", "unwrap", "expect", "panic", "String",
+        ] {
+            assert!(!c.contains(banned), "generated code mentions `{banned}`");
+        }
+        // NaN-safe negation: `not d > 2` is `d <= 2`, never `!(d > 2)`.
+        let c = code("waving, whenever not d > 2.0\n", &Library::pepper());
+        assert!(c.contains("(f0 <= 2f64)"), "{c}");
+        let c = code("waving, whenever not d in [1.0, 2.0]\n", &Library::pepper());
+        assert!(c.contains("(f0 < 1f64 || f0 > 2f64)"), "{c}");
+    }
+
+    #[test]
+    fn conditional_priorities_use_the_run_time_fold() {
+        let c = code(
+            "waving, whenever d > 1.0, priority of 2 if d > 3.0, priority of 1\narm_freeze, whenever d < 5.0, priority of 1.5\n",
+            &Library::pepper(),
+        );
+        assert!(c.contains("__playful_pick"), "{c}");
+        assert!(c.contains("NEG_INFINITY"), "{c}");
+    }
+
+    #[test]
+    fn a_cyclic_tie_order_falls_back_to_the_fold() {
+        // Paths [1,2], [1] and [1,3] (declaration order): the prefix rule
+        // ties the first two and the last two, but [1,3] beats [1,2], so no
+        // fixed order reproduces the interpreter; the fold does.
+        let lib = Library::parse("resource r\nmotor x on r | k=0.0\nevaluation e\nevaluation f\n")
+            .expect("library");
+        let script = "B1\nx, whenever e | k=1.0\nB2\n\nB1:\n    x, whenever f, priority of 2 | k=2.0\n\nB2:\n    x, priority of 3 | k=3.0\n";
+        let c = code(script, &lib);
+        assert!(c.contains("__playful_pick"), "{c}");
+        // Without the middle statement the order is total again.
+        let script = "B1\nB2\n\nB1:\n    x, whenever f, priority of 2 | k=2.0\n\nB2:\n    x, priority of 3 | k=3.0\n";
+        let c = code(script, &lib);
+        assert!(!c.contains("__playful_pick"), "{c}");
+    }
+
+    #[test]
+    fn the_stub_declares_every_library_method_with_a_default() {
+        let lib = Library::parse(
+            "resource r\ntarget t\nmotor x on r targeted\nevaluation e targeted | k=1.0 ; s=\"a\"\nfeature type\n",
+        )
+        .expect("library");
+        let c = stub(&lib, &Options::default()).to_string();
+        assert!(
+            c.contains("fn r#type (& self) -> f64 { :: core :: primitive :: f64 :: NAN }"),
+            "{c}"
+        );
+        assert!(
+            c.contains("fn e (& self , target : Target , k : f64 , s : & str) -> bool { false }"),
+            "{c}"
+        );
+        assert!(c.contains("X { target : Target"), "{c}");
+        assert!(c.contains("pub const NODES : & [Node] = & [] ;"), "{c}");
+    }
+
+    #[test]
+    fn commands_print_as_the_generated_values() {
+        let lib = Library::parse(
+            "resource arm\ntarget ball\nmotor grasp on arm targeted | speed=0.2 ; path=[1.0, 2.5] ; how=\"soft\"\nmotor rest on arm\n",
+        )
+        .expect("library");
+        let p = crate::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
+            .expect("checks");
+        let cmd = crate::interp::command_of(&p, 0).expect("a motor node");
+        assert_eq!(
+            command_debug(&p, &cmd),
+            "Grasp { target: Ball, speed: -0.5, path: [1.0, 2.5], how: \"soft\" }"
+        );
+        let rest = Command {
+            motor: 1,
+            target: None,
+            args: 0,
+        };
+        assert_eq!(command_debug(&p, &rest), "Rest");
+        let c = generate(&p, &Options::default()).to_string();
+        assert!(c.contains("speed : - 0.5f64"), "{c}");
     }
 }

@@ -410,9 +410,14 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                     .collect()
             })
             .collect();
-        let order = static_paths
-            .as_ref()
-            .and_then(|paths| linear_order(&cands, paths));
+        // A lone candidate wins whenever it is active, whatever its priority.
+        let order = if cands.len() <= 1 {
+            Some((0..cands.len()).collect())
+        } else {
+            static_paths
+                .as_ref()
+                .and_then(|paths| linear_order(&cands, paths))
+        };
         let value = match order {
             Some(order) => {
                 // Group consecutive candidates giving the same command.

@@ -28,7 +28,9 @@ fn run_cases(part: usize, parts: usize) {
     let libs = [library(0), library(1)];
     let mut failures = Vec::new();
     let mut ticks = 0;
+    let mut scripts = 0;
     for (k, case) in CASES.iter().enumerate().filter(|(k, _)| k % parts == part) {
+        scripts += 1;
         let program = playful::compile_diagnostics(case.script, &libs[case.library])
             .unwrap_or_else(|e| panic!("case {k} no longer checks: {e:?}"));
         let mut c = compiled(k).expect("a module per case");
@@ -51,7 +53,8 @@ fn run_cases(part: usize, parts: usize) {
         failures.len(),
         failures.join("\n\n")
     );
-    assert!(ticks > 0);
+    println!("{scripts} scripts, {ticks} ticks compared");
+    assert_eq!(ticks, scripts * SEQUENCES * TICKS);
 }
 
 #[test]
