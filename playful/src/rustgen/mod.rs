@@ -70,6 +70,26 @@
 //!
 //! No heap, no `dyn`, no maps, no string comparisons, no indexing, no
 //! panicking path.
+//!
+//! # Writing the module to a file
+//!
+//! The tokens start with inner attributes (the header doc and the lints the
+//! generated code is exempt from), so the file must be a module of its own
+//! (`mod behavior;` or `#[path = "..."] mod behavior;`), not `include!`d.
+//!
+//! ```
+//! use playful::rustgen::{generate, Options};
+//!
+//! let text = "waving, whenever d in [2.9, 4.6]\narm_freeze, whenever d > 4.7\n";
+//! let program = playful::compile_str("script.pf", text, &playful::Library::pepper()).unwrap();
+//! let tokens = generate(
+//!     &program,
+//!     &Options { header: Some("Generated from script.pf.".into()), ..Options::default() },
+//! );
+//! let code = tokens.to_string();
+//! assert!(code.starts_with("# ! [doc = \" Generated from script.pf.\"]"));
+//! assert!(code.contains("pub struct Behavior"));
+//! ```
 
 mod names;
 mod shapes;
