@@ -96,6 +96,18 @@ pub struct Samples<'a> {
 pub trait Classifier {
     /// Learns when an association is active; `None` when it never is.
     fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain>;
+
+    /// Learns every state of one resource at once from its decoded `path`
+    /// (state per frame, `k` states): the result for state `s` is
+    /// `fit(samples, path == s)`. Override to share work between states.
+    fn fit_states(&self, samples: Samples<'_>, path: &[usize], k: usize) -> Vec<Option<Domain>> {
+        (0..k)
+            .map(|s| {
+                let active: Vec<bool> = path.iter().map(|&p| p == s).collect();
+                self.fit(samples, &active)
+            })
+            .collect()
+    }
 }
 
 /// The paper's classifier: intervals of `d` (feature column 0).
@@ -124,29 +136,38 @@ impl Default for IntervalClassifier {
     }
 }
 
-impl Classifier for IntervalClassifier {
-    fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain> {
-        let xs: &[f64] = samples.columns.first().map(|c| c.as_slice()).unwrap_or(&[]);
+impl IntervalClassifier {
+    /// The range of the finite values of `xs`, and the bin of each value
+    /// (`usize::MAX` for NaN and infinities).
+    fn bins_of(&self, xs: &[f64]) -> Option<(f64, f64, usize, Vec<usize>)> {
         let finite = xs.iter().filter(|x| x.is_finite());
         let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
         let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-        if !(lo.is_finite() && hi.is_finite() && active.iter().any(|a| *a)) {
+        if !(lo.is_finite() && hi.is_finite()) {
             return None;
         }
         let bin = self.bin.max(1e-6);
         let n = (((hi - lo) / bin).ceil() as usize).clamp(1, 1_000_000);
-        let mut total = vec![0u32; n];
-        let mut on = vec![0u32; n];
-        for (x, a) in xs.iter().zip(active) {
-            if !x.is_finite() {
-                continue;
-            }
-            let i = (((x - lo) / bin) as usize).min(n - 1);
-            total[i] += 1;
-            if *a {
-                on[i] += 1;
-            }
+        let index = xs
+            .iter()
+            .map(|x| {
+                if x.is_finite() {
+                    (((x - lo) / bin) as usize).min(n - 1)
+                } else {
+                    usize::MAX
+                }
+            })
+            .collect();
+        Some((lo, hi, n, index))
+    }
+
+    /// Intervals from per-bin frame counts: `on[i]` of `total[i]` active.
+    fn domain_from_counts(&self, lo: f64, hi: f64, total: &[u32], on: &[u32]) -> Option<Domain> {
+        let n = total.len();
+        if !on.iter().any(|c| *c > 0) {
+            return None;
         }
+        let bin = self.bin.max(1e-6);
         // Bins with no frames take their nearest non-empty neighbour's value.
         let mut state: Vec<Option<bool>> = (0..n)
             .map(|i| {
@@ -184,6 +205,45 @@ impl Classifier for IntervalClassifier {
             intervals.push((a, b));
         }
         (!intervals.is_empty()).then_some(Domain { intervals })
+    }
+}
+
+impl Classifier for IntervalClassifier {
+    fn fit(&self, samples: Samples<'_>, active: &[bool]) -> Option<Domain> {
+        let xs: &[f64] = samples.columns.first().map(|c| c.as_slice()).unwrap_or(&[]);
+        let (lo, hi, n, index) = self.bins_of(xs)?;
+        let mut total = vec![0u32; n];
+        let mut on = vec![0u32; n];
+        for (&i, a) in index.iter().zip(active) {
+            if let Some(t) = total.get_mut(i) {
+                *t += 1;
+                if *a {
+                    on[i] += 1;
+                }
+            }
+        }
+        self.domain_from_counts(lo, hi, &total, &on)
+    }
+
+    /// One pass over the frames for all states: per-state bin counts.
+    fn fit_states(&self, samples: Samples<'_>, path: &[usize], k: usize) -> Vec<Option<Domain>> {
+        let xs: &[f64] = samples.columns.first().map(|c| c.as_slice()).unwrap_or(&[]);
+        let Some((lo, hi, n, index)) = self.bins_of(xs) else {
+            return vec![None; k];
+        };
+        let mut total = vec![0u32; n];
+        let mut on = vec![0u32; n * k];
+        for (&i, &s) in index.iter().zip(path) {
+            if i < n {
+                total[i] += 1;
+                if s < k {
+                    on[s * n + i] += 1;
+                }
+            }
+        }
+        (0..k)
+            .map(|s| self.domain_from_counts(lo, hi, &total, &on[s * n..(s + 1) * n]))
+            .collect()
     }
 }
 
@@ -274,6 +334,36 @@ mod tests {
         assert_eq!(d.intervals[0].0, f64::NEG_INFINITY);
         assert_eq!(d.intervals[1].1, f64::INFINITY);
         assert!(fit(&xs, &vec![false; 600]).is_none());
+    }
+
+    #[test]
+    fn fitting_all_states_at_once_equals_one_by_one() {
+        let xs: Vec<f64> = (0..900).map(|i| 6.0 - i as f64 * 0.0066).collect();
+        let path: Vec<usize> = xs
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                if *x > 4.0 {
+                    0
+                } else if *x > 2.0 {
+                    1 + i % 2
+                } else {
+                    3
+                }
+            })
+            .collect();
+        let columns = vec![xs.clone()];
+        let samples = Samples {
+            names: &["d"],
+            columns: &columns,
+        };
+        let c = IntervalClassifier::default();
+        let all = c.fit_states(samples, &path, 4);
+        for (s, got) in all.iter().enumerate() {
+            let active: Vec<bool> = path.iter().map(|&p| p == s).collect();
+            assert_eq!(got, &c.fit(samples, &active), "state {s}");
+        }
+        assert!(all[0].is_some() && all[3].is_some());
     }
 
     #[test]

@@ -102,9 +102,10 @@ pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
 }
 
 /// Groups associations sharing a target whose domains match within
-/// `tolerance` on the covered `range` of `d` (one per resource per group).
+/// `tolerance` on the covered `range` of `d` (one per resource per group);
+/// `grid` is the rounding step of the interval ends.
 /// Groups of one are not groups.
-pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64)) -> Vec<Group> {
+pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64), grid: f64) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
     for (i, e) in entries.iter().enumerate() {
         let Some(t) = e.association.target else {
@@ -129,6 +130,36 @@ pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64)) -> Vec<Gr
                 domain: e.domain.clone(),
             }),
         }
+    }
+    // A member's open end prints as a strict comparison (`d < b`), which a
+    // neighbour on its resource may meet exactly (`d in [b, c]`). Where the
+    // intersection makes such an end a closed bound, pull it in one grid step.
+    for g in &mut groups {
+        let strict_hi: Vec<f64> = g
+            .members
+            .iter()
+            .flat_map(|&m| entries[m].domain.intervals.iter())
+            .filter(|iv| iv.0 == f64::NEG_INFINITY)
+            .map(|iv| iv.1)
+            .collect();
+        let strict_lo: Vec<f64> = g
+            .members
+            .iter()
+            .flat_map(|&m| entries[m].domain.intervals.iter())
+            .filter(|iv| iv.1 == f64::INFINITY)
+            .map(|iv| iv.0)
+            .collect();
+        for iv in &mut g.domain.intervals {
+            if iv.0.is_finite() && iv.1.is_finite() {
+                if strict_hi.contains(&iv.1) {
+                    iv.1 = snap(iv.1 - grid, grid);
+                }
+                if strict_lo.contains(&iv.0) {
+                    iv.0 = snap(iv.0 + grid, grid);
+                }
+            }
+        }
+        g.domain.intervals.retain(|iv| iv.0 <= iv.1);
     }
     groups.retain(|g| g.members.len() >= 2 && !g.domain.intervals.is_empty());
     groups

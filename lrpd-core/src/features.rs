@@ -66,14 +66,8 @@ pub struct FrameFeatures {
     pub head_yaw: f64,
     /// Positions of the targets (visitor, stand, intercept).
     pub targets: [Point2<f64>; 3],
-    /// Left shoulder, world frame.
-    pub shoulder: Point3<f64>,
     /// Shoulder-to-hand vector, world frame.
     pub arm: Vector3<f64>,
-    /// Hand velocity relative to the body (in the body frame), m/s.
-    pub hand_rel_velocity: Vector3<f64>,
-    /// RMS of the hand's body-relative speed over the waving window, m/s.
-    pub hand_rms_speed: f64,
     /// Speed of the body-relative hand's steady drift: the slope of a
     /// least-squares line through its positions over [`DRIFT_WINDOW_S`], m/s.
     /// Separates raising or lowering the arm from oscillating it.
@@ -156,11 +150,6 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
         } else {
             0.0
         };
-        let hand_rel_velocity = if b > a {
-            (rel[b] - rel[a]) / span
-        } else {
-            Vector3::zeros()
-        };
         let f = &frames[i];
         let shoulder = shoulder_of(f);
         let targets = [f.visitor, f.stand, f.intercept()];
@@ -184,10 +173,7 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
             yaw_rate,
             head_yaw: f.head_yaw,
             targets,
-            shoulder,
             arm,
-            hand_rel_velocity,
-            hand_rms_speed: 0.0,
             hand_drift_speed: 0.0,
             hand_spread: 0.0,
             bearings,
@@ -199,35 +185,28 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
     }
     // Sliding-window hand statistics, centred, with prefix sums: O(n).
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
-    let mut sq = vec![0.0; n + 1];
     let mut pos = vec![Vector3::zeros(); n + 1];
     let mut pos_sq = vec![0.0; n + 1];
     let mut kpos = vec![Vector3::zeros(); n + 1];
-    let mut ik = vec![0.0; n + 1];
-    let mut ik2 = vec![0.0; n + 1];
-    for (i, (f, r)) in out.iter().zip(&rel).enumerate() {
-        let k = i as f64;
-        sq[i + 1] = sq[i] + f.hand_rel_velocity.norm_squared();
+    for (i, r) in rel.iter().enumerate() {
         pos[i + 1] = pos[i] + r;
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
-        kpos[i + 1] = kpos[i] + r * k;
-        ik[i + 1] = ik[i] + k;
-        ik2[i + 1] = ik2[i] + k * k;
+        kpos[i + 1] = kpos[i] + r * (i as f64);
     }
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     for (i, o) in out.iter_mut().enumerate() {
         let a = i.saturating_sub(w / 2);
         let b = (i + w / 2).min(n - 1);
         let count = (b - a + 1) as f64;
-        o.hand_rms_speed = ((sq[b + 1] - sq[a]) / count).sqrt();
         let mean = (pos[b + 1] - pos[a]) / count;
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
         let (a, b) = (i.saturating_sub(dw / 2), (i + dw / 2).min(n - 1));
         let m = (b - a + 1) as f64;
-        // Slope over frame indices (uniform sampling), per axis.
-        let sk = (ik[b + 1] - ik[a]) / m; // mean index
-        let var_k = (ik2[b + 1] - ik2[a]) / m - sk * sk;
+        // Slope over frame indices (uniform sampling), per axis: the
+        // indices a..=b have mean (a + b) / 2 and variance (m² − 1) / 12.
+        let sk = (a + b) as f64 / 2.0;
+        let var_k = (m * m - 1.0) / 12.0;
         if var_k > 0.0 {
             let mean = (pos[b + 1] - pos[a]) / m;
             let cov = (kpos[b + 1] - kpos[a]) / m - mean * sk;

@@ -141,12 +141,20 @@ pub fn learn(
     };
     let mut flat = Vec::new();
     for ra in &acts {
-        for (si, (motor, assoc)) in ra.states.iter().enumerate() {
-            let active: Vec<bool> = ra.path.iter().map(|&s| s == si).collect();
-            if active.iter().filter(|a| **a).count() < min_frames {
+        let mut counts = vec![0usize; ra.states.len() + 1];
+        for &s in &ra.path {
+            if let Some(c) = counts.get_mut(s) {
+                *c += 1;
+            }
+        }
+        let domains = options
+            .classifier
+            .fit_states(samples, &ra.path, ra.states.len());
+        for (si, ((motor, assoc), domain)) in ra.states.iter().zip(domains).enumerate() {
+            if counts[si] < min_frames {
                 continue;
             }
-            if let Some(domain) = options.classifier.fit(samples, &active) {
+            if let Some(domain) = domain {
                 flat.push(FlatEntry {
                     resource: ra.resource,
                     motor: *motor,
@@ -163,10 +171,21 @@ pub fn learn(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
             (a.min(f.d), b.max(f.d))
         });
-    let mut groups = factor::group(&flat, options.tolerance, range);
-    let script = factor::build_script(&flat, &mut groups, library);
-    let text = playful::print(&script);
-    let program = playful::compile_str("<learned>", &text, library).map_err(LearnError::Check)?;
+    let mut groups = factor::group(&flat, options.tolerance, range, options.grid);
+    let mut script = factor::build_script(&flat, &mut groups, library);
+    let mut text = playful::print(&script);
+    let program = match playful::compile_str("<learned>", &text, library) {
+        Ok(p) => p,
+        Err(grouped) => {
+            // The flat tree is disjoint per resource by construction: fall
+            // back to it rather than fail (and say why, if even it fails).
+            groups.clear();
+            script = factor::build_script(&flat, &mut groups, library);
+            text = playful::print(&script);
+            playful::compile_str("<learned>", &text, library)
+                .map_err(|flat| LearnError::Check(format!("{grouped}\n{flat}")))?
+        }
+    };
     let report = report::build(
         demo, &feats, &acts, &flat, &groups, &program, library, &text,
     );

@@ -115,9 +115,9 @@ pub fn build(
         Some(t) => format!("{} {}", library.motors[motor].name, TARGETS[t]),
         None => library.motors[motor].name.clone(),
     };
-    // Replay the script on the demonstration's d: per frame and resource,
-    // the command as (motor, target index into TARGETS).
-    let replay = replay_on_d(program, feats);
+    // Replay the script on the demonstration's d: per frame, the command
+    // of each resource as (motor, target index into TARGETS).
+    let replay = Replay::new(program, feats);
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
@@ -142,9 +142,10 @@ pub fn build(
         let agree = ra
             .path
             .iter()
-            .zip(&replay)
-            .filter(|(s, r)| {
-                let commanded = r.get(ra.resource).copied().flatten();
+            .zip(feats)
+            .enumerate()
+            .filter(|(i, (s, f))| {
+                let commanded = replay.at(*i, f.d, ra.resource);
                 match commanded {
                     Some((m, t)) => ra
                         .states
@@ -216,78 +217,96 @@ pub fn build(
 /// A command as (motor index, target index into [`TARGETS`]).
 type Replayed = Option<(usize, Option<usize>)>;
 
-/// The script's commands at every frame's `d`. The learner's scripts read
+/// The script's commands as a function of `d`. The learner's scripts read
 /// only `d`, so their commands are constant between the bounds their
 /// conditions name: the interpreter is ticked once per bound and once
 /// between each pair of bounds, and each frame takes the value of its cell
-/// (exact, and O(frames · log bounds)). Other programs are ticked frame by frame.
-fn replay_on_d(program: &Program, feats: &[FrameFeatures]) -> Vec<Vec<Replayed>> {
-    let lib = &program.library;
-    let target_index = |t: usize| {
-        lib.targets
-            .get(t)
-            .and_then(|x| TARGETS.iter().position(|n| *n == x.name))
-    };
-    let mut interp = Interpreter::new(program.clone());
-    let mut world = SimpleWorld {
-        features: vec![0.0; lib.features.len().max(1)],
-        evaluations: vec![false; lib.evaluations.len()],
-    };
-    let mut eval_at = |d: f64| -> Vec<Replayed> {
-        world.features[0] = d;
-        interp
-            .tick(&world)
-            .commands
-            .iter()
-            .map(|c| c.map(|c| (c.motor, c.target.and_then(target_index))))
-            .collect()
-    };
-    let mut bounds = Vec::new();
-    let mut piecewise = lib.features.len() == 1 && lib.evaluations.is_empty();
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            collect_bounds(c, &mut bounds, &mut piecewise);
-        }
-    }
-    if !piecewise {
-        return feats.iter().map(|f| eval_at(f.d)).collect();
-    }
-    bounds.sort_by(|a, b| a.total_cmp(b));
-    bounds.dedup();
-    // Cell 2i: below/between bounds; cell 2i+1: exactly bounds[i].
-    let mut cells = Vec::with_capacity(2 * bounds.len() + 1);
-    for i in 0..=bounds.len() {
-        let x = match (i.checked_sub(1).map(|j| bounds[j]), bounds.get(i)) {
-            (None, Some(b)) => b - 1.0,
-            (Some(a), Some(b)) => (a + b) / 2.0,
-            (Some(a), None) => a + 1.0,
-            (None, None) => 0.0,
+/// (exact, O(log bounds) per frame, no per-frame storage). Other programs
+/// are ticked frame by frame up front.
+enum Replay {
+    /// Sorted bounds, and the commands of each cell: cell 2i is below
+    /// bounds[i] (above bounds[i-1]), cell 2i+1 is exactly bounds[i]; the
+    /// last entry is for NaN.
+    Cells(Vec<f64>, Vec<Vec<Replayed>>),
+    /// Commands per frame.
+    Frames(Vec<Vec<Replayed>>),
+}
+
+impl Replay {
+    fn new(program: &Program, feats: &[FrameFeatures]) -> Replay {
+        let lib = &program.library;
+        let target_index = |t: usize| {
+            lib.targets
+                .get(t)
+                .and_then(|x| TARGETS.iter().position(|n| *n == x.name))
         };
-        cells.push(eval_at(x));
-        if let Some(b) = bounds.get(i) {
-            cells.push(eval_at(*b));
-        }
-    }
-    let nan = eval_at(f64::NAN);
-    feats
-        .iter()
-        .map(|f| {
-            if f.d.is_nan() {
-                return nan.clone();
+        let mut interp = Interpreter::new(program.clone());
+        let mut world = SimpleWorld {
+            features: vec![0.0; lib.features.len().max(1)],
+            evaluations: vec![false; lib.evaluations.len()],
+        };
+        let mut eval_at = |d: f64| -> Vec<Replayed> {
+            world.features[0] = d;
+            interp
+                .tick(&world)
+                .commands
+                .iter()
+                .map(|c| c.map(|c| (c.motor, c.target.and_then(target_index))))
+                .collect()
+        };
+        let mut bounds = Vec::new();
+        let mut piecewise = lib.features.len() == 1 && lib.evaluations.is_empty();
+        for n in &program.nodes {
+            let conds = n
+                .condition
+                .iter()
+                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
+            for c in conds {
+                collect_bounds(c, &mut bounds, &mut piecewise);
             }
-            let i = bounds.partition_point(|b| *b < f.d);
-            let cell = if bounds.get(i) == Some(&f.d) {
-                2 * i + 1
-            } else {
-                2 * i
+        }
+        if !piecewise {
+            return Replay::Frames(feats.iter().map(|f| eval_at(f.d)).collect());
+        }
+        bounds.sort_by(|a, b| a.total_cmp(b));
+        bounds.dedup();
+        let mut cells = Vec::with_capacity(2 * bounds.len() + 2);
+        for i in 0..=bounds.len() {
+            let x = match (i.checked_sub(1).map(|j| bounds[j]), bounds.get(i)) {
+                (None, Some(b)) => b - 1.0,
+                (Some(a), Some(b)) => (a + b) / 2.0,
+                (Some(a), None) => a + 1.0,
+                (None, None) => 0.0,
             };
-            cells.get(cell).cloned().unwrap_or_default()
-        })
-        .collect()
+            cells.push(eval_at(x));
+            if let Some(b) = bounds.get(i) {
+                cells.push(eval_at(*b));
+            }
+        }
+        cells.push(eval_at(f64::NAN));
+        Replay::Cells(bounds, cells)
+    }
+
+    /// The command of `resource` at frame `frame`, whose feature is `d`.
+    fn at(&self, frame: usize, d: f64, resource: usize) -> Replayed {
+        let row = match self {
+            Replay::Cells(bounds, cells) => {
+                let cell = if d.is_nan() {
+                    cells.len() - 1
+                } else {
+                    let i = bounds.partition_point(|b| *b < d);
+                    if bounds.get(i) == Some(&d) {
+                        2 * i + 1
+                    } else {
+                        2 * i
+                    }
+                };
+                cells.get(cell)
+            }
+            Replay::Frames(rows) => rows.get(frame),
+        };
+        row.and_then(|r| r.get(resource)).copied().flatten()
+    }
 }
 
 fn collect_bounds(c: &playful::ir::Cond, out: &mut Vec<f64>, piecewise: &mut bool) {
@@ -333,9 +352,12 @@ mod tests {
                 .collect(),
         };
         let feats = crate::features::compute(&demo);
-        let fast = replay_on_d(&program, &feats);
+        let fast = Replay::new(&program, &feats);
         let mut interp = Interpreter::new(program.clone());
-        for (f, got) in feats.iter().zip(&fast) {
+        for (i, f) in feats.iter().enumerate() {
+            let got: Vec<Replayed> = (0..lib.resources.len())
+                .map(|r| fast.at(i, f.d, r))
+                .collect();
             let world = SimpleWorld {
                 features: vec![f.d],
                 evaluations: vec![],
@@ -355,7 +377,7 @@ mod tests {
                     })
                 })
                 .collect();
-            assert_eq!(got, &want, "at d = {}", f.d);
+            assert_eq!(got, want, "at d = {}", f.d);
         }
     }
 }

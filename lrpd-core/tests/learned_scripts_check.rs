@@ -35,7 +35,7 @@ fn demonstration(seed: &[f64], frames: usize) -> Demonstration {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]
     fn learned_scripts_check(seed in proptest::collection::vec(-1.5f64..1.5, 9), frames in 200usize..1500) {
         let demo = demonstration(&seed, frames);

@@ -69,6 +69,17 @@ pub fn viterbi_structured(
         let dense = transitions.to_dense(k)?;
         return super::dense::viterbi_dense(log_pi, emissions, &dense);
     }
+    // Few states (a resource's associations): a fixed-size kernel whose
+    // arrays live in registers.
+    macro_rules! small {
+        ($($n:literal)*) => {
+            match k {
+                $($n => return Ok(decode_small::<$n>(log_pi, emissions, stay, other)),)*
+                _ => {}
+            }
+        };
+    }
+    small!(3 4 5 6 7 8 9 10 11 12 13 14 15 16);
     if k <= usize::from(u16::MAX) + 1 {
         Ok(dispatch::<u16>(log_pi, emissions, stay, other))
     } else {
@@ -103,6 +114,92 @@ unsafe fn decode_avx2<B: BackPointer>(
     other: f64,
 ) -> ViterbiPath {
     decode::<B>(log_pi, emissions, stay, other)
+}
+
+/// [`decode`] for a fixed, small K: the same comparisons in the same order
+/// (so the same path and log-probability, ties included), on arrays the
+/// compiler keeps in registers, with one-byte backpointers.
+fn decode_small<const K: usize>(
+    log_pi: &[f64],
+    emissions: &Emissions,
+    stay: f64,
+    other: f64,
+) -> ViterbiPath {
+    let t_len = emissions.t();
+    let mut rows = emissions.as_slice().chunks_exact(K);
+    let mut delta = [f64::NEG_INFINITY; K];
+    if let Some(first) = rows.next() {
+        for ((d, p), b) in delta.iter_mut().zip(log_pi).zip(first) {
+            *d = p + b;
+        }
+    }
+    let mut back: Vec<[u8; K]> = Vec::with_capacity(t_len.saturating_sub(1));
+    for row in rows {
+        let mut moved = [0.0f64; K];
+        for (m, d) in moved.iter_mut().zip(&delta) {
+            *m = d + other;
+        }
+        // Best other predecessor (lowest index on ties) and the runner-up.
+        let (mut j1, mut v1) = (0usize, moved[0]);
+        for (i, &m) in moved.iter().enumerate().skip(1) {
+            if m > v1 {
+                (j1, v1) = (i, m);
+            }
+        }
+        let (mut j2, mut v2) = (usize::MAX, f64::NEG_INFINITY);
+        for (i, &m) in moved.iter().enumerate() {
+            if i != j1 && (j2 == usize::MAX || m > v2) {
+                (j2, v2) = (i, m);
+            }
+        }
+        let mut next = [0.0f64; K];
+        let mut bp = [0u8; K];
+        for j in 0..K {
+            let own = delta[j] + stay;
+            let b = row.get(j).copied().unwrap_or(f64::NEG_INFINITY);
+            let (value, index) = if j == j1 {
+                if j2 != usize::MAX && (v2 > own || (v2 == own && j2 < j1)) {
+                    (v2, j2)
+                } else {
+                    (own, j)
+                }
+            } else if j < j1 {
+                if v1 > own {
+                    (v1, j1)
+                } else {
+                    (own, j)
+                }
+            } else if v1 >= own {
+                (v1, j1)
+            } else {
+                (own, j)
+            };
+            next[j] = value + b;
+            // K <= 16: every index fits a byte.
+            bp[j] = index as u8;
+        }
+        delta = next;
+        back.push(bp);
+    }
+    let (mut last, mut best) = (0usize, delta[0]);
+    for (i, &d) in delta.iter().enumerate().skip(1) {
+        if d > best {
+            (last, best) = (i, d);
+        }
+    }
+    let mut states = vec![0usize; t_len];
+    let mut state = last;
+    if let Some(s) = states.last_mut() {
+        *s = state;
+    }
+    for (slot, bp) in states.iter_mut().rev().skip(1).zip(back.iter().rev()) {
+        state = bp.get(state).map_or(0, |&b| usize::from(b));
+        *slot = state;
+    }
+    ViterbiPath {
+        states,
+        log_prob: best,
+    }
 }
 
 /// A `(value, index)` maximum; ties go to the lowest index.
