@@ -45,21 +45,8 @@ use crate::error::{ConfigError, OutputError};
 use crate::human::standard_normal;
 use crate::sim::Trajectory;
 
-/// The mocap CSV header.
-pub const MOCAP_COLUMNS: [&str; 12] = [
-    "t",
-    "body_x",
-    "body_y",
-    "body_yaw",
-    "head_yaw",
-    "hand_x",
-    "hand_y",
-    "hand_z",
-    "visitor_x",
-    "visitor_y",
-    "stand_x",
-    "stand_y",
-];
+/// The mocap CSV header: the learner's demonstration columns.
+pub const MOCAP_COLUMNS: [&str; 12] = lrpd_core::demo::COLUMNS;
 
 /// The label CSV header.
 pub const LABEL_COLUMNS: [&str; 4] = ["t", "resource", "primitive", "target"];
