@@ -25,16 +25,13 @@ use std::path::{Path, PathBuf};
 use lrpd_core::learn::Learned;
 use playful::{Library, Program};
 use playful_macro::playful;
-use stand_sim::drive::{apply, ScriptPolicy};
+use stand_sim::drive::ScriptPolicy;
 use stand_sim::eth_ucy::{self, LongEnough};
 use stand_sim::metrics::{self, compare_runs, ClosedLoop, Scenario, Sweep};
 use stand_sim::record::MocapNoise;
 use stand_sim::scenario::demonstrate;
 use stand_sim::visitor::Behavior;
-use stand_sim::{
-    plot_timeline, plot_top_down, MotorCommands, Observation, Policy, Timeline, TimelineSample,
-    TopDown, WorldConfig,
-};
+use stand_sim::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown, WorldConfig};
 
 playful! {
     mod compiled;
@@ -42,34 +39,7 @@ playful! {
     file = "examples/scripts/learned/demonstrator2-learned.pf";
 }
 
-impl compiled::World for Observation {
-    fn d(&self) -> f64 {
-        self.d
-    }
-}
-
-/// The compiled learned behavior as a simulator policy.
-struct Compiled(compiled::Behavior);
-
-impl Policy for Compiled {
-    fn decide(&mut self, obs: &Observation) -> MotorCommands {
-        let c = self.0.tick(obs).commands;
-        let mut out = MotorCommands::FREE;
-        if let Some(x) = c.wheels_rotation {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.wheels_translation {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.head {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.arm {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        out
-    }
-}
+stand_sim::compiled_policy!(Compiled, compiled);
 
 struct Args {
     truth: PathBuf,

@@ -4,9 +4,9 @@
 //! demonstrator 2's strategy (and Listing 2's, whose branches differ).
 
 use playful_macro::playful;
-use stand_sim::drive::{apply, ScriptPolicy};
+use stand_sim::drive::ScriptPolicy;
 use stand_sim::metrics::Scenario;
-use stand_sim::{MotorCommands, Observation, Policy, Trajectory};
+use stand_sim::Trajectory;
 
 playful! {
     mod demonstrator2;
@@ -20,46 +20,10 @@ playful! {
     file = "examples/scripts/listing2.pf";
 }
 
-/// A compiled module's `Behavior` as a simulator policy: the `World` reads
-/// the feature `d` from the observation, and each resource's command goes
-/// through the canonical primitive and target names (`drive::apply`), the
-/// same path the interpreter's commands take.
-macro_rules! compiled_policy {
-    ($policy:ident, $m:ident) => {
-        impl $m::World for Observation {
-            fn d(&self) -> f64 {
-                self.d
-            }
-        }
-
-        struct $policy($m::Behavior);
-
-        impl Policy for $policy {
-            fn decide(&mut self, obs: &Observation) -> MotorCommands {
-                let c = self.0.tick(obs).commands;
-                let mut out = MotorCommands::FREE;
-                let mut ok = true;
-                if let Some(x) = c.wheels_rotation {
-                    ok &= apply(&mut out, x.name(), x.target().map(|t| t.name()));
-                }
-                if let Some(x) = c.wheels_translation {
-                    ok &= apply(&mut out, x.name(), x.target().map(|t| t.name()));
-                }
-                if let Some(x) = c.head {
-                    ok &= apply(&mut out, x.name(), x.target().map(|t| t.name()));
-                }
-                if let Some(x) = c.arm {
-                    ok &= apply(&mut out, x.name(), x.target().map(|t| t.name()));
-                }
-                assert!(ok, "a command the simulated Pepper lacks: {c:?}");
-                out
-            }
-        }
-    };
-}
-
-compiled_policy!(Demonstrator2, demonstrator2);
-compiled_policy!(Listing2, listing2);
+// Each resource's command goes through the canonical names, the same path
+// the interpreter's commands take (`stand_sim::drive::apply`).
+stand_sim::compiled_policy!(Demonstrator2, demonstrator2);
+stand_sim::compiled_policy!(Listing2, listing2);
 
 fn interpreted(text: &str) -> ScriptPolicy {
     let program = playful::compile_str("script", text, &playful::Library::pepper())

@@ -10,13 +10,13 @@
 use std::path::{Path, PathBuf};
 
 use playful_macro::playful;
-use stand_sim::drive::{apply, ScriptPolicy};
+use stand_sim::drive::ScriptPolicy;
 use stand_sim::eth_ucy::{self, LongEnough};
 use stand_sim::metrics::{compare_runs, ClosedLoop, Scenario, Thresholds};
 use stand_sim::record::MocapNoise;
 use stand_sim::scenario::demonstrate;
 use stand_sim::visitor::Behavior;
-use stand_sim::{MotorCommands, Observation, Policy, WorldConfig};
+use stand_sim::WorldConfig;
 
 playful! {
     mod learned;
@@ -82,34 +82,7 @@ fn the_checked_in_learned_script_is_up_to_date() {
     assert_eq!(learned::SCRIPT, found);
 }
 
-impl learned::World for Observation {
-    fn d(&self) -> f64 {
-        self.d
-    }
-}
-
-/// The compiled learned behavior as a simulator policy.
-struct Compiled(learned::Behavior);
-
-impl Policy for Compiled {
-    fn decide(&mut self, obs: &Observation) -> MotorCommands {
-        let c = self.0.tick(obs).commands;
-        let mut out = MotorCommands::FREE;
-        if let Some(x) = c.wheels_rotation {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.wheels_translation {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.head {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        if let Some(x) = c.arm {
-            apply(&mut out, x.name(), x.target().map(|t| t.name()));
-        }
-        out
-    }
-}
+stand_sim::compiled_policy!(Compiled, learned);
 
 fn eth_track() -> Scenario {
     let path = root().join("../shared/data/eth-ucy/biwi_eth.txt");
