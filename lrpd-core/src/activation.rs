@@ -85,7 +85,7 @@ pub fn associations(library: &Library) -> Result<Vec<Vec<(usize, Association)>>,
     Ok(out)
 }
 
-/// Decodes every resource's activations.
+/// Decodes every resource's activations from precomputed features.
 pub fn detect(
     features: &[FrameFeatures],
     library: &Library,
@@ -93,24 +93,96 @@ pub fn detect(
     transitions: &Transitions,
     merge: &SegmentMerge,
 ) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let assoc = associations(library)?;
+    let mut blocks = std::iter::once(features.to_vec());
+    detect_blocks(
+        &mut blocks,
+        features.len(),
+        library,
+        params,
+        transitions,
+        merge,
+    )
+}
+
+/// Frames per block when a demonstration is processed block by block.
+pub const BLOCK_FRAMES: usize = 4096;
+
+/// What [`detect_demo`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Detected {
+    /// Per resource.
+    pub activations: Vec<ResourceActivations>,
+    /// Each frame's time, s.
+    pub t: Vec<f64>,
+    /// Each frame's `d`, m.
+    pub d: Vec<f64>,
+}
+
+/// Decodes every resource's activations of a demonstration, computing its
+/// features block by block ([`BLOCK_FRAMES`]) so that memory holds the
+/// emissions, not every frame's features.
+pub fn detect_demo(
+    demo: &crate::demo::Demonstration,
+    library: &Library,
+    params: &InverseParams,
+    transitions: &Transitions,
+    merge: &SegmentMerge,
+) -> Result<Detected, ActivationError> {
+    let n = demo.frames.len();
+    let mut ts = Vec::with_capacity(n);
+    let mut ds = Vec::with_capacity(n);
+    let mut blocks = (0..n).step_by(BLOCK_FRAMES).map(|start| {
+        let block = crate::features::compute_range(demo, start, start + BLOCK_FRAMES);
+        ts.extend(block.iter().map(|f| f.t));
+        ds.extend(block.iter().map(|f| f.d));
+        block
+    });
+    let activations = detect_blocks(&mut blocks, n, library, params, transitions, merge)?;
+    drop(blocks);
+    Ok(Detected {
+        activations,
+        t: ts,
+        d: ds,
+    })
+}
+
+/// The shared detection: one pass over the feature blocks fills every
+/// resource's emission matrix (associations, then the idle state), then
+/// each resource is decoded and cleaned up.
+fn detect_blocks(
+    blocks: &mut dyn Iterator<Item = Vec<FrameFeatures>>,
+    n: usize,
+    library: &Library,
+    params: &InverseParams,
+    transitions: &Transitions,
+    merge: &SegmentMerge,
+) -> Result<Vec<ResourceActivations>, ActivationError> {
+    let assoc: Vec<Vec<(usize, Association)>> = associations(library)?.into_iter().collect();
+    let idle = -0.5 * params.idle_residual * params.idle_residual;
+    let mut data: Vec<Vec<f64>> = assoc
+        .iter()
+        .map(|states| Vec::with_capacity(n * (states.len() + 1)))
+        .collect();
+    for block in blocks {
+        for f in &block {
+            for (states, d) in assoc.iter().zip(&mut data) {
+                if states.is_empty() {
+                    continue;
+                }
+                for (_, a) in states {
+                    d.push(log_emission(*a, f, params));
+                }
+                d.push(idle);
+            }
+        }
+    }
     let mut out = Vec::new();
-    for (r, states) in assoc.into_iter().enumerate() {
+    for (r, (states, data)) in assoc.into_iter().zip(data).enumerate() {
         if states.is_empty() {
             continue;
         }
-        // The associations, then the idle state.
         let k = states.len() + 1;
-        let idle = -0.5 * params.idle_residual * params.idle_residual;
-        let mut data = Vec::with_capacity(features.len() * k);
-        for f in features {
-            for (_, a) in &states {
-                data.push(log_emission(*a, f, params));
-            }
-            data.push(idle);
-        }
-        let em = Emissions::new(features.len(), k, data)
-            .map_err(|e| ActivationError::Decode(e.to_string()))?;
+        let em = Emissions::new(n, k, data).map_err(|e| ActivationError::Decode(e.to_string()))?;
         let log_pi = vec![-(k as f64).ln(); k];
         let path = viterbi_structured(&log_pi, &em, transitions)
             .map_err(|e| ActivationError::Decode(e.to_string()))?;

@@ -122,9 +122,19 @@ fn hand_in_body(f: &Frame) -> Vector3<f64> {
 /// Computes the features of every frame. Derivatives use a centred
 /// difference over ±[`DERIVATIVE_WINDOW_S`] (one-sided at the ends).
 pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
+    compute_range(demo, 0, demo.frames.len())
+}
+
+/// The features of frames `start..end` only (windows still reach outside
+/// the range, as far as the recording goes), so a long recording can be
+/// processed block by block in bounded memory. The window sums of a block
+/// are taken from the block's own running sums, so they may differ from
+/// [`compute`]'s in the last bits.
+pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<FrameFeatures> {
     let frames = &demo.frames;
     let n = frames.len();
-    if n == 0 {
+    let end = end.min(n);
+    if start >= end {
         return Vec::new();
     }
     let dt = if n > 1 {
@@ -133,9 +143,15 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
         0.01
     };
     let half = ((DERIVATIVE_WINDOW_S / dt.max(1e-6)).round() as usize).max(1);
-    let rel: Vec<Vector3<f64>> = frames.iter().map(hand_in_body).collect();
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
+    let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
+    let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
+    // Frames lo..hi feed the sliding windows of start..end.
+    let halo = w.max(dw) / 2 + 1;
+    let lo = start.saturating_sub(halo);
+    let hi = (end + halo).min(n);
+    let rel: Vec<Vector3<f64>> = frames[lo..hi].iter().map(hand_in_body).collect();
+    let mut out = Vec::with_capacity(end - start);
+    for i in start..end {
         let a = i.saturating_sub(half);
         let b = (i + half).min(n - 1);
         let span = (frames[b].t - frames[a].t).max(1e-9);
@@ -183,25 +199,25 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
         });
     }
-    // Sliding-window hand statistics, centred, with prefix sums: O(n).
-    let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
-    let mut pos = vec![Vector3::zeros(); n + 1];
-    let mut pos_sq = vec![0.0; n + 1];
-    let mut kpos = vec![Vector3::zeros(); n + 1];
+    // Sliding-window hand statistics, centred, with running sums over
+    // lo..hi (indices below are local to lo): O(frames).
+    let m = rel.len();
+    let mut pos = vec![Vector3::zeros(); m + 1];
+    let mut pos_sq = vec![0.0; m + 1];
+    let mut kpos = vec![Vector3::zeros(); m + 1];
     for (i, r) in rel.iter().enumerate() {
         pos[i + 1] = pos[i] + r;
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
         kpos[i + 1] = kpos[i] + r * (i as f64);
     }
-    let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
-    for (i, o) in out.iter_mut().enumerate() {
-        let a = i.saturating_sub(w / 2);
-        let b = (i + w / 2).min(n - 1);
+    for (o, i) in out.iter_mut().zip(start..end) {
+        let a = i.saturating_sub(w / 2) - lo;
+        let b = (i + w / 2).min(n - 1) - lo;
         let count = (b - a + 1) as f64;
         let mean = (pos[b + 1] - pos[a]) / count;
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
-        let (a, b) = (i.saturating_sub(dw / 2), (i + dw / 2).min(n - 1));
+        let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
         let m = (b - a + 1) as f64;
         // Slope over frame indices (uniform sampling), per axis: the
         // indices a..=b have mean (a + b) / 2 and variance (m² − 1) / 12.
@@ -253,6 +269,44 @@ pub fn fast_atan2(y: f64, x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn blocks_match_the_whole() {
+        use crate::demo::{Demonstration, Frame};
+        use nalgebra::{Point2, Point3};
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..1000)
+                .map(|i| {
+                    let t = i as f64 * 0.01;
+                    Frame {
+                        t,
+                        body: Point2::new(t.sin(), 0.3 * t),
+                        body_yaw: wrap(0.7 * t),
+                        head_yaw: wrap(-0.4 * t),
+                        hand: Point3::new(0.2 * (9.0 * t).sin(), 0.3, 1.2 + 0.1 * t.cos()),
+                        visitor: Point2::new(5.0 - 0.1 * t, 1.5),
+                        stand: Point2::new(4.7, 2.7),
+                    }
+                })
+                .collect(),
+        };
+        let whole = compute(&demo);
+        let mut blocks = Vec::new();
+        for start in (0..1000).step_by(97) {
+            blocks.extend(compute_range(&demo, start, start + 97));
+        }
+        assert_eq!(whole.len(), blocks.len());
+        for (a, b) in whole.iter().zip(&blocks) {
+            assert_eq!(
+                (a.t, a.d, a.velocity, a.yaw_rate),
+                (b.t, b.d, b.velocity, b.yaw_rate)
+            );
+            assert!((a.hand_spread - b.hand_spread).abs() < 1e-9);
+            assert!((a.hand_drift_speed - b.hand_drift_speed).abs() < 1e-9);
+        }
+    }
 
     #[test]
     fn fast_atan2_is_accurate() {

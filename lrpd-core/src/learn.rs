@@ -12,7 +12,6 @@ use crate::activation::{self, ActivationError, ResourceActivations, SegmentMerge
 use crate::demo::Demonstration;
 use crate::evaluate::{Classifier, IntervalClassifier, Samples};
 use crate::factor::{self, FlatEntry};
-use crate::features;
 use crate::hmm::Transitions;
 use crate::inverse::InverseParams;
 use crate::report::{self, Report};
@@ -103,9 +102,8 @@ pub fn learn(
     if demo.frames.len() < 2 {
         return Err(LearnError::TooShort(demo.frames.len()));
     }
-    let feats = features::compute(demo);
-    let n = feats.len();
-    let dt = (feats[n - 1].t - feats[0].t) / (n as f64 - 1.0);
+    let n = demo.frames.len();
+    let dt = (demo.frames[n - 1].t - demo.frames[0].t) / (n as f64 - 1.0);
     let merge = SegmentMerge {
         min_frames: if dt > 0.0 {
             (options.merge_below_s / dt).round() as usize
@@ -114,8 +112,12 @@ pub fn learn(
         },
         max_loss: options.merge_max_loss,
     };
-    let acts = activation::detect(
-        &feats,
+    let activation::Detected {
+        activations: acts,
+        t: ts,
+        d: ds,
+    } = activation::detect_demo(
+        demo,
         library,
         &options.inverse,
         &options.transitions,
@@ -127,7 +129,7 @@ pub fn learn(
         0
     };
     let columns = vec![(0..n)
-        .map(|i| feats[i.saturating_sub(shift)].d)
+        .map(|i| ds[i.saturating_sub(shift)])
         .collect::<Vec<f64>>()];
     let names = ["d"];
     let samples = Samples {
@@ -166,10 +168,10 @@ pub fn learn(
     }
     factor::round_and_separate(&mut flat, options.grid);
     flat.retain(|e| !e.domain.intervals.is_empty());
-    let range = feats
+    let range = ds
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
-            (a.min(f.d), b.max(f.d))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
+            (a.min(d), b.max(d))
         });
     let mut groups = factor::group(&flat, options.tolerance, range, options.grid);
     let mut script = factor::build_script(&flat, &mut groups, library);
@@ -187,7 +189,7 @@ pub fn learn(
         }
     };
     let report = report::build(
-        demo, &feats, &acts, &flat, &groups, &program, library, &text,
+        demo, &ts, &ds, &acts, &flat, &groups, &program, library, &text,
     );
     Ok(Learned {
         script,

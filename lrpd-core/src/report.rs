@@ -6,7 +6,7 @@
 use crate::activation::ResourceActivations;
 use crate::demo::Demonstration;
 use crate::factor::{FlatEntry, Group};
-use crate::features::{FrameFeatures, TARGETS};
+use crate::features::TARGETS;
 use playful::interp::{Interpreter, SimpleWorld};
 use playful::{Library, Program};
 use serde::{Deserialize, Serialize};
@@ -103,7 +103,8 @@ fn finite(x: f64) -> Option<f64> {
 #[allow(clippy::too_many_arguments)]
 pub fn build(
     demo: &Demonstration,
-    feats: &[FrameFeatures],
+    ts: &[f64],
+    ds: &[f64],
     acts: &[ResourceActivations],
     flat: &[FlatEntry],
     groups: &[Group],
@@ -117,7 +118,7 @@ pub fn build(
     };
     // Replay the script on the demonstration's d: per frame, the command
     // of each resource as (motor, target index into TARGETS).
-    let replay = Replay::new(program, feats);
+    let replay = Replay::new(program, ds);
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
@@ -132,8 +133,8 @@ pub fn build(
                 segments.push(Segment {
                     start,
                     end,
-                    t: [feats[start].t, feats[end].t],
-                    d: [feats[start].d, feats[end].d],
+                    t: [ts[start], ts[end]],
+                    d: [ds[start], ds[end]],
                     association: names.get(ra.path[start]).cloned().unwrap_or_default(),
                 });
                 start = i;
@@ -142,10 +143,10 @@ pub fn build(
         let agree = ra
             .path
             .iter()
-            .zip(feats)
+            .zip(ds)
             .enumerate()
-            .filter(|(i, (s, f))| {
-                let commanded = replay.at(*i, f.d, ra.resource);
+            .filter(|(i, (s, d))| {
+                let commanded = replay.at(*i, **d, ra.resource);
                 match commanded {
                     Some((m, t)) => ra
                         .states
@@ -194,17 +195,16 @@ pub fn build(
                 .collect(),
         })
         .collect();
-    let (dmin, dmax) = feats
+    let (dmin, dmax) = ds
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
-            (a.min(f.d), b.max(f.d))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
+            (a.min(d), b.max(d))
         });
     Report {
         version: REPORT_VERSION,
         source: demo.source.clone(),
-        frames: feats.len(),
-        duration_s: feats.last().map(|f| f.t).unwrap_or(0.0)
-            - feats.first().map(|f| f.t).unwrap_or(0.0),
+        frames: ds.len(),
+        duration_s: ts.last().copied().unwrap_or(0.0) - ts.first().copied().unwrap_or(0.0),
         d_range: [dmin, dmax],
         resources,
         associations,
@@ -233,7 +233,7 @@ enum Replay {
 }
 
 impl Replay {
-    fn new(program: &Program, feats: &[FrameFeatures]) -> Replay {
+    fn new(program: &Program, ds: &[f64]) -> Replay {
         let lib = &program.library;
         let target_index = |t: usize| {
             lib.targets
@@ -266,7 +266,7 @@ impl Replay {
             }
         }
         if !piecewise {
-            return Replay::Frames(feats.iter().map(|f| eval_at(f.d)).collect());
+            return Replay::Frames(ds.iter().map(|&d| eval_at(d)).collect());
         }
         bounds.sort_by(|a, b| a.total_cmp(b));
         bounds.dedup();
@@ -351,8 +351,9 @@ mod tests {
                 })
                 .collect(),
         };
-        let feats = crate::features::compute(&demo);
-        let fast = Replay::new(&program, &feats);
+        let feats: Vec<crate::features::FrameFeatures> = crate::features::compute(&demo);
+        let ds: Vec<f64> = feats.iter().map(|f| f.d).collect();
+        let fast = Replay::new(&program, &ds);
         let mut interp = Interpreter::new(program.clone());
         for (i, f) in feats.iter().enumerate() {
             let got: Vec<Replayed> = (0..lib.resources.len())
