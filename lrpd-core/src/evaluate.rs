@@ -108,6 +108,20 @@ pub trait Classifier {
             })
             .collect()
     }
+
+    /// [`Classifier::fit_states`] for several resources' paths (each with
+    /// its number of states) over the same samples. Override to share work
+    /// between resources.
+    fn fit_resources(
+        &self,
+        samples: Samples<'_>,
+        paths: &[(&[usize], usize)],
+    ) -> Vec<Vec<Option<Domain>>> {
+        paths
+            .iter()
+            .map(|(path, k)| self.fit_states(samples, path, *k))
+            .collect()
+    }
 }
 
 /// The paper's classifier: intervals of `d` (feature column 0).
@@ -227,10 +241,36 @@ impl Classifier for IntervalClassifier {
 
     /// One pass over the frames for all states: per-state bin counts.
     fn fit_states(&self, samples: Samples<'_>, path: &[usize], k: usize) -> Vec<Option<Domain>> {
+        self.fit_resources(samples, &[(path, k)])
+            .pop()
+            .unwrap_or_default()
+    }
+
+    /// The frames are binned once for all resources.
+    fn fit_resources(
+        &self,
+        samples: Samples<'_>,
+        paths: &[(&[usize], usize)],
+    ) -> Vec<Vec<Option<Domain>>> {
         let xs: &[f64] = samples.columns.first().map(|c| c.as_slice()).unwrap_or(&[]);
-        let Some((lo, hi, n, index)) = self.bins_of(xs) else {
-            return vec![None; k];
+        let Some(bins) = self.bins_of(xs) else {
+            return paths.iter().map(|(_, k)| vec![None; *k]).collect();
         };
+        paths
+            .iter()
+            .map(|(path, k)| self.fit_binned(&bins, path, *k))
+            .collect()
+    }
+}
+
+impl IntervalClassifier {
+    fn fit_binned(
+        &self,
+        (lo, hi, n, index): &(f64, f64, usize, Vec<usize>),
+        path: &[usize],
+        k: usize,
+    ) -> Vec<Option<Domain>> {
+        let (lo, hi, n) = (*lo, *hi, *n);
         let mut total = vec![0u32; n];
         let mut on = vec![0u32; n * k];
         for (&i, &s) in index.iter().zip(path) {

@@ -105,15 +105,14 @@ impl FrameFeatures {
     }
 }
 
-fn shoulder_of(f: &Frame) -> Point3<f64> {
-    let (s, c) = f.body_yaw.sin_cos();
+/// The left shoulder, given `(sin, cos)` of the body yaw.
+fn shoulder_of(f: &Frame, (s, c): (f64, f64)) -> Point3<f64> {
     let [fx, ly, z] = SHOULDER_OFFSET;
     Point3::new(f.body.x + c * fx - s * ly, f.body.y + s * fx + c * ly, z)
 }
 
 /// Hand position in the body frame (forward, left, up), relative to the body centre.
-fn hand_in_body(f: &Frame) -> Vector3<f64> {
-    let (s, c) = f.body_yaw.sin_cos();
+fn hand_in_body(f: &Frame, (s, c): (f64, f64)) -> Vector3<f64> {
     let dx = f.hand.x - f.body.x;
     let dy = f.hand.y - f.body.y;
     Vector3::new(c * dx + s * dy, -s * dx + c * dy, f.hand.z)
@@ -149,7 +148,15 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
     let halo = w.max(dw) / 2 + 1;
     let lo = start.saturating_sub(halo);
     let hi = (end + halo).min(n);
-    let rel: Vec<Vector3<f64>> = frames[lo..hi].iter().map(hand_in_body).collect();
+    let yaw_sc: Vec<(f64, f64)> = frames[lo..hi]
+        .iter()
+        .map(|f| f.body_yaw.sin_cos())
+        .collect();
+    let rel: Vec<Vector3<f64>> = frames[lo..hi]
+        .iter()
+        .zip(&yaw_sc)
+        .map(|(f, sc)| hand_in_body(f, *sc))
+        .collect();
     let mut out = Vec::with_capacity(end - start);
     for i in start..end {
         let a = i.saturating_sub(half);
@@ -167,7 +174,7 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
             0.0
         };
         let f = &frames[i];
-        let shoulder = shoulder_of(f);
+        let shoulder = shoulder_of(f, yaw_sc[i - lo]);
         let targets = [f.visitor, f.stand, f.intercept()];
         let arm = f.hand - shoulder;
         let mut bearings = [0.0; 3];

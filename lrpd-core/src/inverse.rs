@@ -2,7 +2,8 @@
 //! target when it takes one) a normalised residual between what the
 //! demonstrator did and what the primitive would have done, so that the
 //! paper's Gaussian emission density is `p(o_t | w_t^i) ∝ exp(-r_i(t)² / 2)`
-//! with `r_i = |φ_i(x_t^i) - φ_i(x_t)| / σ_i`.
+//! with `r_i = |φ_i(x_t^i) - φ_i(x_t)| / σ_i`. The model functions below
+//! ([`turn_toward`] … [`arm_freeze`]) each return the squared residual r_i².
 //!
 //! The Pepper library has 16 associations: `turn_toward`, `go_toward`,
 //! `look_at` and `point_toward` with each of visitor, stand and intercept,
@@ -152,9 +153,15 @@ impl Association {
     }
 }
 
-/// The normalised residual r_i of association `a` at frame `f`: dispatches
-/// to the primitive's inverse model below.
+/// The normalised residual r_i of association `a` at frame `f`.
 pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
+    residual_sq(a, f, p).sqrt()
+}
+
+/// r_i² of association `a` at frame `f`: dispatches to the primitive's
+/// inverse model below (each returns the squared residual, so the emission
+/// needs no square root).
+pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
     let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);
     match a.primitive {
         Primitive::TurnToward => turn_toward(f, t, p),
@@ -178,12 +185,12 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
     let rate = (f.yaw_rate - ideal) / (p.sigma_yaw_rate + 0.5 * ideal.abs());
-    (rate * rate + (e / p.sigma_heading).powi(2)).sqrt()
+    rate * rate + (e / p.sigma_heading).powi(2)
 }
 
 /// `turn_stop`. Geometry: the body's yaw rate ω; ideal 0; r = |ω| / σ_ω.
 pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
-    f.yaw_rate.abs() / p.sigma_yaw_rate
+    (f.yaw_rate / p.sigma_yaw_rate).powi(2)
 }
 
 /// `go_toward T`. Geometry: the body velocity v split along and across the
@@ -200,25 +207,25 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         p.safety_point
     };
     if dist <= safety + p.arrival_band || dist < 1e-9 {
-        let still = f.velocity.norm() / p.sigma_stop;
-        return (still * still + p.arrival_penalty * p.arrival_penalty).sqrt();
+        return f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
+            + p.arrival_penalty * p.arrival_penalty;
     }
     let u = to / dist;
     let along = f.velocity.dot(&u);
     let across = (f.velocity - u * along).norm();
     let short = (p.approach_speed - along).max(0.0);
-    ((across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)).sqrt()
+    (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)
 }
 
 /// `go_stop`. Geometry: the body's speed |v|; ideal 0; r = |v| / σ_stop.
 pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
-    f.velocity.norm() / p.sigma_stop
+    f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
 }
 
 /// `look_at T`. Geometry: the head's world heading against the bearing from
 /// the body to T; r = |wrap(bearing − head yaw)| / σ_head.
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
-    wrap(f.bearing(t) - f.head_yaw).abs() / p.sigma_head
+    (wrap(f.bearing(t) - f.head_yaw) / p.sigma_head).powi(2)
 }
 
 /// `point_toward T`. Geometry: the horizontal direction of the
@@ -228,7 +235,7 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
     let short = (p.point_reach - f.arm_reach).max(0.0);
-    ((e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)).sqrt()
+    (e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)
 }
 
 /// `waving`. Geometry: the oscillation energy of the hand relative to the
@@ -239,10 +246,9 @@ pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
     let low = (-0.3 - f.arm.z).max(0.0);
-    ((short / p.sigma_spread).powi(2)
+    (short / p.sigma_spread).powi(2)
         + (low / 0.1).powi(2)
-        + (f.hand_drift_speed / p.waving_drift).powi(2))
-    .sqrt()
+        + (f.hand_drift_speed / p.waving_drift).powi(2)
 }
 
 /// `arm_freeze`. Geometry: the hand is still relative to the body — the
@@ -259,14 +265,14 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
             aimed = aimed.max((-0.5 * e * e).exp());
         }
     }
-    (still * still + (p.freeze_aimed_penalty * aimed).powi(2)).sqrt()
+    still * still + (p.freeze_aimed_penalty * aimed).powi(2)
 }
 
 /// The log emission density `-r²/2` of association `a` at frame `f`.
 pub fn log_emission(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
-    let r = residual(a, f, p);
-    if r.is_finite() {
-        -0.5 * r * r
+    let r2 = residual_sq(a, f, p);
+    if r2.is_finite() {
+        -0.5 * r2
     } else {
         -1e6
     }

@@ -141,17 +141,19 @@ pub fn learn(
     } else {
         1
     };
+    let paths: Vec<(&[usize], usize)> = acts
+        .iter()
+        .map(|ra| (ra.path.as_slice(), ra.states.len()))
+        .collect();
+    let all_domains = options.classifier.fit_resources(samples, &paths);
     let mut flat = Vec::new();
-    for ra in &acts {
+    for (ra, domains) in acts.iter().zip(all_domains) {
         let mut counts = vec![0usize; ra.states.len() + 1];
         for &s in &ra.path {
             if let Some(c) = counts.get_mut(s) {
                 *c += 1;
             }
         }
-        let domains = options
-            .classifier
-            .fit_states(samples, &ra.path, ra.states.len());
         for (si, ((motor, assoc), domain)) in ra.states.iter().zip(domains).enumerate() {
             if counts[si] < min_frames {
                 continue;

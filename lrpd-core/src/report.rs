@@ -119,6 +119,11 @@ pub fn build(
     // Replay the script on the demonstration's d: per frame, the command
     // of each resource as (motor, target index into TARGETS).
     let replay = Replay::new(program, ds);
+    let cells: Vec<usize> = ds
+        .iter()
+        .enumerate()
+        .map(|(i, &d)| replay.cell(i, d))
+        .collect();
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
@@ -143,10 +148,9 @@ pub fn build(
         let agree = ra
             .path
             .iter()
-            .zip(ds)
-            .enumerate()
-            .filter(|(i, (s, d))| {
-                let commanded = replay.at(*i, **d, ra.resource);
+            .zip(&cells)
+            .filter(|(s, cell)| {
+                let commanded = replay.at(**cell, ra.resource);
                 match commanded {
                     Some((m, t)) => ra
                         .states
@@ -287,11 +291,11 @@ impl Replay {
         Replay::Cells(bounds, cells)
     }
 
-    /// The command of `resource` at frame `frame`, whose feature is `d`.
-    fn at(&self, frame: usize, d: f64, resource: usize) -> Replayed {
-        let row = match self {
+    /// The row of commands that applies at frame `frame`, whose feature is `d`.
+    fn cell(&self, frame: usize, d: f64) -> usize {
+        match self {
             Replay::Cells(bounds, cells) => {
-                let cell = if d.is_nan() {
+                if d.is_nan() {
                     cells.len() - 1
                 } else {
                     let i = bounds.partition_point(|b| *b < d);
@@ -300,10 +304,16 @@ impl Replay {
                     } else {
                         2 * i
                     }
-                };
-                cells.get(cell)
+                }
             }
-            Replay::Frames(rows) => rows.get(frame),
+            Replay::Frames(_) => frame,
+        }
+    }
+
+    /// The command of `resource` in row `cell` (see [`Replay::cell`]).
+    fn at(&self, cell: usize, resource: usize) -> Replayed {
+        let row = match self {
+            Replay::Cells(_, rows) | Replay::Frames(rows) => rows.get(cell),
         };
         row.and_then(|r| r.get(resource)).copied().flatten()
     }
@@ -357,7 +367,7 @@ mod tests {
         let mut interp = Interpreter::new(program.clone());
         for (i, f) in feats.iter().enumerate() {
             let got: Vec<Replayed> = (0..lib.resources.len())
-                .map(|r| fast.at(i, f.d, r))
+                .map(|r| fast.at(fast.cell(i, f.d), r))
                 .collect();
             let world = SimpleWorld {
                 features: vec![f.d],

@@ -139,16 +139,16 @@ fn decode_small<const K: usize>(
         for (m, d) in moved.iter_mut().zip(&delta) {
             *m = d + other;
         }
-        // Best other predecessor (lowest index on ties) and the runner-up.
+        // Best other predecessor and the runner-up in one pass, both the
+        // lowest index among equal values (a later equal value never
+        // displaces an earlier one).
         let (mut j1, mut v1) = (0usize, moved[0]);
+        let (mut j2, mut v2) = (usize::MAX, f64::NEG_INFINITY);
         for (i, &m) in moved.iter().enumerate().skip(1) {
             if m > v1 {
+                (j2, v2) = (j1, v1);
                 (j1, v1) = (i, m);
-            }
-        }
-        let (mut j2, mut v2) = (usize::MAX, f64::NEG_INFINITY);
-        for (i, &m) in moved.iter().enumerate() {
-            if i != j1 && (j2 == usize::MAX || m > v2) {
+            } else if j2 == usize::MAX || m > v2 {
                 (j2, v2) = (i, m);
             }
         }
