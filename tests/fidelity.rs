@@ -129,6 +129,12 @@ fn greeter_is_recovered() {
 
 /// Meets the bar.
 #[test]
+fn watcher_is_recovered() {
+    assert_recovered(&run("examples/scripts/watcher.pf", 6));
+}
+
+/// Meets the bar.
+#[test]
 fn pointer_is_recovered() {
     assert_recovered(&run("examples/scripts/pointer.pf", 5));
 }
