@@ -16,9 +16,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for name in ["demonstrator1", "demonstrator2"] {
         let make = || -> Box<dyn Policy> {
             if name == "demonstrator1" {
-                Box::new(Demonstrator1)
+                Box::new(Demonstrator1::new())
             } else {
-                Box::new(Demonstrator2)
+                Box::new(Demonstrator2::new())
             }
         };
         // Demonstration: slow approaching visitor, human demonstrator.

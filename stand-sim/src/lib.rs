@@ -27,7 +27,7 @@
 //! let world = WorldConfig::default();
 //! let mut visitor = ScriptedVisitor::sampled(Behavior::Approach, &world, 7)?;
 //! let agent = AgentConfig::human(&world, 7);
-//! let run = simulate(&world, &mut visitor, &agent, &mut Demonstrator1,
+//! let run = simulate(&world, &mut visitor, &agent, &mut Demonstrator1::new(),
 //!     &StopRule::visitor_at_stand(0.6, 60.0))?;
 //! let capture = record(&run, &MocapNoise::seeded(7), "sim seed 7")?;
 //! assert_eq!(capture.demonstration.frames.len(), run.ticks.len());

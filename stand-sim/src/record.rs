@@ -377,7 +377,7 @@ mod tests {
             &world,
             &mut visitor,
             &AgentConfig::human(&world, 1),
-            &mut Demonstrator1,
+            &mut Demonstrator1::new(),
             &StopRule::duration(seconds),
         )
         .unwrap()

@@ -12,8 +12,20 @@ fn run(behavior: Behavior, seed: u64, demonstrator: u8) -> Trajectory {
     let agent = AgentConfig::human(&world, seed);
     let stop = StopRule::duration(8.0);
     match demonstrator {
-        1 => simulate(&world, &mut visitor, &agent, &mut Demonstrator1, &stop),
-        _ => simulate(&world, &mut visitor, &agent, &mut Demonstrator2, &stop),
+        1 => simulate(
+            &world,
+            &mut visitor,
+            &agent,
+            &mut Demonstrator1::new(),
+            &stop,
+        ),
+        _ => simulate(
+            &world,
+            &mut visitor,
+            &agent,
+            &mut Demonstrator2::new(),
+            &stop,
+        ),
     }
     .unwrap()
 }

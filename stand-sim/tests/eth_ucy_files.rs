@@ -98,7 +98,7 @@ fn picks_a_long_straight_walker_and_replays_it_in_the_corridor() {
         &world,
         &mut visitor,
         &AgentConfig::human(&world, 1),
-        &mut Demonstrator2,
+        &mut Demonstrator2::new(),
         &StopRule::duration(info.duration),
     )
     .unwrap();

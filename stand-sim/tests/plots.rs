@@ -29,7 +29,7 @@ fn demonstration_run() -> Trajectory {
         &world,
         &mut visitor,
         &AgentConfig::human(&world, 3),
-        &mut Demonstrator1,
+        &mut Demonstrator1::new(),
         &StopRule::visitor_at_stand(0.6, 90.0),
     )
     .unwrap()
