@@ -62,8 +62,7 @@ pub fn associations(library: &Library) -> Result<Vec<Vec<(usize, Association)>>,
         let prim = Primitive::from_name(&m.name)
             .ok_or_else(|| ActivationError::NoInverseModel(m.name.clone()))?;
         if m.targeted {
-            for (li, &t) in targets.iter().enumerate() {
-                let _ = li;
+            for &t in &targets {
                 out[m.resource].push((
                     mi,
                     Association {
@@ -131,14 +130,13 @@ pub fn detect_demo(
     let n = demo.frames.len();
     let mut ts = Vec::with_capacity(n);
     let mut ds = Vec::with_capacity(n);
-    let mut blocks = (0..n).step_by(BLOCK_FRAMES).map(|start| {
+    let blocks = (0..n).step_by(BLOCK_FRAMES).map(|start| {
         let block = crate::features::compute_range(demo, start, start + BLOCK_FRAMES);
         ts.extend(block.iter().map(|f| f.t));
         ds.extend(block.iter().map(|f| f.d));
         block
     });
-    let activations = detect_blocks(&mut blocks, n, library, params, transitions, merge)?;
-    drop(blocks);
+    let activations = detect_blocks(blocks, n, library, params, transitions, merge)?;
     Ok(Detected {
         activations,
         t: ts,
@@ -149,22 +147,22 @@ pub fn detect_demo(
 /// The shared detection: one pass over the feature blocks fills every
 /// resource's emission matrix (associations, then the idle state), then
 /// each resource is decoded and cleaned up.
-fn detect_blocks(
-    blocks: &mut dyn Iterator<Item = Vec<FrameFeatures>>,
+fn detect_blocks<B: AsRef<[FrameFeatures]>>(
+    blocks: impl Iterator<Item = B>,
     n: usize,
     library: &Library,
     params: &InverseParams,
     transitions: &Transitions,
     merge: &SegmentMerge,
 ) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let assoc: Vec<Vec<(usize, Association)>> = associations(library)?.into_iter().collect();
+    let assoc = associations(library)?;
     let idle = -0.5 * params.idle_residual * params.idle_residual;
     let mut data: Vec<Vec<f64>> = assoc
         .iter()
         .map(|states| Vec::with_capacity(n * (states.len() + 1)))
         .collect();
     for block in blocks {
-        for f in &block {
+        for f in block.as_ref() {
             for (states, d) in assoc.iter().zip(&mut data) {
                 if states.is_empty() {
                     continue;

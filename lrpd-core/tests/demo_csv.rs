@@ -5,10 +5,12 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use lrpd_core::demo::{
-    flat_values, load, read_csv, save_csv, DemoError, Demonstration, Frame, LoadOptions, COLUMNS,
+    load, read_csv, save_csv, DemoError, Demonstration, Frame, LoadOptions, COLUMNS,
 };
 use nalgebra::{Point2, Point3};
 use proptest::prelude::*;
+
+mod common;
 
 const HEADER: &str =
     "t,body_x,body_y,body_yaw,head_yaw,hand_x,hand_y,hand_z,visitor_x,visitor_y,stand_x,stand_y";
@@ -442,66 +444,9 @@ fn load_reports_io_errors_and_unknown_extensions() {
     );
 }
 
-/// Any finite f64, including subnormals, huge values and -0.0.
-fn finite() -> impl Strategy<Value = f64> {
-    any::<f64>().prop_filter("finite", |v| v.is_finite())
-}
-
-fn yaw() -> impl Strategy<Value = f64> {
-    (-PI..=PI).prop_filter("in (-pi, pi]", |v| *v > -PI)
-}
-
-pub fn demonstrations() -> impl Strategy<Value = Demonstration> {
-    let frame = (
-        (finite(), finite()),
-        yaw(),
-        yaw(),
-        (finite(), finite(), finite()),
-        (finite(), finite()),
-        (finite(), finite()),
-    );
-    (
-        prop::collection::vec(-1e9f64..1e9, 2..30),
-        prop::collection::vec(frame, 30),
-        ".*",
-    )
-        .prop_filter_map("two distinct times", |(mut times, frames, source)| {
-            times.sort_by(f64::total_cmp);
-            times.dedup_by(|a, b| a == b);
-            if times.len() < 2 {
-                return None;
-            }
-            let frames = times
-                .iter()
-                .zip(frames)
-                .map(|(&t, (b, by, hy, h, v, s))| Frame {
-                    t,
-                    body: Point2::new(b.0, b.1),
-                    body_yaw: by,
-                    head_yaw: hy,
-                    hand: Point3::new(h.0, h.1, h.2),
-                    visitor: Point2::new(v.0, v.1),
-                    stand: Point2::new(s.0, s.1),
-                })
-                .collect();
-            Some(Demonstration {
-                version: 1,
-                source,
-                frames,
-            })
-        })
-}
-
-fn bits(d: &Demonstration) -> Vec<u64> {
-    d.frames
-        .iter()
-        .flat_map(|f| flat_values(f).map(f64::to_bits))
-        .collect()
-}
-
 proptest! {
     #[test]
-    fn csv_round_trip_is_exact(demo in demonstrations()) {
+    fn csv_round_trip_is_exact(demo in common::demonstrations(-1e9f64..1e9)) {
         let mut bytes = Vec::new();
         prop_assert!(save_csv(&demo, &mut bytes).is_ok());
         let back = read_csv(bytes.as_slice(), &LoadOptions::default());
@@ -509,7 +454,7 @@ proptest! {
         let back = back.unwrap_or_else(|_| demo.clone());
         prop_assert_eq!(&back.source, &demo.source);
         prop_assert_eq!(back.version, 1);
-        prop_assert_eq!(bits(&back), bits(&demo));
+        prop_assert_eq!(common::bits(&back), common::bits(&demo));
     }
 
     #[test]

@@ -1,11 +1,12 @@
 //! JSON demonstration files: round trip, dropouts as `null`, error messages.
 
-use std::f64::consts::PI;
 use std::path::Path;
 
-use lrpd_core::demo::{flat_values, read_json, save_json, Demonstration, Frame, LoadOptions};
+use lrpd_core::demo::{read_json, save_json, Demonstration, Frame, LoadOptions};
 use nalgebra::{Point2, Point3};
 use proptest::prelude::*;
+
+mod common;
 
 fn frame_json(t: &str, hand: &str) -> String {
     format!(
@@ -174,72 +175,16 @@ fn writer_output_is_one_frame_per_line() {
     );
 }
 
-fn finite() -> impl Strategy<Value = f64> {
-    any::<f64>().prop_filter("finite", |v| v.is_finite())
-}
-
-fn yaw() -> impl Strategy<Value = f64> {
-    (-PI..=PI).prop_filter("in (-pi, pi]", |v| *v > -PI)
-}
-
-fn demonstrations() -> impl Strategy<Value = Demonstration> {
-    let frame = (
-        (finite(), finite()),
-        yaw(),
-        yaw(),
-        (finite(), finite(), finite()),
-        (finite(), finite()),
-        (finite(), finite()),
-    );
-    (
-        prop::collection::vec(any::<f64>().prop_filter("finite", |v| v.is_finite()), 2..30),
-        prop::collection::vec(frame, 30),
-        ".*",
-    )
-        .prop_filter_map("two distinct times", |(mut times, frames, source)| {
-            times.sort_by(f64::total_cmp);
-            times.dedup_by(|a, b| a == b);
-            if times.len() < 2 {
-                return None;
-            }
-            let frames = times
-                .iter()
-                .zip(frames)
-                .map(|(&t, (b, by, hy, h, v, s))| Frame {
-                    t,
-                    body: Point2::new(b.0, b.1),
-                    body_yaw: by,
-                    head_yaw: hy,
-                    hand: Point3::new(h.0, h.1, h.2),
-                    visitor: Point2::new(v.0, v.1),
-                    stand: Point2::new(s.0, s.1),
-                })
-                .collect();
-            Some(Demonstration {
-                version: 1,
-                source,
-                frames,
-            })
-        })
-}
-
-fn bits(d: &Demonstration) -> Vec<u64> {
-    d.frames
-        .iter()
-        .flat_map(|f| flat_values(f).map(f64::to_bits))
-        .collect()
-}
-
 proptest! {
     #[test]
-    fn json_round_trip_is_exact(demo in demonstrations()) {
+    fn json_round_trip_is_exact(demo in common::demonstrations(common::finite())) {
         let mut bytes = Vec::new();
         prop_assert!(save_json(&demo, &mut bytes).is_ok());
         let back = read_json(bytes.as_slice(), &LoadOptions::default());
         prop_assert!(back.is_ok(), "{:?}", back.err().map(|e| e.to_string()));
         let back = back.unwrap_or_else(|_| demo.clone());
         prop_assert_eq!(&back.source, &demo.source);
-        prop_assert_eq!(bits(&back), bits(&demo));
+        prop_assert_eq!(common::bits(&back), common::bits(&demo));
     }
 
     #[test]

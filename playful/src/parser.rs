@@ -560,25 +560,27 @@ impl Parser {
 
     /// Each of these returns the condition and its number of levels.
     fn or_cond(&mut self) -> PResult<(Cond, usize)> {
-        let (mut left, mut height) = self.and_cond()?;
-        while self.at_kw(Keyword::Or) {
-            let op = self.bump();
-            let (right, h) = self.and_cond()?;
-            height = height.max(h) + 1;
-            self.check_levels(height, op.span)?;
-            left = Cond::Or(Box::new(left), Box::new(right));
-        }
-        Ok((left, height))
+        self.left_assoc(Keyword::Or, Self::and_cond, Cond::Or)
     }
 
     fn and_cond(&mut self) -> PResult<(Cond, usize)> {
-        let (mut left, mut height) = self.unary()?;
-        while self.at_kw(Keyword::And) {
+        self.left_assoc(Keyword::And, Self::unary, Cond::And)
+    }
+
+    /// `operand { kw operand }`, folded to the left.
+    fn left_assoc(
+        &mut self,
+        kw: Keyword,
+        operand: fn(&mut Self) -> PResult<(Cond, usize)>,
+        make: fn(Box<Cond>, Box<Cond>) -> Cond,
+    ) -> PResult<(Cond, usize)> {
+        let (mut left, mut height) = operand(self)?;
+        while self.at_kw(kw) {
             let op = self.bump();
-            let (right, h) = self.unary()?;
+            let (right, h) = operand(self)?;
             height = height.max(h) + 1;
             self.check_levels(height, op.span)?;
-            left = Cond::And(Box::new(left), Box::new(right));
+            left = make(Box::new(left), Box::new(right));
         }
         Ok((left, height))
     }
