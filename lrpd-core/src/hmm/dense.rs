@@ -46,6 +46,12 @@ pub fn viterbi_dense(
         });
     }
     let t_len = emissions.t();
+    if let (Some(pi), Some(a)) = (
+        two_state_pair(log_pi),
+        two_state_matrix(transitions.log_matrix(), k),
+    ) {
+        return Ok(two_state(pi, emissions.as_slice(), a));
+    }
     let mut lattice = vec![0.0; emissions.as_slice().len()];
     forward(
         log_pi,
@@ -89,27 +95,6 @@ fn forward_with<const W: usize>(
             *d = p + b;
         }
     }
-    if let Some([a00, a01, a10, a11]) = two_state_matrix(a, k) {
-        // The paper's binary activation HMM: registers only, no blocks.
-        let (mut d0, mut d1) = match *first {
-            [d0, d1] => (d0, d1),
-            _ => return,
-        };
-        for (cur, b) in rest.chunks_exact_mut(2).zip(rows) {
-            let (Some(&b0), Some(&b1)) = (b.first(), b.get(1)) else {
-                break;
-            };
-            let (x, y) = (d0 + a00, d1 + a10);
-            let n0 = if y > x { y } else { x } + b0;
-            let (x, y) = (d0 + a01, d1 + a11);
-            let n1 = if y > x { y } else { x } + b1;
-            if let [c0, c1] = cur {
-                (*c0, *c1) = (n0, n1);
-            }
-            (d0, d1) = (n0, n1);
-        }
-        return;
-    }
     let mut prev: &[f64] = first;
     for b in rows {
         let Some((cur, tail)) = std::mem::take(&mut rest).split_at_mut_checked(k) else {
@@ -122,6 +107,48 @@ fn forward_with<const W: usize>(
         prev = cur;
         rest = tail;
     }
+}
+
+/// The paper's binary activation HMM (K = 2): scores in two registers and
+/// one byte of backpointers per step (bit `s` set when state `s`'s
+/// predecessor is state 1), filled during the forward pass from the same
+/// comparisons that pick the maxima; the backward pass only follows bits.
+///
+/// Ties go to state 0, as in the general decoder.
+fn two_state(log_pi: [f64; 2], emissions: &[f64], [a00, a01, a10, a11]: [f64; 4]) -> ViterbiPath {
+    let mut rows = emissions.chunks_exact(2);
+    let (mut d0, mut d1) = match rows.next() {
+        Some([b0, b1]) => (log_pi[0] + b0, log_pi[1] + b1),
+        _ => (log_pi[0], log_pi[1]),
+    };
+    let mut back = Vec::with_capacity(rows.len());
+    for b in rows {
+        let [b0, b1] = b else { break };
+        let (x, y) = (d0 + a00, d1 + a10);
+        let from1_to0 = y > x;
+        let n0 = if from1_to0 { y } else { x } + b0;
+        let (x, y) = (d0 + a01, d1 + a11);
+        let from1_to1 = y > x;
+        let n1 = if from1_to1 { y } else { x } + b1;
+        back.push(u8::from(from1_to0) | (u8::from(from1_to1) << 1));
+        (d0, d1) = (n0, n1);
+    }
+    let (mut state, log_prob) = if d1 > d0 { (1usize, d1) } else { (0, d0) };
+    let mut states = vec![0usize; back.len() + 1];
+    if let Some(s) = states.last_mut() {
+        *s = state;
+    }
+    for (slot, bits) in states.iter_mut().rev().skip(1).zip(back.iter().rev()) {
+        state = usize::from((bits >> state) & 1);
+        *slot = state;
+    }
+    ViterbiPath { states, log_prob }
+}
+
+/// The two start log-probabilities, `None` for other sizes.
+#[inline(always)]
+fn two_state_pair(log_pi: &[f64]) -> Option<[f64; 2]> {
+    log_pi.try_into().ok()
 }
 
 /// The four log-probabilities of a 2-state matrix, `None` for other sizes.
@@ -328,6 +355,38 @@ mod tests {
             }
         }
         lattice
+    }
+
+    /// The two-state decoder gives the general decoder's path and score
+    /// (lattice + recomputed predecessors), ties and impossible states
+    /// included.
+    #[test]
+    fn two_state_matches_the_general_decoder() {
+        let mut x: u64 = 0x9E37_79B9;
+        let mut next = move || {
+            x = x
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            match x >> 60 {
+                0 => f64::NEG_INFINITY,
+                r if r < 7 => -f64::from(u32::try_from(r % 2).unwrap_or(0)),
+                _ => -((x >> 11) as f64) / 9_007_199_254_740_992.0 * 4.0,
+            }
+        };
+        for t_len in (1..=40).chain([257, 1000]) {
+            for _ in 0..20 {
+                let log_pi = [next(), next()];
+                let a = [next(), next(), next(), next()];
+                let emissions: Vec<f64> = (0..t_len * 2).map(|_| next()).collect();
+                let mut lattice = vec![0.0; t_len * 2];
+                forward_with::<8>(&log_pi, &emissions, &a, 2, &mut lattice);
+                let at = [a[0], a[2], a[1], a[3]];
+                let expected = backtrack(&lattice, &at, 2, t_len);
+                let got = two_state(log_pi, &emissions, a);
+                assert_eq!(got.states, expected.states, "T = {t_len}");
+                assert_eq!(got.log_prob.to_bits(), expected.log_prob.to_bits());
+            }
+        }
     }
 
     /// Every compiled kernel available on this CPU gives the definition's
