@@ -8,7 +8,8 @@
 use lrpd_core::compare::compare;
 use playful::{Library, Program};
 use stand_sim::record::{MocapNoise, Recording};
-use stand_sim::{scenario, visitor::Behavior};
+use stand_sim::scenario::{self, DemonstratorSetup};
+use stand_sim::{visitor::Behavior, WorldConfig};
 
 struct Outcome {
     comparison: lrpd_core::compare::Comparison,
@@ -51,9 +52,24 @@ fn accuracy(rec: &Recording, learned: &lrpd_core::Learned) -> Vec<(String, f64)>
 }
 
 fn run(path: &str, seed: u64) -> Outcome {
+    let world = WorldConfig::default();
+    run_from(path, &DemonstratorSetup::beside_stand(&world), seed)
+}
+
+fn run_from(path: &str, setup: &DemonstratorSetup, seed: u64) -> Outcome {
     let truth = program(path);
-    let rec = scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
-        .expect("demonstration");
+    let world = WorldConfig::default();
+    let mut visitor =
+        scenario::demonstration_visitor(Behavior::Approach, &world, seed).expect("visitor");
+    let rec = scenario::demonstrate_from(
+        &truth,
+        &world,
+        &mut visitor,
+        setup,
+        seed,
+        &MocapNoise::seeded(seed),
+    )
+    .expect("demonstration");
     let frames = &rec.demonstration.frames;
     let duration = frames.last().map(|f| f.t).unwrap_or(0.0) - frames[0].t;
     let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())
@@ -170,18 +186,32 @@ fn listing_3_agreement() {
     assert_agreement(&o, 0.7, 0.8);
 }
 
-/// Demonstrator 1 (Listing 2). Its `wheels_translation_freeze` while standing
-/// at the intercept point is physically the same as `go_toward intercept`
-/// after arrival, so the learner cannot tell them apart (see the issue note).
+/// Demonstrator 1's strategy as a complete script (Listing 2), recovered to
+/// the bar. Its `wheels_translation_freeze` follows `go_toward intercept`:
+/// a demonstrator who has already arrived at the intercept stands still
+/// under both, so the switch is only visible when they are still walking
+/// there as the visitor reaches 2.6 m — the set-up from the entrance at a
+/// stroll. (Seed 3's visitor, at 0.15 m/s, arrives just as the demonstrator
+/// does: the freeze is then invisible and the learner writes `go_toward
+/// intercept` down to 2.1 m.)
 #[test]
-fn demonstrator_1_strategy() {
+fn demonstrator_1_strategy_is_recovered() {
+    let setup = DemonstratorSetup::from_entrance(&WorldConfig::default());
+    for seed in [1, 2, 4] {
+        assert_recovered(&run_from("examples/scripts/demonstrator1.pf", &setup, seed));
+    }
+}
+
+/// The same strategy demonstrated from beside the stand: the demonstrator
+/// reaches the intercept within two seconds and then stands still for
+/// fifteen, so the freeze cannot be told from `go_toward intercept` after
+/// arrival; everything else is recovered.
+#[test]
+fn demonstrator_1_from_beside_the_stand() {
     let o = run("examples/scripts/demonstrator1.pf", 1);
-    assert_eq!(
-        o.comparison.branches[0], o.comparison.branches[1],
-        "{}",
-        o.learned
-    );
-    assert_agreement(&o, 0.7, 0.8);
+    assert_eq!(o.comparison.missing, ["go_stop"], "{}", o.learned);
+    assert!(o.comparison.extra.is_empty(), "{}", o.learned);
+    assert_agreement(&o, 0.85, 0.8);
 }
 
 /// The paper's uniform transitions against the sticky default, on the same

@@ -179,13 +179,23 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// yaw. φ is the yaw rate; the ideal one is the turning controller's
 /// k·e, limited to `max_yaw_rate` (turning that reduces the error). The
 /// rate residual is scaled by σ_ω (`sigma_yaw_rate`) plus half the ideal
-/// rate, because people turn with their own gain, and the heading error
-/// itself counts with the wide σ_heading so that facing away from T never fits.
+/// rate, because people turn with their own gain. The heading error itself
+/// counts with the wide σ_heading, so that facing away from T never fits —
+/// except in the share the body is already turning toward T: turning at the
+/// ideal rate (a turn from one target to the next) costs no heading
+/// penalty, so the whole turn is explained by the target it ends on rather
+/// than by whichever other target it sweeps past.
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
     let rate = (f.yaw_rate - ideal) / (p.sigma_yaw_rate + 0.5 * ideal.abs());
-    rate * rate + (e / p.sigma_heading).powi(2)
+    let progress = if ideal.abs() > p.sigma_yaw_rate {
+        (f.yaw_rate / ideal).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let heading = (e / p.sigma_heading) * (1.0 - progress);
+    rate * rate + heading * heading
 }
 
 /// `turn_stop`. Geometry: the body's yaw rate ω; ideal 0; r = |ω| / σ_ω.

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use clap::Parser;
 use playful::Program;
-use stand_sim::scenario::{demonstrate, demonstrate_with};
-use stand_sim::{MocapNoise, Recording, WorldConfig};
+use stand_sim::scenario::{demonstrate_from, demonstration_visitor, DemonstratorSetup};
+use stand_sim::{MocapNoise, Pose, Recording, WorldConfig};
 
 use crate::error::{CliError, Result};
 use crate::input::{self, parse_visitor, VisitorSpec};
@@ -38,17 +38,56 @@ pub struct Args {
     /// A library declaration file (default: the built-in Pepper library).
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// Where the demonstrator starts, `x,y,yaw` (metres, radians; default:
+    /// beside the stand, `4.7,2.2,0`).
+    #[arg(long, value_parser = parse_pose, value_name = "X,Y,YAW")]
+    pub start: Option<Pose>,
+    /// The demonstrator's walking pace, m/s (default: a human's full 1.3).
+    #[arg(long, value_name = "M/S")]
+    pub pace: Option<f64>,
 }
 
-/// The recording of a demonstrator executing `program` for `visitor`.
-pub fn record(program: &Program, visitor: &VisitorSpec, seed: u64) -> Result<Recording> {
+/// clap value parser for `--start`: three comma-separated finite numbers.
+fn parse_pose(s: &str) -> std::result::Result<Pose, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, y, yaw] = parts.as_slice() else {
+        return Err(format!(
+            "expected `x,y,yaw` (three numbers), found {} field(s)",
+            parts.len()
+        ));
+    };
+    let number = |name: &str, v: &str| -> std::result::Result<f64, String> {
+        match v.parse::<f64>() {
+            Ok(n) if n.is_finite() => Ok(n),
+            _ => Err(format!("{name}: `{v}` is not a finite number")),
+        }
+    };
+    Ok(Pose::new(
+        number("x", x)?,
+        number("y", y)?,
+        number("yaw", yaw)?,
+    ))
+}
+
+/// The recording of a demonstrator set up as `setup` executing `program`
+/// for `visitor`.
+pub fn record(
+    program: &Program,
+    visitor: &VisitorSpec,
+    setup: &DemonstratorSetup,
+    seed: u64,
+) -> Result<Recording> {
     let noise = MocapNoise::seeded(seed);
+    let world = WorldConfig::default();
     let rec = match visitor {
-        VisitorSpec::Scripted(b) => demonstrate(program, *b, seed, &noise),
+        VisitorSpec::Scripted(b) => {
+            let mut v = demonstration_visitor(*b, &world, seed)
+                .map_err(|e| CliError::input(e.to_string()))?;
+            demonstrate_from(program, &world, &mut v, setup, seed, &noise)
+        }
         VisitorSpec::Track(path) => {
-            let world = WorldConfig::default();
             let mut v = input::track_visitor(path, &world)?;
-            demonstrate_with(program, &world, &mut v, seed, &noise)
+            demonstrate_from(program, &world, &mut v, setup, seed, &noise)
         }
     };
     rec.map_err(|e| CliError::input(e.to_string()))
@@ -58,7 +97,14 @@ pub fn record(program: &Program, visitor: &VisitorSpec, seed: u64) -> Result<Rec
 pub fn run(args: &Args) -> Result<()> {
     let library = input::library(args.library.as_deref())?;
     let program = input::script(&args.script, &library)?;
-    let rec = record(&program, &args.visitor, args.seed)?;
+    let mut setup = DemonstratorSetup::beside_stand(&WorldConfig::default());
+    if let Some(start) = args.start {
+        setup.start = start;
+    }
+    if let Some(pace) = args.pace {
+        setup.pace = pace;
+    }
+    let rec = record(&program, &args.visitor, &setup, args.seed)?;
     output::write_atomic(&args.output, rec.mocap.to_csv_string().as_bytes())?;
     if let Some(labels) = &args.labels {
         output::write_atomic(labels, rec.labels_csv_string().as_bytes())?;

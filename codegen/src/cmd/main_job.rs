@@ -4,11 +4,15 @@
 //! The demonstration (`codegen/data/demonstrator1.csv`) is the simulator's
 //! human demonstrator executing demonstrator 1's strategy — the paper's
 //! Listing 2 as a complete script (`examples/scripts/demonstrator1.pf`) —
-//! for an approaching visitor, made with
+//! for an approaching visitor, the demonstrator walking in from the
+//! entrance at a stroll (`stand_sim::scenario::DemonstratorSetup::from_entrance`:
+//! the strategy's freeze is only visible while they are still on their way
+//! to the intercept), made with
 //!
 //! ```text
 //! cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf \
-//!     --visitor approach --seed 1 -o codegen/data/demonstrator1.csv
+//!     --visitor approach --seed 1 --start 0.5,2.5,0 --pace 0.15 \
+//!     -o codegen/data/demonstrator1.csv
 //! ```
 //!
 //! (a test regenerates it and compares). The job learns a script from it,
