@@ -11,7 +11,7 @@
 
 use crate::features::FrameFeatures;
 use crate::hmm::{viterbi_structured, Emissions, Transitions};
-use crate::inverse::{log_emission, Association, InverseParams, Primitive};
+use crate::inverse::{log_emissions_into, Association, InverseParams, Primitive};
 use playful::Library;
 
 /// The default self-transition probability of the sticky HMM.
@@ -92,15 +92,9 @@ pub fn detect(
     transitions: &Transitions,
     merge: &SegmentMerge,
 ) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let mut blocks = std::iter::once(features.to_vec());
-    detect_blocks(
-        &mut blocks,
-        features.len(),
-        library,
-        params,
-        transitions,
-        merge,
-    )
+    let mut tables = EmissionTables::new(library, params, features.len())?;
+    tables.push(features, params);
+    tables.decode(transitions, merge)
 }
 
 /// Frames per block when a demonstration is processed block by block.
@@ -130,76 +124,119 @@ pub fn detect_demo(
     let n = demo.frames.len();
     let mut ts = Vec::with_capacity(n);
     let mut ds = Vec::with_capacity(n);
-    let blocks = (0..n).step_by(BLOCK_FRAMES).map(|start| {
-        let block = crate::features::compute_range(demo, start, start + BLOCK_FRAMES);
+    let mut tables = EmissionTables::new(library, params, n)?;
+    let mut block = Vec::with_capacity(BLOCK_FRAMES);
+    let mut scratch = crate::features::FeatureScratch::default();
+    for start in (0..n).step_by(BLOCK_FRAMES) {
+        crate::features::compute_range_into(
+            demo,
+            start,
+            start + BLOCK_FRAMES,
+            &mut block,
+            &mut scratch,
+        );
         ts.extend(block.iter().map(|f| f.t));
         ds.extend(block.iter().map(|f| f.d));
-        block
-    });
-    let activations = detect_blocks(blocks, n, library, params, transitions, merge)?;
+        tables.push(&block, params);
+    }
     Ok(Detected {
-        activations,
+        activations: tables.decode(transitions, merge)?,
         t: ts,
         d: ds,
     })
 }
 
-/// The shared detection: one pass over the feature blocks fills every
-/// resource's emission matrix (associations, then the idle state), then
-/// each resource is decoded and cleaned up.
-fn detect_blocks<B: AsRef<[FrameFeatures]>>(
-    blocks: impl Iterator<Item = B>,
+/// Every resource's emission matrix (T × K, its associations then the idle
+/// state), filled block by block, then decoded.
+struct EmissionTables {
+    assoc: Vec<Vec<(usize, Association)>>,
+    idle: f64,
+    data: Vec<Vec<f64>>,
     n: usize,
-    library: &Library,
-    params: &InverseParams,
-    transitions: &Transitions,
-    merge: &SegmentMerge,
-) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let assoc = associations(library)?;
-    let idle = -0.5 * params.idle_residual * params.idle_residual;
-    let mut data: Vec<Vec<f64>> = assoc
-        .iter()
-        .map(|states| Vec::with_capacity(n * (states.len() + 1)))
-        .collect();
-    for block in blocks {
-        for f in block.as_ref() {
-            for (states, d) in assoc.iter().zip(&mut data) {
+}
+
+impl EmissionTables {
+    /// Empty tables for `n` frames.
+    fn new(library: &Library, params: &InverseParams, n: usize) -> Result<Self, ActivationError> {
+        let assoc = associations(library)?;
+        let idle = -0.5 * params.idle_residual * params.idle_residual;
+        if !idle.is_finite() {
+            return Err(ActivationError::Decode(format!(
+                "the idle residual must be finite, found {}",
+                params.idle_residual
+            )));
+        }
+        let data = assoc
+            .iter()
+            .map(|states| {
                 if states.is_empty() {
-                    continue;
+                    Vec::new()
+                } else {
+                    Vec::with_capacity(n * (states.len() + 1))
                 }
-                for (_, a) in states {
-                    d.push(log_emission(*a, f, params));
-                }
-                d.push(idle);
+            })
+            .collect();
+        Ok(Self {
+            assoc,
+            idle,
+            data,
+            n,
+        })
+    }
+
+    /// Appends the rows of `block`: one association (column) at a time, so
+    /// the primitive's inverse model is chosen once per column, not per cell.
+    fn push(&mut self, block: &[FrameFeatures], params: &InverseParams) {
+        for (states, d) in self.assoc.iter().zip(&mut self.data) {
+            if states.is_empty() {
+                continue;
+            }
+            let k = states.len() + 1;
+            let base = d.len();
+            d.resize(base + block.len() * k, self.idle);
+            let rows = d.get_mut(base..).unwrap_or_default();
+            for (j, (_, a)) in states.iter().enumerate() {
+                let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
+                log_emissions_into(*a, block, params, column);
             }
         }
     }
-    let mut out = Vec::new();
-    for (r, (states, data)) in assoc.into_iter().zip(data).enumerate() {
-        if states.is_empty() {
-            continue;
+
+    /// Decodes each resource and cleans its path up.
+    fn decode(
+        self,
+        transitions: &Transitions,
+        merge: &SegmentMerge,
+    ) -> Result<Vec<ResourceActivations>, ActivationError> {
+        let n = self.n;
+        let mut out = Vec::new();
+        for (r, (states, data)) in self.assoc.into_iter().zip(self.data).enumerate() {
+            if states.is_empty() {
+                continue;
+            }
+            let k = states.len() + 1;
+            let em = Emissions::from_finite(n, k, data)
+                .map_err(|e| ActivationError::Decode(e.to_string()))?;
+            let log_pi = vec![-(k as f64).ln(); k];
+            let path = viterbi_structured(&log_pi, &em, transitions)
+                .map_err(|e| ActivationError::Decode(e.to_string()))?;
+            let mut states_path = path.states;
+            merge_short_segments(
+                &mut states_path,
+                em.as_slice(),
+                k,
+                merge.min_frames,
+                merge.max_loss,
+            );
+            out.push(ResourceActivations {
+                resource: r,
+                states,
+                path: states_path,
+                log_prob: path.log_prob,
+            });
         }
-        let k = states.len() + 1;
-        let em = Emissions::new(n, k, data).map_err(|e| ActivationError::Decode(e.to_string()))?;
-        let log_pi = vec![-(k as f64).ln(); k];
-        let path = viterbi_structured(&log_pi, &em, transitions)
-            .map_err(|e| ActivationError::Decode(e.to_string()))?;
-        let mut states_path = path.states;
-        merge_short_segments(
-            &mut states_path,
-            em.as_slice(),
-            k,
-            merge.min_frames,
-            merge.max_loss,
-        );
-        out.push(ResourceActivations {
-            resource: r,
-            states,
-            path: states_path,
-            log_prob: path.log_prob,
-        });
+        Ok(out)
     }
-    Ok(out)
 }
 
 /// Clean-up of the decoded path: a short segment that a neighbouring

@@ -130,11 +130,36 @@ pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
 /// are taken from the block's own running sums, so they may differ from
 /// [`compute`]'s in the last bits.
 pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<FrameFeatures> {
+    let mut out = Vec::new();
+    compute_range_into(demo, start, end, &mut out, &mut FeatureScratch::default());
+    out
+}
+
+/// Working buffers of [`compute_range_into`], kept between blocks so a
+/// long recording is processed without allocating per block.
+#[derive(Debug, Default)]
+pub struct FeatureScratch {
+    yaw_sc: Vec<(f64, f64)>,
+    rel: Vec<Vector3<f64>>,
+    pos: Vec<Vector3<f64>>,
+    pos_sq: Vec<f64>,
+    kpos: Vec<Vector3<f64>>,
+}
+
+/// [`compute_range`] into `out` (cleared first), reusing `scratch`.
+pub fn compute_range_into(
+    demo: &Demonstration,
+    start: usize,
+    end: usize,
+    out: &mut Vec<FrameFeatures>,
+    scratch: &mut FeatureScratch,
+) {
+    out.clear();
     let frames = &demo.frames;
     let n = frames.len();
     let end = end.min(n);
     if start >= end {
-        return Vec::new();
+        return;
     }
     let dt = if n > 1 {
         (frames[n - 1].t - frames[0].t) / (n as f64 - 1.0)
@@ -148,16 +173,23 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
     let halo = w.max(dw) / 2 + 1;
     let lo = start.saturating_sub(halo);
     let hi = (end + halo).min(n);
-    let yaw_sc: Vec<(f64, f64)> = frames[lo..hi]
-        .iter()
-        .map(|f| f.body_yaw.sin_cos())
-        .collect();
-    let rel: Vec<Vector3<f64>> = frames[lo..hi]
-        .iter()
-        .zip(&yaw_sc)
-        .map(|(f, sc)| hand_in_body(f, *sc))
-        .collect();
-    let mut out = Vec::with_capacity(end - start);
+    let FeatureScratch {
+        yaw_sc,
+        rel,
+        pos,
+        pos_sq,
+        kpos,
+    } = scratch;
+    yaw_sc.clear();
+    yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
+    rel.clear();
+    rel.extend(
+        frames[lo..hi]
+            .iter()
+            .zip(yaw_sc.iter())
+            .map(|(f, sc)| hand_in_body(f, *sc)),
+    );
+    out.reserve(end - start);
     for i in start..end {
         let a = i.saturating_sub(half);
         let b = (i + half).min(n - 1);
@@ -209,9 +241,12 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
     // Sliding-window hand statistics, centred, with running sums over
     // lo..hi (indices below are local to lo): O(frames).
     let m = rel.len();
-    let mut pos = vec![Vector3::zeros(); m + 1];
-    let mut pos_sq = vec![0.0; m + 1];
-    let mut kpos = vec![Vector3::zeros(); m + 1];
+    pos.clear();
+    pos.resize(m + 1, Vector3::zeros());
+    pos_sq.clear();
+    pos_sq.resize(m + 1, 0.0);
+    kpos.clear();
+    kpos.resize(m + 1, Vector3::zeros());
     for (i, r) in rel.iter().enumerate() {
         pos[i + 1] = pos[i] + r;
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
@@ -236,7 +271,6 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
             o.hand_drift_speed = (cov / var_k).norm() / dt.max(1e-9);
         }
     }
-    out
 }
 
 /// `atan2(y, x)` to within 2e-5 rad, several times faster than the libm

@@ -288,6 +288,39 @@ pub fn log_emission(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64
     }
 }
 
+/// [`log_emission`] of `a` for every frame of `frames`, written into
+/// `cells` in order (as many as both have). The primitive's model is chosen
+/// once, outside the loop, so each model runs in a loop of its own.
+pub fn log_emissions_into<'c>(
+    a: Association,
+    frames: &[FrameFeatures],
+    p: &InverseParams,
+    cells: impl Iterator<Item = &'c mut f64>,
+) {
+    #[inline(always)]
+    fn run<'c>(
+        frames: &[FrameFeatures],
+        cells: impl Iterator<Item = &'c mut f64>,
+        model: impl Fn(&FrameFeatures) -> f64,
+    ) {
+        for (cell, f) in cells.zip(frames) {
+            let r2 = model(f);
+            *cell = if r2.is_finite() { -0.5 * r2 } else { -1e6 };
+        }
+    }
+    let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);
+    match a.primitive {
+        Primitive::TurnToward => run(frames, cells, |f| turn_toward(f, t, p)),
+        Primitive::TurnStop => run(frames, cells, |f| turn_stop(f, p)),
+        Primitive::GoToward => run(frames, cells, |f| go_toward(f, t, p)),
+        Primitive::GoStop => run(frames, cells, |f| go_stop(f, p)),
+        Primitive::LookAt => run(frames, cells, |f| look_at(f, t, p)),
+        Primitive::PointToward => run(frames, cells, |f| point_toward(f, t, p)),
+        Primitive::Waving => run(frames, cells, |f| waving(f, p)),
+        Primitive::ArmFreeze => run(frames, cells, |f| arm_freeze(f, p)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -79,7 +79,7 @@ proptest! {
 
     #[test]
     fn structured_and_dense_agree_exactly_even_with_ties(
-        (log_pi, rows) in problem(1..7),
+        (log_pi, rows) in problem(1..18),
         stay in prop_oneof![Just(0.0), Just(1.0), Just(0.5), 0.0f64..=1.0],
         uniform in any::<bool>(),
     ) {

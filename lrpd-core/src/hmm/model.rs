@@ -11,10 +11,17 @@ pub const MAX_STATES: usize = u32::MAX as usize;
 
 /// Checks a slice of log-probabilities: no NaN and no +∞.
 pub(crate) fn check_log_probs(what: &'static str, values: &[f64]) -> Result<(), HmmError> {
-    match values
-        .iter()
-        .position(|v| v.is_nan() || *v == f64::INFINITY)
-    {
+    // `!(v < +∞)` holds exactly for NaN and +∞. Branch-free over chunks of
+    // eight, so the scan of a long emission matrix vectorises; the position
+    // is only searched for once something is wrong.
+    let bad = |v: &f64| !(*v < f64::INFINITY);
+    let mut chunks = values.chunks_exact(8);
+    let any_bad = (&mut chunks).any(|c| c.iter().fold(false, |acc, v| acc | bad(v)))
+        || chunks.remainder().iter().any(bad);
+    if !any_bad {
+        return Ok(());
+    }
+    match values.iter().position(bad) {
         Some(index) => Err(HmmError::InvalidLogProb {
             what,
             index,
@@ -51,6 +58,28 @@ impl Emissions {
             });
         }
         check_log_probs("emissions", &data)?;
+        Ok(Self { k, t, data })
+    }
+
+    /// Wraps `data` that its builder made finite by construction (the
+    /// learner's emission tables: non-finite residuals are already mapped
+    /// to a large finite penalty), skipping the scan of every value that
+    /// [`Emissions::new`] makes — on an hour of demonstration that scan
+    /// alone reads 60 MB. The shape is still checked; a stray NaN would only
+    /// make the decoded path meaningless, never unsafe.
+    pub(crate) fn from_finite(t: usize, k: usize, data: Vec<f64>) -> Result<Self, HmmError> {
+        if k == 0 {
+            return Err(HmmError::NoStates);
+        }
+        let expected = t.checked_mul(k).ok_or(HmmError::TooLarge { t, k })?;
+        if data.len() != expected {
+            return Err(HmmError::DimensionMismatch {
+                what: "emissions",
+                expected,
+                found: data.len(),
+            });
+        }
+        debug_assert!(check_log_probs("emissions", &data).is_ok());
         Ok(Self { k, t, data })
     }
 

@@ -134,6 +134,10 @@ fn decode_small<const K: usize>(
         }
     }
     let mut back: Vec<[u8; K]> = Vec::with_capacity(t_len.saturating_sub(1));
+    if stay >= other {
+        sticky_steps::<K>(rows, &mut delta, &mut back, stay, other);
+        return finish_small(delta, &back, t_len);
+    }
     for row in rows {
         let mut moved = [0.0f64; K];
         for (m, d) in moved.iter_mut().zip(&delta) {
@@ -181,6 +185,54 @@ fn decode_small<const K: usize>(
         delta = next;
         back.push(bp);
     }
+    finish_small(delta, &back, t_len)
+}
+
+/// The forward steps of [`decode_small`] when staying is at least as likely
+/// as moving (sticky or uniform transitions). Then the best state `j1`
+/// keeps itself (`delta[j1] + s ≥ delta[j1] + o ≥` every other candidate,
+/// also after rounding), and any other state `j` compares its own score
+/// with `j1`'s only — no runner-up to track, and the per-state choice is
+/// branch-free. Ties resolve as in the general kernel: to `j1` when it has
+/// the lower index, to `j` otherwise.
+#[inline(always)]
+fn sticky_steps<const K: usize>(
+    rows: std::slice::ChunksExact<'_, f64>,
+    delta: &mut [f64; K],
+    back: &mut Vec<[u8; K]>,
+    stay: f64,
+    other: f64,
+) {
+    for row in rows {
+        let (mut j1, mut v1) = (0usize, delta[0] + other);
+        for (i, d) in delta.iter().enumerate().skip(1) {
+            let m = d + other;
+            if m > v1 {
+                (j1, v1) = (i, m);
+            }
+        }
+        let mut next = [0.0f64; K];
+        let mut bp = [0u8; K];
+        for (j, ((n, p), (d, b))) in next
+            .iter_mut()
+            .zip(bp.iter_mut())
+            .zip(delta.iter().zip(row))
+            .enumerate()
+        {
+            let own = d + stay;
+            let moves = j != j1 && (v1 > own || (v1 == own && j1 < j));
+            *n = if moves { v1 } else { own } + b;
+            // K <= 16: every index fits a byte.
+            *p = if moves { j1 as u8 } else { j as u8 };
+        }
+        *delta = next;
+        back.push(bp);
+    }
+}
+
+/// The end of [`decode_small`]: the best final state (lowest index on
+/// ties) and the path back through the one-byte backpointers.
+fn finish_small<const K: usize>(delta: [f64; K], back: &[[u8; K]], t_len: usize) -> ViterbiPath {
     let (mut last, mut best) = (0usize, delta[0]);
     for (i, &d) in delta.iter().enumerate().skip(1) {
         if d > best {
