@@ -11,17 +11,10 @@ pub const MAX_STATES: usize = u32::MAX as usize;
 
 /// Checks a slice of log-probabilities: no NaN and no +∞.
 pub(crate) fn check_log_probs(what: &'static str, values: &[f64]) -> Result<(), HmmError> {
-    // `!(v < +∞)` holds exactly for NaN and +∞. Branch-free over chunks of
-    // eight, so the scan of a long emission matrix vectorises; the position
-    // is only searched for once something is wrong.
-    let bad = |v: &f64| !(*v < f64::INFINITY);
-    let mut chunks = values.chunks_exact(8);
-    let any_bad = (&mut chunks).any(|c| c.iter().fold(false, |acc, v| acc | bad(v)))
-        || chunks.remainder().iter().any(bad);
-    if !any_bad {
-        return Ok(());
-    }
-    match values.iter().position(bad) {
+    match values
+        .iter()
+        .position(|v| v.is_nan() || *v == f64::INFINITY)
+    {
         Some(index) => Err(HmmError::InvalidLogProb {
             what,
             index,
