@@ -204,12 +204,14 @@ fn sticky_steps<const K: usize>(
     other: f64,
 ) {
     for row in rows {
+        // Branch-free argmax (selects, not jumps: the best state changes
+        // unpredictably on noisy emissions).
         let (mut j1, mut v1) = (0usize, delta[0] + other);
         for (i, d) in delta.iter().enumerate().skip(1) {
             let m = d + other;
-            if m > v1 {
-                (j1, v1) = (i, m);
-            }
+            let better = m > v1;
+            j1 = if better { i } else { j1 };
+            v1 = if better { m } else { v1 };
         }
         let mut next = [0.0f64; K];
         let mut bp = [0u8; K];
@@ -220,7 +222,7 @@ fn sticky_steps<const K: usize>(
             .enumerate()
         {
             let own = d + stay;
-            let moves = j != j1 && (v1 > own || (v1 == own && j1 < j));
+            let moves = (j != j1) & ((v1 > own) | ((v1 == own) & (j1 < j)));
             *n = if moves { v1 } else { own } + b;
             // K <= 16: every index fits a byte.
             *p = if moves { j1 as u8 } else { j as u8 };
