@@ -526,3 +526,34 @@ fn trace_sweeps_a_feature() {
     assert_status(&o, 1);
     assert!(stderr(&o).contains("no feature `q`"));
 }
+
+#[test]
+fn demonstrate_set_up_is_checked() {
+    let dir = tmp();
+    let out = dir.path().join("demo.csv");
+    let script = scripts("demonstrator1.pf");
+    let base = [
+        "demonstrate",
+        s(&script),
+        "--visitor",
+        "approach",
+        "-o",
+        s(&out),
+    ];
+    // A malformed pose is a usage error.
+    let o = run(&[&base[..], &["--start", "1,2"]].concat());
+    assert_status(&o, 2);
+    assert!(stderr(&o).contains("x,y,yaw"), "{}", stderr(&o));
+    // Out-of-range values are bad input, and nothing is written.
+    let o = run(&[&base[..], &["--pace", "0"]].concat());
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("pace"), "{}", stderr(&o));
+    let o = run(&[&base[..], &["--start", "9,1,0"]].concat());
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("start"), "{}", stderr(&o));
+    assert!(!out.exists());
+    // A walk from the entrance at a stroll.
+    let o = run(&[&base[..], &["--start", "0.5,2.5,0", "--pace", "0.15"]].concat());
+    assert_status(&o, 0);
+    assert!(out.exists());
+}
