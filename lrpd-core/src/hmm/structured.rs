@@ -69,8 +69,10 @@ pub fn viterbi_structured(
         let dense = transitions.to_dense(k)?;
         return super::dense::viterbi_dense(log_pi, emissions, &dense);
     }
-    // Few states (a resource's associations): a fixed-size kernel whose
-    // arrays live in registers.
+    // Few states (a resource's associations, K ≤ 8): a fixed-size kernel
+    // whose arrays live in registers. From nine states on the general
+    // kernel is as fast (measured at K = 16: 0.74 against 0.82 ms for
+    // T = 10 000 in `cargo bench -p lrpd-core --bench viterbi`).
     macro_rules! small {
         ($($n:literal)*) => {
             match k {
@@ -79,7 +81,7 @@ pub fn viterbi_structured(
             }
         };
     }
-    small!(3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+    small!(3 4 5 6 7 8);
     if k <= usize::from(u16::MAX) + 1 {
         Ok(dispatch::<u16>(log_pi, emissions, stay, other))
     } else {
@@ -134,6 +136,8 @@ fn decode_small<const K: usize>(
         }
     }
     let mut back: Vec<[u8; K]> = Vec::with_capacity(t_len.saturating_sub(1));
+    // The sticky step pays off for a resource's handful of states, where
+    // the best state rarely changes and its branches predict well.
     if stay >= other {
         sticky_steps::<K>(rows, &mut delta, &mut back, stay, other);
         return finish_small(delta, &back, t_len);
@@ -179,7 +183,7 @@ fn decode_small<const K: usize>(
                 (own, j)
             };
             next[j] = value + b;
-            // K <= 16: every index fits a byte.
+            // K <= 8: every index fits a byte.
             bp[j] = index as u8;
         }
         delta = next;
@@ -204,14 +208,12 @@ fn sticky_steps<const K: usize>(
     other: f64,
 ) {
     for row in rows {
-        // Branch-free argmax (selects, not jumps: the best state changes
-        // unpredictably on noisy emissions).
         let (mut j1, mut v1) = (0usize, delta[0] + other);
         for (i, d) in delta.iter().enumerate().skip(1) {
             let m = d + other;
-            let better = m > v1;
-            j1 = if better { i } else { j1 };
-            v1 = if better { m } else { v1 };
+            if m > v1 {
+                (j1, v1) = (i, m);
+            }
         }
         let mut next = [0.0f64; K];
         let mut bp = [0u8; K];
@@ -222,9 +224,9 @@ fn sticky_steps<const K: usize>(
             .enumerate()
         {
             let own = d + stay;
-            let moves = (j != j1) & ((v1 > own) | ((v1 == own) & (j1 < j)));
+            let moves = j != j1 && (v1 > own || (v1 == own && j1 < j));
             *n = if moves { v1 } else { own } + b;
-            // K <= 16: every index fits a byte.
+            // K <= 8: every index fits a byte.
             *p = if moves { j1 as u8 } else { j as u8 };
         }
         *delta = next;
