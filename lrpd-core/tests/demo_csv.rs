@@ -262,7 +262,14 @@ fn ragged_rows_are_rejected() {
     r[1].push_str(",99");
     assert_eq!(
         err(&file(&r), &LoadOptions::default()),
-        "demo.csv:4: invalid CSV: row has 13 fields but the header has 12"
+        "demo.csv:4: invalid CSV: row has 13 fields but the header has 12: field 13 (`99`) has no header column"
+    );
+    let mut r = rows(3);
+    let cut = r[2].rfind(',').unwrap_or(0);
+    r[2].truncate(cut);
+    assert_eq!(
+        err(&file(&r), &LoadOptions::default()),
+        "demo.csv:5: column 'stand_y': invalid CSV: row has 11 fields but the header has 12: no value from here on"
     );
 }
 

@@ -149,13 +149,30 @@ fn read_table(text: &str, source: String) -> Result<RawTable, DemoError> {
         let record = record.map_err(csv_error)?;
         let line = line_of(&record);
         if record.len() != header.len() {
-            return Err(DemoError::Csv {
-                loc: Box::new(Location::at(Row::Line(line))),
-                message: format!(
-                    "row has {} fields but the header has {}",
-                    record.len(),
-                    header.len()
+            let counts = format!(
+                "row has {} fields but the header has {}",
+                record.len(),
+                header.len()
+            );
+            // Point at the first field that has no partner: a header column
+            // with no value, or a value with no header column.
+            let (loc, message) = match header.get(record.len()) {
+                Some(name) => (
+                    Location::cell(Row::Line(line), name),
+                    format!("{counts}: no value from here on"),
                 ),
+                None => (
+                    Location::at(Row::Line(line)),
+                    format!(
+                        "{counts}: field {} (`{}`) has no header column",
+                        header.len() + 1,
+                        record.get(header.len()).unwrap_or("")
+                    ),
+                ),
+            };
+            return Err(DemoError::Csv {
+                loc: Box::new(loc),
+                message,
             });
         }
         let mut values: RawRow = [None; NUM_COLUMNS];
