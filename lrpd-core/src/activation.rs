@@ -9,8 +9,8 @@
 //! the `activation_accuracy_uniform_vs_sticky` test, which asserts it and
 //! prints both figures).
 
-use crate::features::FrameFeatures;
-use crate::hmm::{viterbi_structured, Emissions, Transitions};
+use crate::features::{compute_range_into, FeatureScratch, FrameFeatures};
+use crate::hmm::{HmmError, StreamingViterbi, Transitions};
 use crate::inverse::{log_emissions_into, Association, InverseParams, Primitive};
 use playful::Library;
 
@@ -92,9 +92,8 @@ pub fn detect(
     transitions: &Transitions,
     merge: &SegmentMerge,
 ) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let mut tables = EmissionTables::new(library, params, features.len())?;
-    tables.push(features, params);
-    tables.decode(transitions, merge)
+    let mut source = Precomputed(features);
+    detect_from(&mut source, library, params, transitions, merge, |_| {})
 }
 
 /// Frames per block when a demonstration is processed block by block.
@@ -111,9 +110,13 @@ pub struct Detected {
     pub d: Vec<f64>,
 }
 
-/// Decodes every resource's activations of a demonstration, computing its
-/// features block by block ([`BLOCK_FRAMES`]) so that memory holds the
-/// emissions, not every frame's features.
+/// Decodes every resource's activations of a demonstration in one pass over
+/// blocks of [`BLOCK_FRAMES`] frames: each block's features are computed,
+/// turned into each resource's emission rows and fed to that resource's
+/// [`StreamingViterbi`], then dropped. Memory holds the backpointers (one
+/// byte per state and frame), never every frame's features or the whole
+/// emission matrices; the segment clean-up recomputes the emissions of the
+/// few short segments it looks at.
 pub fn detect_demo(
     demo: &crate::demo::Demonstration,
     library: &Library,
@@ -124,118 +127,189 @@ pub fn detect_demo(
     let n = demo.frames.len();
     let mut ts = Vec::with_capacity(n);
     let mut ds = Vec::with_capacity(n);
-    let mut tables = EmissionTables::new(library, params, n)?;
-    let mut block = Vec::with_capacity(BLOCK_FRAMES);
-    let mut scratch = crate::features::FeatureScratch::default();
-    for start in (0..n).step_by(BLOCK_FRAMES) {
-        crate::features::compute_range_into(
-            demo,
-            start,
-            start + BLOCK_FRAMES,
-            &mut block,
-            &mut scratch,
-        );
+    let mut source = DemoFeatures {
+        demo,
+        scratch: FeatureScratch::default(),
+    };
+    let activations = detect_from(&mut source, library, params, transitions, merge, |block| {
         ts.extend(block.iter().map(|f| f.t));
         ds.extend(block.iter().map(|f| f.d));
-        tables.push(&block, params);
-    }
+    })?;
     Ok(Detected {
-        activations: tables.decode(transitions, merge)?,
+        activations,
         t: ts,
         d: ds,
     })
 }
 
-/// Every resource's emission matrix (T × K, its associations then the idle
-/// state), filled block by block, then decoded.
-struct EmissionTables {
-    assoc: Vec<Vec<(usize, Association)>>,
-    idle: f64,
-    data: Vec<Vec<f64>>,
-    n: usize,
+/// Where detection takes frame features from.
+trait FeatureSource {
+    /// Number of frames.
+    fn frames(&self) -> usize;
+    /// The features of frames `start..end` (clipped) into `out`.
+    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>);
 }
 
-impl EmissionTables {
-    /// Empty tables for `n` frames.
-    fn new(library: &Library, params: &InverseParams, n: usize) -> Result<Self, ActivationError> {
-        let assoc = associations(library)?;
-        let idle = -0.5 * params.idle_residual * params.idle_residual;
-        if !idle.is_finite() {
-            return Err(ActivationError::Decode(format!(
-                "the idle residual must be finite, found {}",
-                params.idle_residual
-            )));
-        }
-        let data = assoc
-            .iter()
-            .map(|states| {
-                if states.is_empty() {
-                    Vec::new()
-                } else {
-                    Vec::with_capacity(n * (states.len() + 1))
-                }
-            })
-            .collect();
-        Ok(Self {
-            assoc,
-            idle,
-            data,
-            n,
-        })
-    }
+/// Features computed from a demonstration on demand.
+struct DemoFeatures<'a> {
+    demo: &'a crate::demo::Demonstration,
+    scratch: FeatureScratch,
+}
 
-    /// Appends the rows of `block`: one association (column) at a time, so
-    /// the primitive's inverse model is chosen once per column, not per cell.
-    fn push(&mut self, block: &[FrameFeatures], params: &InverseParams) {
-        for (states, d) in self.assoc.iter().zip(&mut self.data) {
-            if states.is_empty() {
-                continue;
-            }
-            let k = states.len() + 1;
-            let base = d.len();
-            d.resize(base + block.len() * k, self.idle);
-            let rows = d.get_mut(base..).unwrap_or_default();
-            for (j, (_, a)) in states.iter().enumerate() {
-                let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
-                log_emissions_into(*a, block, params, column);
-            }
-        }
+impl FeatureSource for DemoFeatures<'_> {
+    fn frames(&self) -> usize {
+        self.demo.frames.len()
     }
+    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
+        compute_range_into(self.demo, start, end, out, &mut self.scratch);
+    }
+}
 
-    /// Decodes each resource and cleans its path up.
-    fn decode(
-        self,
-        transitions: &Transitions,
-        merge: &SegmentMerge,
-    ) -> Result<Vec<ResourceActivations>, ActivationError> {
-        let n = self.n;
-        let mut out = Vec::new();
-        for (r, (states, data)) in self.assoc.into_iter().zip(self.data).enumerate() {
-            if states.is_empty() {
-                continue;
-            }
+/// Features computed beforehand.
+struct Precomputed<'a>(&'a [FrameFeatures]);
+
+impl FeatureSource for Precomputed<'_> {
+    fn frames(&self) -> usize {
+        self.0.len()
+    }
+    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
+        out.clear();
+        out.extend_from_slice(self.0.get(start..end.min(self.0.len())).unwrap_or_default());
+    }
+}
+
+/// The shared detection: features block by block into every resource's
+/// streaming decoder (`each_block` sees every block once, in order), then
+/// each resource's path is finished and cleaned up.
+fn detect_from(
+    source: &mut impl FeatureSource,
+    library: &Library,
+    params: &InverseParams,
+    transitions: &Transitions,
+    merge: &SegmentMerge,
+    mut each_block: impl FnMut(&[FrameFeatures]),
+) -> Result<Vec<ResourceActivations>, ActivationError> {
+    let decode = |e: HmmError| ActivationError::Decode(e.to_string());
+    let assoc = associations(library)?;
+    let idle = -0.5 * params.idle_residual * params.idle_residual;
+    if !idle.is_finite() {
+        return Err(ActivationError::Decode(format!(
+            "the idle residual must be finite, found {}",
+            params.idle_residual
+        )));
+    }
+    let n = source.frames();
+    let mut streams = Vec::with_capacity(assoc.len());
+    for states in &assoc {
+        streams.push(if states.is_empty() {
+            None
+        } else {
             let k = states.len() + 1;
-            let em = Emissions::from_finite(n, k, data)
-                .map_err(|e| ActivationError::Decode(e.to_string()))?;
             let log_pi = vec![-(k as f64).ln(); k];
-            let path = viterbi_structured(&log_pi, &em, transitions)
-                .map_err(|e| ActivationError::Decode(e.to_string()))?;
-            let mut states_path = path.states;
-            merge_short_segments(
-                &mut states_path,
-                em.as_slice(),
-                k,
-                merge.min_frames,
-                merge.max_loss,
-            );
-            out.push(ResourceActivations {
-                resource: r,
-                states,
-                path: states_path,
-                log_prob: path.log_prob,
-            });
+            Some(StreamingViterbi::new(&log_pi, transitions, n).map_err(decode)?)
+        });
+    }
+    let mut block = Vec::with_capacity(BLOCK_FRAMES);
+    let mut rows = Vec::new();
+    for start in (0..n).step_by(BLOCK_FRAMES) {
+        source.range(start, start + BLOCK_FRAMES, &mut block);
+        each_block(&block);
+        for (states, stream) in assoc.iter().zip(&mut streams) {
+            if let Some(stream) = stream {
+                emission_rows(states, &block, params, idle, &mut rows);
+                stream.push(&rows).map_err(decode)?;
+            }
         }
-        Ok(out)
+    }
+    let mut out = Vec::new();
+    for (r, (states, stream)) in assoc.into_iter().zip(streams).enumerate() {
+        let Some(stream) = stream else { continue };
+        let k = states.len() + 1;
+        let path = stream.finish().map_err(decode)?;
+        let mut states_path = path.states;
+        // The clean-up only ever reads frames of segments that are short
+        // now: their rows are recomputed, the rest never materialise.
+        let mut short = ShortRows::default();
+        for (a, b) in short_segments(&states_path, merge.min_frames) {
+            source.range(a, b, &mut block);
+            emission_rows(&states, &block, params, idle, &mut rows);
+            short.add(a, b, &rows);
+        }
+        merge_short_segments_with(
+            &mut states_path,
+            |t| short.row(t, k),
+            merge.min_frames,
+            merge.max_loss,
+        );
+        out.push(ResourceActivations {
+            resource: r,
+            states,
+            path: states_path,
+            log_prob: path.log_prob,
+        });
+    }
+    Ok(out)
+}
+
+/// One resource's emission rows for `block` into `rows` (its associations,
+/// then the idle state): one association (column) at a time, so each
+/// primitive's inverse model runs in a loop of its own.
+fn emission_rows(
+    states: &[(usize, Association)],
+    block: &[FrameFeatures],
+    params: &InverseParams,
+    idle: f64,
+    rows: &mut Vec<f64>,
+) {
+    let k = states.len() + 1;
+    rows.clear();
+    rows.resize(block.len() * k, idle);
+    for (j, (_, a)) in states.iter().enumerate() {
+        let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
+        log_emissions_into(*a, block, params, column);
+    }
+}
+
+/// The `[start, end)` frame ranges of the segments of `path` shorter than
+/// `min_frames`.
+fn short_segments(path: &[usize], min_frames: usize) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for i in 1..=path.len() {
+        if i == path.len() || path[i] != path[start] {
+            if i - start < min_frames {
+                out.push((start, i));
+            }
+            start = i;
+        }
+    }
+    out
+}
+
+/// Emission rows of some frame ranges (ascending, disjoint).
+#[derive(Debug, Default)]
+struct ShortRows {
+    /// `(start, end, offset into data)`.
+    spans: Vec<(usize, usize, usize)>,
+    data: Vec<f64>,
+}
+
+impl ShortRows {
+    /// Adds the rows of frames `start..end`.
+    fn add(&mut self, start: usize, end: usize, rows: &[f64]) {
+        self.spans.push((start, end, self.data.len()));
+        self.data.extend_from_slice(rows);
+    }
+
+    /// Frame `t`'s row of width `k`, if `t` lies in a stored range.
+    fn row(&self, t: usize, k: usize) -> Option<&[f64]> {
+        let i = self.spans.partition_point(|s| s.1 <= t);
+        let &(start, end, offset) = self.spans.get(i)?;
+        if t < start || t >= end {
+            return None;
+        }
+        let at = offset + (t - start) * k;
+        self.data.get(at..at + k)
     }
 }
 
@@ -255,6 +329,8 @@ pub struct SegmentMerge {
 
 /// Relabels short segments (see [`SegmentMerge`]) to their cheaper
 /// neighbour until no short segment can be relabelled within the loss bound.
+///
+/// `log_b` is the T × K emission matrix (row-major).
 pub fn merge_short_segments(
     path: &mut [usize],
     log_b: &[f64],
@@ -262,7 +338,22 @@ pub fn merge_short_segments(
     min_frames: usize,
     max_loss: f64,
 ) {
-    if path.is_empty() || k == 0 || min_frames == 0 {
+    if k == 0 {
+        return;
+    }
+    merge_short_segments_with(path, |t| log_b.get(t * k..t * k + k), min_frames, max_loss);
+}
+
+/// [`merge_short_segments`] with the emission row of frame `t` given by
+/// `row(t)`. Only frames of segments shorter than `min_frames` (in the
+/// path as given) are ever asked for; a missing row counts as zeros.
+pub fn merge_short_segments_with<'r>(
+    path: &mut [usize],
+    row: impl Fn(usize) -> Option<&'r [f64]>,
+    min_frames: usize,
+    max_loss: f64,
+) {
+    if path.is_empty() || min_frames == 0 {
         return;
     }
     // Segments as (start, end exclusive, label).
@@ -277,9 +368,8 @@ pub fn merge_short_segments(
     let loss_of = |a: usize, b: usize, from: usize, to: usize| -> f64 {
         (a..b)
             .map(|t| {
-                let row = t * k;
-                log_b.get(row + from).copied().unwrap_or(0.0)
-                    - log_b.get(row + to).copied().unwrap_or(0.0)
+                let r = row(t).unwrap_or_default();
+                r.get(from).copied().unwrap_or(0.0) - r.get(to).copied().unwrap_or(0.0)
             })
             .sum::<f64>()
             / (b - a) as f64

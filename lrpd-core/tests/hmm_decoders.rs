@@ -2,8 +2,8 @@
 //! reference decoder (including ties), input validation, known answers.
 
 use lrpd_core::hmm::{
-    viterbi, viterbi_dense, viterbi_structured, DenseTransitions, Emissions, HmmError, Transitions,
-    ViterbiPath,
+    viterbi, viterbi_dense, viterbi_structured, DenseTransitions, Emissions, HmmError,
+    StreamingViterbi, Transitions, ViterbiPath,
 };
 use proptest::prelude::*;
 
@@ -76,6 +76,36 @@ fn same(a: &ViterbiPath, b: &ViterbiPath) -> bool {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn streaming_matches_structured_for_any_blocks(
+        (log_pi, rows) in problem(1..11),
+        stay in prop_oneof![Just(0.0), Just(1.0), Just(0.5), 0.0f64..=1.0],
+        uniform in any::<bool>(),
+        cuts in prop::collection::vec(0usize..12, 0..4),
+    ) {
+        let k = log_pi.len();
+        let transitions = if uniform { Transitions::Uniform } else { Transitions::Sticky { stay } };
+        let whole = viterbi_structured(&log_pi, &emissions(&rows), &transitions);
+        let mut stream = StreamingViterbi::new(&log_pi, &transitions, rows.len());
+        prop_assert!(whole.is_ok() && stream.is_ok());
+        let flat: Vec<f64> = rows.concat();
+        let mut bounds: Vec<usize> = cuts.iter().map(|c| c.min(&rows.len()) * k).collect();
+        bounds.push(0);
+        bounds.push(flat.len());
+        bounds.sort_unstable();
+        if let Ok(stream) = stream.as_mut() {
+            for w in bounds.windows(2) {
+                prop_assert!(stream.push(&flat[w[0]..w[1]]).is_ok());
+            }
+        }
+        let (w, s) = match (whole, stream.and_then(StreamingViterbi::finish)) {
+            (Ok(w), Ok(s)) => (w, s),
+            (w, s) => return Err(TestCaseError::fail(format!("{w:?} / {s:?}"))),
+        };
+        prop_assert_eq!(&w.states, &s.states);
+        prop_assert_eq!(w.log_prob.to_bits(), s.log_prob.to_bits());
+    }
 
     #[test]
     fn structured_and_dense_agree_exactly_even_with_ties(

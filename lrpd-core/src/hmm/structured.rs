@@ -131,20 +131,43 @@ fn decode_small<const K: usize>(
     let mut rows = emissions.as_slice().chunks_exact(K);
     let mut delta = [f64::NEG_INFINITY; K];
     if let Some(first) = rows.next() {
-        for ((d, p), b) in delta.iter_mut().zip(log_pi).zip(first) {
-            *d = p + b;
-        }
+        delta = first_small::<K>(log_pi, first);
     }
-    let mut back: Vec<[u8; K]> = Vec::with_capacity(t_len.saturating_sub(1));
+    let mut back: Vec<u8> = Vec::with_capacity(t_len.saturating_sub(1) * K);
+    steps_small::<K>(rows, &mut delta, &mut back, stay, other);
+    finish_small(delta, &back, t_len)
+}
+
+/// The scores of the first observation, `log_pi + b_0`.
+#[inline(always)]
+pub(crate) fn first_small<const K: usize>(log_pi: &[f64], first: &[f64]) -> [f64; K] {
+    let mut delta = [f64::NEG_INFINITY; K];
+    for ((d, p), b) in delta.iter_mut().zip(log_pi).zip(first) {
+        *d = p + b;
+    }
+    delta
+}
+
+/// The forward steps of [`decode_small`] over `rows` (K values each),
+/// appending K one-byte backpointers per step to `back`.
+#[inline(always)]
+pub(crate) fn steps_small<const K: usize>(
+    rows: std::slice::ChunksExact<'_, f64>,
+    delta: &mut [f64; K],
+    back: &mut Vec<u8>,
+    stay: f64,
+    other: f64,
+) {
     // The sticky step pays off for a resource's handful of states, where
     // the best state rarely changes and its branches predict well.
     if stay >= other {
-        sticky_steps::<K>(rows, &mut delta, &mut back, stay, other);
-        return finish_small(delta, &back, t_len);
+        sticky_steps::<K>(rows, delta, back, stay, other);
+        return;
     }
+    let mut delta_now = *delta;
     for row in rows {
         let mut moved = [0.0f64; K];
-        for (m, d) in moved.iter_mut().zip(&delta) {
+        for (m, d) in moved.iter_mut().zip(&delta_now) {
             *m = d + other;
         }
         // Best other predecessor and the runner-up in one pass, both the
@@ -163,7 +186,7 @@ fn decode_small<const K: usize>(
         let mut next = [0.0f64; K];
         let mut bp = [0u8; K];
         for j in 0..K {
-            let own = delta[j] + stay;
+            let own = delta_now[j] + stay;
             let b = row.get(j).copied().unwrap_or(f64::NEG_INFINITY);
             let (value, index) = if j == j1 {
                 if j2 != usize::MAX && (v2 > own || (v2 == own && j2 < j1)) {
@@ -186,10 +209,10 @@ fn decode_small<const K: usize>(
             // K <= 8: every index fits a byte.
             bp[j] = index as u8;
         }
-        delta = next;
-        back.push(bp);
+        delta_now = next;
+        back.extend_from_slice(&bp);
     }
-    finish_small(delta, &back, t_len)
+    *delta = delta_now;
 }
 
 /// The forward steps of [`decode_small`] when staying is at least as likely
@@ -203,7 +226,7 @@ fn decode_small<const K: usize>(
 fn sticky_steps<const K: usize>(
     rows: std::slice::ChunksExact<'_, f64>,
     delta: &mut [f64; K],
-    back: &mut Vec<[u8; K]>,
+    back: &mut Vec<u8>,
     stay: f64,
     other: f64,
 ) {
@@ -230,13 +253,18 @@ fn sticky_steps<const K: usize>(
             *p = if moves { j1 as u8 } else { j as u8 };
         }
         *delta = next;
-        back.push(bp);
+        back.extend_from_slice(&bp);
     }
 }
 
 /// The end of [`decode_small`]: the best final state (lowest index on
 /// ties) and the path back through the one-byte backpointers.
-fn finish_small<const K: usize>(delta: [f64; K], back: &[[u8; K]], t_len: usize) -> ViterbiPath {
+pub(crate) fn finish_small<const K: usize>(
+    delta: [f64; K],
+    back: &[u8],
+    t_len: usize,
+) -> ViterbiPath {
+    let (back, _) = back.as_chunks::<K>();
     let (mut last, mut best) = (0usize, delta[0]);
     for (i, &d) in delta.iter().enumerate().skip(1) {
         if d > best {
