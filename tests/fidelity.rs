@@ -214,6 +214,34 @@ fn demonstrator_1_from_beside_the_stand() {
     assert_agreement(&o, 0.85, 0.8);
 }
 
+/// A second classifier plugs in through `learn_with`: the depth-limited
+/// decision tree over `d` recovers demonstrator 2's strategy to the same bar.
+#[test]
+fn tree_classifier_plugs_in() {
+    let truth = program("examples/scripts/demonstrator2.pf");
+    for seed in [1, 3] {
+        let rec =
+            scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
+                .expect("demonstration");
+        let tree = lrpd_core::evaluate::TreeClassifier::default();
+        let learned = lrpd_core::learn_with(
+            &rec.demonstration,
+            &Library::pepper(),
+            &Default::default(),
+            &tree,
+        )
+        .expect("learning succeeds");
+        let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
+        let c = compare(&learned.program, &truth, lo, hi, 0.01);
+        println!(
+            "=== tree classifier, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
+            learned.text, c.structure_match, c.max_boundary_error_m
+        );
+        assert!(c.structure_match, "{}", learned.text);
+        assert!(c.max_boundary_error_m <= 0.15, "{}", learned.text);
+    }
+}
+
 /// The paper's uniform transitions against the sticky default, on the same
 /// recordings: mean frame accuracy over resources and scripts.
 #[test]

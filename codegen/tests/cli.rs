@@ -557,3 +557,28 @@ fn demonstrate_set_up_is_checked() {
     assert_status(&o, 0);
     assert!(out.exists());
 }
+
+#[test]
+fn learn_with_the_tree_classifier() {
+    let dir = tmp();
+    let script = dir.path().join("tree.pf");
+    let demo = demo_csv(dir.path());
+    let o = run(&["learn", s(&demo), "-o", s(&script), "--classifier", "tree"]);
+    assert_status(&o, 0);
+    assert!(
+        stdout(&o).contains("targeting stand: go_toward"),
+        "{}",
+        stdout(&o)
+    );
+    assert_status(&run(&["check", s(&script)]), 0);
+    let o = run(&[
+        "learn",
+        s(&demo),
+        "-o",
+        s(&script),
+        "--classifier",
+        "forest",
+    ]);
+    assert_status(&o, 2);
+    assert!(stderr(&o).contains("interval"), "{}", stderr(&o));
+}

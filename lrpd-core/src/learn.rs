@@ -93,11 +93,24 @@ pub struct Learned {
 }
 
 /// Learns a script from `demo` for `library` (the Pepper library, or one
-/// whose primitives and targets the inverse models know).
+/// whose primitives and targets the inverse models know), with the
+/// options' [`IntervalClassifier`].
 pub fn learn(
     demo: &Demonstration,
     library: &Library,
     options: &LearnOptions,
+) -> Result<Learned, LearnError> {
+    learn_with(demo, library, options, &options.classifier)
+}
+
+/// [`learn`] with any evaluation classifier (e.g.
+/// [`TreeClassifier`](crate::evaluate::TreeClassifier)); `options.classifier`
+/// is not used.
+pub fn learn_with(
+    demo: &Demonstration,
+    library: &Library,
+    options: &LearnOptions,
+    classifier: &dyn Classifier,
 ) -> Result<Learned, LearnError> {
     if demo.frames.len() < 2 {
         return Err(LearnError::TooShort(demo.frames.len()));
@@ -145,7 +158,7 @@ pub fn learn(
         .iter()
         .map(|ra| (ra.path.as_slice(), ra.states.len()))
         .collect();
-    let all_domains = options.classifier.fit_resources(samples, &paths);
+    let all_domains = classifier.fit_resources(samples, &paths);
     let mut flat = Vec::new();
     for (ra, domains) in acts.iter().zip(all_domains) {
         let mut counts = vec![0usize; ra.states.len() + 1];

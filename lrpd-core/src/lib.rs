@@ -16,4 +16,4 @@ pub mod inverse;
 pub mod learn;
 pub mod report;
 
-pub use learn::{learn, LearnError, LearnOptions, Learned};
+pub use learn::{learn, learn_with, LearnError, LearnOptions, Learned};

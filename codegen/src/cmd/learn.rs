@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use lrpd_core::demo::Demonstration;
+use lrpd_core::evaluate::{Classifier, TreeClassifier};
 use lrpd_core::{LearnOptions, Learned};
 use playful::Library;
 
@@ -32,15 +33,39 @@ pub struct Args {
     /// Also write the learning report as JSON (a directory when DEMO is one).
     #[arg(long, value_name = "REPORT.json")]
     pub report: Option<PathBuf>,
+    /// The evaluation classifier: `interval` (the paper's intervals of d,
+    /// majority per bin) or `tree` (a depth-limited decision tree over d).
+    #[arg(long, value_enum, default_value_t = ClassifierKind::Interval)]
+    pub classifier: ClassifierKind,
 }
 
-/// Learns from `demo` with tolerance Δ; `name` names the input in errors.
-pub fn learn(demo: &Demonstration, tolerance: f64, name: &str) -> Result<Learned> {
+/// Which evaluation classifier learns the `whenever` conditions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ClassifierKind {
+    /// `lrpd_core::evaluate::IntervalClassifier` (default).
+    Interval,
+    /// `lrpd_core::evaluate::TreeClassifier`, depth 3.
+    Tree,
+}
+
+/// Learns from `demo` with tolerance Δ and `classifier`; `name` names the
+/// input in errors.
+pub fn learn(
+    demo: &Demonstration,
+    tolerance: f64,
+    classifier: ClassifierKind,
+    name: &str,
+) -> Result<Learned> {
     let options = LearnOptions {
         tolerance,
         ..LearnOptions::default()
     };
-    lrpd_core::learn(demo, &Library::pepper(), &options)
+    let tree = TreeClassifier::default();
+    let classifier: &dyn Classifier = match classifier {
+        ClassifierKind::Interval => &options.classifier,
+        ClassifierKind::Tree => &tree,
+    };
+    lrpd_core::learn_with(demo, &Library::pepper(), &options, classifier)
         .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
 }
 
@@ -55,10 +80,11 @@ fn learn_file(
     demo_path: &Path,
     script: &Path,
     report: Option<&Path>,
-    tolerance: f64,
+    args: &Args,
 ) -> Result<Learned> {
     let demo = input::demonstration(demo_path)?;
-    let learned = learn(&demo, tolerance, &demo_path.display().to_string())?;
+    let name = demo_path.display().to_string();
+    let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
     let json = report.map(|_| report_json(&learned)).transpose()?;
     output::write_atomic(script, learned.text.as_bytes())?;
     if let (Some(path), Some(json)) = (report, json) {
@@ -100,12 +126,7 @@ pub fn run(args: &Args) -> Result<()> {
         )));
     }
     if !args.demo.is_dir() {
-        let learned = learn_file(
-            &args.demo,
-            &args.output,
-            args.report.as_deref(),
-            args.tolerance,
-        )?;
+        let learned = learn_file(&args.demo, &args.output, args.report.as_deref(), args)?;
         say_raw!("{}", learned.text);
         eprintln!(
             "wrote {} (fit {:.1}%)",
@@ -150,7 +171,7 @@ pub fn run(args: &Args) -> Result<()> {
         progress.start(&file.display().to_string());
         let script = args.output.join(format!("{stem}.pf"));
         let report = args.report.as_ref().map(|r| r.join(format!("{stem}.json")));
-        match learn_file(file, &script, report.as_deref(), args.tolerance) {
+        match learn_file(file, &script, report.as_deref(), args) {
             Ok(l) => progress.println(&format!(
                 "{} -> {} (fit {:.1}%)",
                 file.display(),

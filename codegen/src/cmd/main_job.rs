@@ -135,7 +135,12 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let demo = read_csv(DEMONSTRATION.as_bytes(), &LoadOptions::default())
         .map_err(|e| CliError::input(format!("{DEMONSTRATION_NAME}: {e}")))?;
-    let learned = learn::learn(&demo, args.tolerance, DEMONSTRATION_NAME)?;
+    let learned = learn::learn(
+        &demo,
+        args.tolerance,
+        learn::ClassifierKind::Interval,
+        DEMONSTRATION_NAME,
+    )?;
     let library = Library::pepper();
     let truth = input::compile("examples/scripts/demonstrator1.pf", TRUTH, &library)?;
     let fidelity = score::score(&learned.program, &truth, &score_cmd::all_scenarios(), SEED)?;

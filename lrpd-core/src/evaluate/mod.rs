@@ -7,9 +7,15 @@
 //! narrower than `min_width` (so a few mislabelled frames at segment edges
 //! change nothing), and returns the runs of active bins as closed intervals;
 //! a run that reaches the end of the range the demonstration covered is left
-//! open (`d > a` or `d < b`). Other classifiers plug in through [`Classifier`].
+//! open (`d > a` or `d < b`). Other classifiers plug in through
+//! [`Classifier`] (and [`learn_with`](crate::learn::learn_with)); the crate
+//! has a second one, [`TreeClassifier`], a depth-limited decision tree.
 
 use serde::{Deserialize, Serialize};
+
+mod tree;
+
+pub use tree::TreeClassifier;
 
 /// Where an evaluation is true, on one feature: a sorted list of disjoint
 /// intervals; `-inf` / `+inf` ends mean "open" (`d < b`, `d > a`).
