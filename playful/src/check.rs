@@ -47,6 +47,7 @@ use crate::ast::{self, Script, Statement, Value};
 use crate::diag::Diagnostic;
 use crate::ir::{compare_paths, BranchInfo, Cond, Node, NodeKind, PriorityClause, Program};
 use crate::library::{literal_of, Library, Literal, NameKind, ParamDecl};
+use crate::printer::bound;
 use crate::span::Span;
 use crate::suggest;
 
@@ -792,10 +793,15 @@ impl<'a> Checker<'a> {
                             *span,
                             format!(
                                 "empty interval: the lower bound {} is above the upper bound {}",
-                                lo.value, hi.value
+                                bound(lo.value),
+                                bound(hi.value)
                             ),
                         )
-                        .help(format!("did you mean `[{}, {}]`?", hi.value, lo.value)),
+                        .help(format!(
+                            "did you mean `[{}, {}]`?",
+                            bound(hi.value),
+                            bound(lo.value)
+                        )),
                     );
                     return Err(());
                 }

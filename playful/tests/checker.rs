@@ -293,11 +293,11 @@ fn empty_interval() {
     let d = one("waving, whenever d in [3, 2]\n", &pepper());
     assert_eq!(
         d.message,
-        "empty interval: the lower bound 3 is above the upper bound 2"
+        "empty interval: the lower bound 3.0 is above the upper bound 2.0"
     );
     assert_eq!(at(&d), (1, 23));
     assert_eq!(d.span.end - d.span.start, "[3, 2]".len());
-    assert_eq!(d.help.as_deref(), Some("did you mean `[2, 3]`?"));
+    assert_eq!(d.help.as_deref(), Some("did you mean `[2.0, 3.0]`?"));
     // A single point is not empty.
     compile("waving, whenever d in [2, 2]\n", &pepper());
     // In a priority condition too.
@@ -485,7 +485,7 @@ arm_freeze, whenever dist < 2
             (
                 2,
                 23,
-                "empty interval: the lower bound 4 is above the upper bound 3".to_string()
+                "empty interval: the lower bound 4.0 is above the upper bound 3.0".to_string()
             ),
             (3, 1, "`go_toward` needs a target".to_string()),
             (4, 18, "unknown primitive or branch `arm_freez`".to_string()),
