@@ -82,11 +82,12 @@ impl DemonstratorSetup {
         }
     }
 
-    /// Starting near the entrance (0.5 m from the entrance and the far
-    /// wall, facing the end wall) and strolling at a slow visitor's pace,
-    /// 0.15 m/s: the demonstrator walks to the stand area as the visitor
-    /// approaches and is still walking when the visitor is 2.6 m from the
-    /// stand.
+    /// Starting near the entrance, on the stand's side of the corridor
+    /// (0.5 m from the entrance and from that wall, facing the end wall),
+    /// and strolling at a slow visitor's pace, 0.15 m/s: the demonstrator
+    /// walks to the stand area as the visitor approaches, and for all but
+    /// the slowest demonstration visitors is still on the way to the
+    /// intercept point when the visitor is 2.6 m from the stand.
     pub fn from_entrance(world: &WorldConfig) -> Self {
         Self {
             start: Pose::new(0.5, world.corridor_width - 0.5, 0.0),
