@@ -214,6 +214,40 @@ fn demonstrator_1_from_beside_the_stand() {
     assert_agreement(&o, 0.85, 0.8);
 }
 
+/// How often the bar is met over seeds 1–8 for both of the paper's
+/// strategies (demonstrator 1 from the entrance, demonstrator 2 from beside
+/// the stand). Slow: `cargo test --release --test fidelity seed_sweep --
+/// --ignored --nocapture`. Asserts only that most seeds pass; prints each.
+#[test]
+#[ignore = "a sweep for the README's figure; run with --ignored"]
+fn seed_sweep() {
+    let world = WorldConfig::default();
+    let setups = [
+        (
+            "examples/scripts/demonstrator1.pf",
+            DemonstratorSetup::from_entrance(&world),
+        ),
+        (
+            "examples/scripts/demonstrator2.pf",
+            DemonstratorSetup::beside_stand(&world),
+        ),
+    ];
+    for (path, setup) in setups {
+        let mut met = 0;
+        for seed in 1..=8 {
+            let o = run_from(path, &setup, seed);
+            let ok = o.comparison.structure_match && o.comparison.max_boundary_error_m <= 0.15;
+            met += usize::from(ok);
+            println!(
+                "SWEEP {path} seed {seed}: bar met {ok} (structure {}, max error {:.2} m)",
+                o.comparison.structure_match, o.comparison.max_boundary_error_m
+            );
+        }
+        println!("SWEEP {path}: {met} of 8 seeds meet the bar");
+        assert!(met >= 6, "{path}: only {met} of 8");
+    }
+}
+
 /// A second classifier plugs in through `learn_with`: the depth-limited
 /// decision tree over `d` recovers demonstrator 2's strategy to the same bar.
 #[test]
