@@ -216,10 +216,9 @@ fn demonstrator_1_from_beside_the_stand() {
 
 /// How often the bar is met over seeds 1–8 for both of the paper's
 /// strategies (demonstrator 1 from the entrance, demonstrator 2 from beside
-/// the stand). Slow: `cargo test --release --test fidelity seed_sweep --
-/// --ignored --nocapture`. Asserts only that most seeds pass; prints each.
+/// the stand): at least 6 of 8 each (7 of 8 measured). `cargo test --test
+/// fidelity seed_sweep -- --nocapture` prints each seed.
 #[test]
-#[ignore = "a sweep for the README's figure; run with --ignored"]
 fn seed_sweep() {
     let world = WorldConfig::default();
     let setups = [

@@ -129,6 +129,7 @@ pub fn detect_demo(
     let mut ds = Vec::with_capacity(n);
     let mut source = DemoFeatures {
         demo,
+        block: Vec::with_capacity(BLOCK_FRAMES),
         scratch: FeatureScratch::default(),
     };
     let activations = detect_from(&mut source, library, params, transitions, merge, |block| {
@@ -146,13 +147,14 @@ pub fn detect_demo(
 trait FeatureSource {
     /// Number of frames.
     fn frames(&self) -> usize;
-    /// The features of frames `start..end` (clipped) into `out`.
-    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>);
+    /// The features of frames `start..end` (clipped).
+    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures];
 }
 
-/// Features computed from a demonstration on demand.
+/// Features computed from a demonstration on demand, into one reused buffer.
 struct DemoFeatures<'a> {
     demo: &'a crate::demo::Demonstration,
+    block: Vec<FrameFeatures>,
     scratch: FeatureScratch,
 }
 
@@ -160,8 +162,9 @@ impl FeatureSource for DemoFeatures<'_> {
     fn frames(&self) -> usize {
         self.demo.frames.len()
     }
-    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
-        compute_range_into(self.demo, start, end, out, &mut self.scratch);
+    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures] {
+        compute_range_into(self.demo, start, end, &mut self.block, &mut self.scratch);
+        &self.block
     }
 }
 
@@ -172,9 +175,8 @@ impl FeatureSource for Precomputed<'_> {
     fn frames(&self) -> usize {
         self.0.len()
     }
-    fn range(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
-        out.clear();
-        out.extend_from_slice(self.0.get(start..end.min(self.0.len())).unwrap_or_default());
+    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures] {
+        self.0.get(start..end.min(self.0.len())).unwrap_or_default()
     }
 }
 
@@ -209,14 +211,13 @@ fn detect_from(
             Some(StreamingViterbi::new(&log_pi, transitions, n).map_err(decode)?)
         });
     }
-    let mut block = Vec::with_capacity(BLOCK_FRAMES);
     let mut rows = Vec::new();
     for start in (0..n).step_by(BLOCK_FRAMES) {
-        source.range(start, start + BLOCK_FRAMES, &mut block);
-        each_block(&block);
+        let block = source.range(start, start + BLOCK_FRAMES);
+        each_block(block);
         for (states, stream) in assoc.iter().zip(&mut streams) {
             if let Some(stream) = stream {
-                emission_rows(states, &block, params, idle, &mut rows);
+                emission_rows(states, block, params, idle, &mut rows);
                 stream.push(&rows).map_err(decode)?;
             }
         }
@@ -231,8 +232,8 @@ fn detect_from(
         // now: their rows are recomputed, the rest never materialise.
         let mut short = ShortRows::default();
         for (a, b) in short_segments(&states_path, merge.min_frames) {
-            source.range(a, b, &mut block);
-            emission_rows(&states, &block, params, idle, &mut rows);
+            let block = source.range(a, b);
+            emission_rows(&states, block, params, idle, &mut rows);
             short.add(a, b, &rows);
         }
         merge_short_segments_with(

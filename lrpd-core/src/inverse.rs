@@ -280,7 +280,13 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
 
 /// The log emission density `-r²/2` of association `a` at frame `f`.
 pub fn log_emission(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
-    let r2 = residual_sq(a, f, p);
+    emission_of(residual_sq(a, f, p))
+}
+
+/// `-r²/2`, or a large finite penalty when the residual is not finite (a
+/// degenerate frame), so emission tables stay finite.
+#[inline(always)]
+fn emission_of(r2: f64) -> f64 {
     if r2.is_finite() {
         -0.5 * r2
     } else {
@@ -304,8 +310,7 @@ pub fn log_emissions_into<'c>(
         model: impl Fn(&FrameFeatures) -> f64,
     ) {
         for (cell, f) in cells.zip(frames) {
-            let r2 = model(f);
-            *cell = if r2.is_finite() { -0.5 * r2 } else { -1e6 };
+            *cell = emission_of(model(f));
         }
     }
     let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);

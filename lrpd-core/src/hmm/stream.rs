@@ -108,7 +108,7 @@ impl StreamingViterbi {
                 let mut chunks = rows.chunks_exact(k);
                 if self.t == 0 {
                     if let Some(first) = chunks.next() {
-                        let scores = first_row(&self.log_pi, first);
+                        let scores = first_small::<STREAM_MAX_K>(&self.log_pi, first);
                         delta[..k].copy_from_slice(&scores[..k]);
                     }
                 }
@@ -162,11 +162,6 @@ impl StreamingViterbi {
             }
         }
     }
-}
-
-/// `log_pi + b_0` for up to [`STREAM_MAX_K`] states.
-fn first_row(log_pi: &[f64], first: &[f64]) -> [f64; STREAM_MAX_K] {
-    first_small::<STREAM_MAX_K>(log_pi, first)
 }
 
 #[cfg(test)]
