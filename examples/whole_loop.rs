@@ -111,7 +111,7 @@ fn states_timeline(
 }
 
 fn eth_track(world: &WorldConfig) -> Result<Scenario, Box<dyn Error>> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/eth-ucy/biwi_eth.txt");
+    let path = Path::new(eth_ucy::DATA_DIR).join("biwi_eth.txt");
     if !path.is_file() {
         return Err(format!("the ETH/UCY data is missing: expected {}", path.display()).into());
     }

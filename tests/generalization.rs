@@ -85,10 +85,10 @@ fn the_checked_in_learned_script_is_up_to_date() {
 stand_sim::compiled_policy!(Compiled, learned);
 
 fn eth_track() -> Scenario {
-    let path = root().join("../shared/data/eth-ucy/biwi_eth.txt");
+    let path = Path::new(eth_ucy::DATA_DIR).join("biwi_eth.txt");
     assert!(
         Path::new(&path).is_file(),
-        "the ETH/UCY data is missing: expected {} (the workspace's ../shared/data/eth-ucy)",
+        "the bundled ETH/UCY data is missing: expected {}",
         path.display()
     );
     let (info, track) = eth_ucy::pick(&path, &LongEnough::default())

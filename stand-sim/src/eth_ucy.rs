@@ -15,6 +15,19 @@ use nalgebra::Point2;
 use crate::error::TrackError;
 use crate::track::{Track, TrackSample};
 
+/// The ETH/UCY recordings bundled with the project (`stand-sim/data/eth-ucy`:
+/// `biwi_eth.txt`, `biwi_hotel.txt`, `crowds_zara01.txt`, `students003.txt`,
+/// with their provenance in its `README.md`), as a path in the source tree.
+pub const DATA_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/eth-ucy");
+
+/// The bundled ETH/UCY files, in [`DATA_DIR`].
+pub const FILES: [&str; 4] = [
+    "biwi_eth.txt",
+    "biwi_hotel.txt",
+    "crowds_zara01.txt",
+    "students003.txt",
+];
+
 /// Video frames per second of the ETH/UCY recordings (10 frames = 0.4 s).
 pub const FRAMES_PER_SECOND: f64 = 25.0;
 

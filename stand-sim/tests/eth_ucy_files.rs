@@ -1,4 +1,4 @@
-//! The ETH/UCY converter on the real files in `../shared/data/eth-ucy`.
+//! The ETH/UCY converter on the real files bundled in `stand-sim/data/eth-ucy`.
 
 use std::path::PathBuf;
 
@@ -8,14 +8,13 @@ use stand_sim::{
     VisitorMotion, WorldConfig,
 };
 
-/// The data folder, relative to the workspace root (`stand-sim/../../shared`).
-/// Panics with a clear message if it is absent: these tests must not pass
-/// silently without their data.
+/// The bundled data folder. Panics with a clear message if it is absent:
+/// these tests must not pass silently without their data.
 fn data_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/eth-ucy");
+    let dir = PathBuf::from(eth_ucy::DATA_DIR);
     assert!(
         dir.join("biwi_eth.txt").is_file(),
-        "ETH/UCY data not found at {} (expected the shared/ folder beside the workspace)",
+        "ETH/UCY data not found at {}",
         dir.display()
     );
     dir
