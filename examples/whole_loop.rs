@@ -4,7 +4,7 @@
 //! now, from any truth given at run time) and compiled with `playful!` (the
 //! checked-in `examples/scripts/learned/demonstrator2-learned.pf`) — in the
 //! paper's three scenarios and on a real ETH/UCY pedestrian track, and the
-//! metrics of [`stand_sim::metrics`] say whether the strategy is reproduced.
+//! measures of [`stand_sim::fidelity`] say whether the strategy is reproduced.
 //!
 //! Writes into the output directory: `learned.pf`, `metrics.json`,
 //! `states.{svg,png}` (the demonstration's decoded activations against `d`,
@@ -27,7 +27,7 @@ use playful::{Library, Program};
 use playful_macro::playful;
 use stand_sim::drive::ScriptPolicy;
 use stand_sim::eth_ucy::{self, LongEnough};
-use stand_sim::metrics::{self, compare_runs, ClosedLoop, Scenario, Sweep};
+use stand_sim::fidelity::{self, compare_runs, ClosedLoop, Scenario, Sweep};
 use stand_sim::record::MocapNoise;
 use stand_sim::scenario::demonstrate;
 use stand_sim::visitor::Behavior;
@@ -125,18 +125,19 @@ fn eth_track(world: &WorldConfig) -> Result<Scenario, Box<dyn Error>> {
 
 fn line(c: &ClosedLoop) -> String {
     let per: Vec<String> = c
-        .resources
+        .commands
         .iter()
         .map(|r| format!("{} {:5.1}%", r.resource, 100.0 * r.agreement))
         .collect();
     format!(
-        "  {:<14} all four {:5.1}% | {} | distance mean {:.3} m max {:.3} m | reproduced: {}",
+        "  {:<14} behavior {:5.1}% | commands all four {:5.1}% | {} | distance mean {:.3} m max {:.3} m | reproduced: {}",
         c.scenario,
-        100.0 * c.agreement,
+        100.0 * c.behavior_agreement,
+        100.0 * c.command_agreement,
         per.join(", "),
         c.mean_distance_m,
         c.max_distance_m,
-        c.strategy_reproduced
+        c.behavior_reproduced
     )
 }
 
@@ -184,24 +185,26 @@ fn run() -> Result<(), Box<dyn Error>> {
     // 3. Run the robot: interpreted (learned now) and compiled (checked in).
     let mut scenarios = Scenario::scripted();
     scenarios.push(eth_track(&world)?);
-    let open = metrics::open_loop(&learned.program, &truth, &Sweep::default())?;
+    let open = fidelity::open_loop(&learned.program, &truth, &Sweep::default())?.open_loop;
     let mut interpreted = Vec::new();
     let mut compiled_runs = Vec::new();
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
-    let thresholds = metrics::Thresholds::default();
+    let thresholds = fidelity::BehaviorThresholds::default();
     for s in &scenarios {
         let truth_run = s.run(&mut ScriptPolicy::new(truth.clone())?, args.seed)?;
         let learned_run = s.run(&mut ScriptPolicy::new(learned.program.clone())?, args.seed)?;
         let compiled_run = s.run(&mut Compiled(compiled::Behavior::new()), args.seed)?;
         interpreted.push(compare_runs(
             s.name(),
+            args.seed,
             &learned_run,
             &truth_run,
             &thresholds,
         ));
         compiled_runs.push(compare_runs(
             s.name(),
+            args.seed,
             &compiled_run,
             &truth_run,
             &thresholds,
@@ -242,7 +245,7 @@ fn run() -> Result<(), Box<dyn Error>> {
     for c in &compiled_runs {
         println!("{}", line(c));
     }
-    let reproduced = interpreted.iter().all(|c| c.strategy_reproduced);
+    let reproduced = interpreted.iter().all(|c| c.behavior_reproduced);
     println!("strategy reproduced in every scenario: {reproduced}");
     // The script learned now, interpreted; and the checked-in one, compiled.
     let json = serde_json::to_string_pretty(&serde_json::json!({

@@ -5,7 +5,7 @@
 
 use playful_macro::playful;
 use stand_sim::drive::ScriptPolicy;
-use stand_sim::metrics::Scenario;
+use stand_sim::fidelity::Scenario;
 use stand_sim::Trajectory;
 
 playful! {

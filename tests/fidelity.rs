@@ -5,14 +5,14 @@
 //!
 //! Run with `cargo test --test fidelity -- --nocapture` to see the figures.
 
-use lrpd_core::compare::compare;
 use playful::{Library, Program};
+use stand_sim::fidelity::{self, Sweep};
 use stand_sim::record::{MocapNoise, Recording};
 use stand_sim::scenario::{self, DemonstratorSetup};
 use stand_sim::{visitor::Behavior, WorldConfig};
 
 struct Outcome {
-    comparison: lrpd_core::compare::Comparison,
+    comparison: fidelity::OpenLoop,
     accuracy: Vec<(String, f64)>,
     learned: String,
     duration: f64,
@@ -51,6 +51,16 @@ fn accuracy(rec: &Recording, learned: &lrpd_core::Learned) -> Vec<(String, f64)>
         .collect()
 }
 
+/// The fidelity module's open-loop measures over the demonstrated range.
+fn compare(learned: &Program, truth: &Program, lo: f64, hi: f64) -> fidelity::OpenLoop {
+    fidelity::open_loop(learned, truth, &Sweep::over(lo, hi)).expect("scripts with d")
+}
+
+/// The largest boundary error (none shared: infinite).
+fn max_error(c: &fidelity::OpenLoop) -> f64 {
+    c.max_boundary_error_m.unwrap_or(f64::INFINITY)
+}
+
 fn run(path: &str, seed: u64) -> Outcome {
     let world = WorldConfig::default();
     run_from(path, &DemonstratorSetup::beside_stand(&world), seed)
@@ -75,7 +85,7 @@ fn run_from(path: &str, setup: &DemonstratorSetup, seed: u64) -> Outcome {
     let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())
         .expect("learning succeeds");
     let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
-    let comparison = compare(&learned.program, &truth, lo, hi, 0.01);
+    let comparison = compare(&learned.program, &truth, lo, hi);
     let accuracy = accuracy(&rec, &learned);
     println!(
         "=== {path} (seed {seed}, {duration:.1} s)\n{}",
@@ -83,10 +93,10 @@ fn run_from(path: &str, setup: &DemonstratorSetup, seed: u64) -> Outcome {
     );
     println!(
         "structure_match {} missing {:?} extra {:?} max_boundary_error_m {:.2}",
-        comparison.structure_match,
-        comparison.missing,
-        comparison.extra,
-        comparison.max_boundary_error_m
+        comparison.structure.structure_match,
+        comparison.structure.missing_associations,
+        comparison.structure.extra_associations,
+        max_error(&comparison)
     );
     println!(
         "open loop {:?}\nframe accuracy {:?}",
@@ -107,14 +117,14 @@ fn assert_recovered(o: &Outcome) {
         o.duration
     );
     assert!(
-        o.comparison.structure_match,
+        o.comparison.structure.structure_match,
         "structure differs:\n{}",
         o.learned
     );
     assert!(
-        o.comparison.max_boundary_error_m <= 0.15,
+        max_error(&o.comparison) <= 0.15,
         "boundary error {} m:\n{}",
-        o.comparison.max_boundary_error_m,
+        max_error(&o.comparison),
         o.learned
     );
 }
@@ -128,7 +138,11 @@ fn assert_agreement(o: &Outcome, frame: f64, open_loop: f64) {
     for (r, a) in &o.accuracy {
         assert!(*a >= frame, "{r}: frame accuracy {a}\n{}", o.learned);
     }
-    for (r, a) in &o.comparison.open_loop {
+    for fidelity::ResourceAgreement {
+        resource: r,
+        agreement: a,
+    } in &o.comparison.open_loop
+    {
         assert!(
             *a >= open_loop,
             "{r}: open-loop agreement {a}\n{}",
@@ -163,9 +177,9 @@ fn escort_agreement() {
     let o = run("examples/scripts/escort.pf", 4);
     assert_agreement(&o, 0.6, 0.6);
     assert!(
-        o.comparison.missing.is_empty(),
+        o.comparison.structure.missing_associations.is_empty(),
         "{:?}",
-        o.comparison.missing
+        o.comparison.structure.missing_associations
     );
 }
 
@@ -209,8 +223,17 @@ fn demonstrator_1_strategy_is_recovered() {
 #[test]
 fn demonstrator_1_from_beside_the_stand() {
     let o = run("examples/scripts/demonstrator1.pf", 1);
-    assert_eq!(o.comparison.missing, ["go_stop"], "{}", o.learned);
-    assert!(o.comparison.extra.is_empty(), "{}", o.learned);
+    assert_eq!(
+        o.comparison.structure.missing_associations,
+        ["wheels_translation: go_stop"],
+        "{}",
+        o.learned
+    );
+    assert!(
+        o.comparison.structure.extra_associations.is_empty(),
+        "{}",
+        o.learned
+    );
     assert_agreement(&o, 0.85, 0.8);
 }
 
@@ -235,11 +258,12 @@ fn seed_sweep() {
         let mut met = 0;
         for seed in 1..=8 {
             let o = run_from(path, &setup, seed);
-            let ok = o.comparison.structure_match && o.comparison.max_boundary_error_m <= 0.15;
+            let ok = o.comparison.structure.structure_match && max_error(&o.comparison) <= 0.15;
             met += usize::from(ok);
             println!(
                 "SWEEP {path} seed {seed}: bar met {ok} (structure {}, max error {:.2} m)",
-                o.comparison.structure_match, o.comparison.max_boundary_error_m
+                o.comparison.structure.structure_match,
+                max_error(&o.comparison)
             );
         }
         println!("SWEEP {path}: {met} of 8 seeds meet the bar");
@@ -265,13 +289,15 @@ fn tree_classifier_plugs_in() {
         )
         .expect("learning succeeds");
         let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
-        let c = compare(&learned.program, &truth, lo, hi, 0.01);
+        let c = compare(&learned.program, &truth, lo, hi);
         println!(
             "=== tree classifier, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
-            learned.text, c.structure_match, c.max_boundary_error_m
+            learned.text,
+            c.structure.structure_match,
+            max_error(&c)
         );
-        assert!(c.structure_match, "{}", learned.text);
-        assert!(c.max_boundary_error_m <= 0.15, "{}", learned.text);
+        assert!(c.structure.structure_match, "{}", learned.text);
+        assert!(max_error(&c) <= 0.15, "{}", learned.text);
     }
 }
 

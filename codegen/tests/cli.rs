@@ -114,6 +114,22 @@ fn main_job_writes_every_output_and_the_script_checks() {
     .expect("metrics.json is JSON");
     assert!(metrics["report"]["fit"].is_number());
     assert!(metrics["fidelity"]["structure_match"].is_boolean());
+    // The headline: the strategy is reproduced at the behavior level in the
+    // three scenarios, and metrics.json says so per run.
+    assert!(
+        text.contains("strategy reproduced (behavior level, every scenario): true"),
+        "{text}"
+    );
+    assert_eq!(metrics["fidelity"]["strategy_reproduced"], true);
+    let runs = metrics["fidelity"]["closed_loop"].as_array().expect("runs");
+    assert_eq!(runs.len(), 3);
+    for r in runs {
+        assert_eq!(r["behavior_reproduced"], true, "{r}");
+        assert!(
+            r["behavior_agreement"].as_f64().unwrap_or(0.0) >= 0.9,
+            "{r}"
+        );
+    }
     // No temporary files left behind.
     for e in std::fs::read_dir(&out).expect("out dir").flatten() {
         assert!(!e.file_name().to_string_lossy().starts_with(".codegen-"));
@@ -472,9 +488,17 @@ fn score_truth_against_itself_is_perfect() {
     assert_eq!(v["structure_match"], true);
     assert_eq!(v["max_boundary_error_m"], 0.0);
     assert_eq!(v["strategy_reproduced"], true);
+    assert_eq!(v["behavior_reproduced"], true);
+    assert_eq!(v["behavior_agreement"], 1.0);
     for r in v["open_loop"].as_array().expect("array") {
         assert_eq!(r["agreement"], 1.0);
     }
+    let runs = v["closed_loop"].as_array().expect("runs");
+    assert_eq!(runs.len(), 1);
+    assert_eq!(runs[0]["behavior_agreement"], 1.0);
+    assert_eq!(runs[0]["command_agreement"], 1.0);
+    assert_eq!(runs[0]["checks"]["gaze"], 1.0);
+    assert_eq!(runs[0]["commands"].as_array().map(Vec::len), Some(4));
     let o = run(&[
         "score",
         s(&scripts("listing3-stand.pf")),
@@ -484,13 +508,38 @@ fn score_truth_against_itself_is_perfect() {
         "approach",
     ]);
     assert_status(&o, 0);
+    let text = stdout(&o);
+    assert!(text.contains("structure_match: false"), "{text}");
+    assert!(text.contains("behavior "), "{text}");
     assert!(
-        stdout(&o).contains("structure_match: false"),
-        "{}",
-        stdout(&o)
+        text.contains("strategy reproduced (behavior level, every scenario): false"),
+        "{text}"
     );
     let o = run(&["score", s(&scripts("listing3.pf")), "--truth", s(&l2)]);
     assert_status(&o, 1);
+    // The open-loop range: LO:HI, finite, LO < HI.
+    let o = run(&[
+        "score",
+        s(&l2),
+        "--truth",
+        s(&l2),
+        "--visitor",
+        "approach",
+        "--range",
+        "0.5:4.5",
+    ]);
+    assert_status(&o, 0);
+    assert!(
+        stdout(&o).contains("sweep of d 4.50 -> 0.50 by 0.005"),
+        "{}",
+        stdout(&o)
+    );
+    for bad in ["4:1", "x:2", "1", "0:inf"] {
+        assert_status(
+            &run(&["score", s(&l2), "--truth", s(&l2), "--range", bad]),
+            2,
+        );
+    }
 }
 
 #[test]

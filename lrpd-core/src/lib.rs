@@ -6,7 +6,6 @@
 //! ```
 
 pub mod activation;
-pub mod compare;
 pub mod demo;
 pub mod evaluate;
 pub mod factor;

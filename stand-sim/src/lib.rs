@@ -12,7 +12,8 @@
 //! * [`sim`]: the loop, [`sim::Policy`], [`sim::Trajectory`].
 //! * [`drive`]: Playful scripts (reference interpreter) as policies.
 //! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts.
-//! * [`metrics`]: open- and closed-loop agreement of a learned script with the truth.
+//! * [`fidelity`]: how well a learned script reproduces the truth: structure,
+//!   boundaries, open-loop agreement, closed-loop behavior and command agreement.
 //! * [`nodes`]: the paper's added safety and default nodes around any policy.
 //! * [`strategy`]: the paper's two demonstrators as hand-written policies.
 //! * [`record`](mod@record): motion capture (noise, dropouts), mocap and label CSVs.
@@ -39,8 +40,8 @@ pub mod control;
 pub mod drive;
 pub mod error;
 pub mod eth_ucy;
+pub mod fidelity;
 pub mod human;
-pub mod metrics;
 pub mod nodes;
 pub mod plot;
 pub mod record;

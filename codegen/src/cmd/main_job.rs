@@ -41,7 +41,8 @@ use crate::cmd::{learn, plot, rust, score as score_cmd};
 use crate::error::{CliError, Result};
 use crate::input::{self, VisitorSpec};
 use crate::output::{self, Staged};
-use crate::score::{self, Score};
+use crate::score;
+use stand_sim::fidelity::{Fidelity, Sweep};
 
 /// The built-in demonstration (CSV).
 pub const DEMONSTRATION: &str = include_str!("../../data/demonstrator1.csv");
@@ -69,11 +70,11 @@ struct Metrics<'a> {
     /// The learning report.
     report: &'a Report,
     /// Fidelity to demonstrator 1's strategy.
-    fidelity: &'a Score,
+    fidelity: &'a Fidelity,
 }
 
 /// The summary printed after the script.
-fn summary(report: &Report, fidelity: &Score) -> String {
+fn summary(report: &Report, fidelity: &Fidelity) -> String {
     let mut out = format!(
         "demonstration: {} frames, {:.1} s, d from {:.2} to {:.2} m\n",
         report.frames, report.duration_s, report.d_range[0], report.d_range[1]
@@ -143,7 +144,14 @@ pub fn run(args: &Args) -> Result<()> {
     )?;
     let library = Library::pepper();
     let truth = input::compile("examples/scripts/demonstrator1.pf", TRUTH, &library)?;
-    let fidelity = score::score(&learned.program, &truth, &score_cmd::all_scenarios(), SEED)?;
+    let sweep = Sweep::over(learned.report.d_range[0], learned.report.d_range[1]);
+    let fidelity = score::score(
+        &learned.program,
+        &truth,
+        &score_cmd::all_scenarios(),
+        SEED,
+        &sweep,
+    )?;
     let module = rust::module_text(
         &learned.program,
         &format!("the script learned from the built-in demonstration `{DEMONSTRATION_NAME}` (`learned.pf` beside this file; `codegen --out DIR`)"),
