@@ -199,9 +199,30 @@ pub fn pick(
     criteria: &LongEnough,
 ) -> Result<(PedestrianInfo, Track), TrackError> {
     let path = path.as_ref();
+    pick_up_to(path, criteria, 1)?
+        .into_iter()
+        .next()
+        .ok_or_else(|| TrackError::NoLongPedestrian {
+            file: path.display().to_string(),
+            min_duration: criteria.min_duration,
+            min_path_length: criteria.min_path_length,
+        })
+}
+
+/// Up to `n` pedestrians satisfying `criteria`, smallest ids first, with
+/// their tracks.
+pub fn pick_up_to(
+    path: impl AsRef<Path>,
+    criteria: &LongEnough,
+    n: usize,
+) -> Result<Vec<(PedestrianInfo, Track)>, TrackError> {
+    let path = path.as_ref();
     let file = path.display().to_string();
-    let all = read_all(path)?;
-    for (id, samples) in all {
+    let mut out = Vec::new();
+    for (id, samples) in read_all(path)? {
+        if out.len() >= n {
+            break;
+        }
         if samples.len() < 2 {
             continue;
         }
@@ -211,14 +232,39 @@ pub fn pick(
             && i.displacement >= criteria.min_straightness * i.path_length
         {
             let track = Track::new(format!("{file} pedestrian {id}"), samples)?;
-            return Ok((i, track));
+            out.push((i, track));
         }
     }
-    Err(TrackError::NoLongPedestrian {
-        file,
-        min_duration: criteria.min_duration,
-        min_path_length: criteria.min_path_length,
-    })
+    Ok(out)
+}
+
+/// `n` long-enough pedestrians ([`LongEnough::default`]) from the bundled
+/// files ([`DATA_DIR`]), taken in turn from each file (smallest ids first),
+/// named `FILE-STEM #ID`.
+pub fn bundled_tracks(n: usize) -> Result<Vec<(String, Track)>, TrackError> {
+    let per_file = n.div_ceil(FILES.len());
+    let mut by_file = Vec::new();
+    for f in FILES {
+        let path = Path::new(DATA_DIR).join(f);
+        let stem = f.trim_end_matches(".txt");
+        by_file.push(
+            pick_up_to(&path, &LongEnough::default(), per_file)?
+                .into_iter()
+                .map(|(i, t)| (format!("{stem} #{}", i.id), t))
+                .collect::<Vec<_>>(),
+        );
+    }
+    let mut out = Vec::new();
+    for k in 0..per_file {
+        for tracks in &by_file {
+            if let Some(t) = tracks.get(k) {
+                if out.len() < n {
+                    out.push(t.clone());
+                }
+            }
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

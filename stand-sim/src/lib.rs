@@ -41,6 +41,7 @@ pub mod drive;
 pub mod error;
 pub mod eth_ucy;
 pub mod fidelity;
+pub mod harness;
 pub mod human;
 pub mod nodes;
 pub mod plot;
