@@ -8,7 +8,10 @@
 //! * [`track`], [`eth_ucy`]: recorded visitor tracks (CSV, ETH/UCY files).
 //! * [`body`]: holonomic base, head and left arm with their limits.
 //! * [`control`]: typed motor commands and one controller per primitive.
-//! * [`human`]: a human demonstrator's reaction delay and imperfect control.
+//! * [`human`]: the ideal human demonstrator's reaction delay and imperfect control.
+//! * [`person`]: the realistic human demonstrator (perception, per-switch
+//!   reactions, human walking, turning, gaze, arm and gait).
+//! * [`pedestrian`]: a realistic pedestrian visitor.
 //! * [`sim`]: the loop, [`sim::Policy`], [`sim::Trajectory`].
 //! * [`drive`]: Playful scripts (reference interpreter) as policies.
 //! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts.
@@ -42,6 +45,8 @@ pub mod eth_ucy;
 pub mod human;
 pub mod metrics;
 pub mod nodes;
+pub mod pedestrian;
+pub mod person;
 pub mod plot;
 pub mod record;
 pub mod scenario;
@@ -57,6 +62,9 @@ pub use control::{
 };
 pub use error::{ConfigError, OutputError, PlotError, TrackError};
 pub use human::{HumanModel, Imperfection};
+pub use pedestrian::{Pedestrian, PedestrianParams};
+pub use person::{PersonRun, PersonTraits};
+pub use scenario::HumanKind;
 pub use plot::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown};
 pub use record::{
     record, LabelRow, MocapNoise, MocapTable, Recording, LABEL_COLUMNS, MOCAP_COLUMNS,

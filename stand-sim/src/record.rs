@@ -101,6 +101,23 @@ impl MocapNoise {
         }
     }
 
+    /// The realistic demonstrator's capture: 5 mm and 0.5° noise, a
+    /// dropout burst every 7 s per marker lasting 1–8 frames at 100 Hz
+    /// (0.01–0.08 s), seeded with `seed`. Marker jitter of a few millimetres
+    /// on a moving person (soft-tissue and marker wobble on top of the
+    /// system's sub-millimetre accuracy: Merriaux et al. 2017, *Sensors*
+    /// 17:1591).
+    pub fn human(seed: u64) -> Self {
+        Self {
+            position_sigma: 0.005,
+            angle_sigma: 0.5f64.to_radians(),
+            dropout_rate: 0.15,
+            dropout_min: 0.01,
+            dropout_max: 0.08,
+            seed,
+        }
+    }
+
     /// The default capture with another seed.
     pub fn seeded(seed: u64) -> Self {
         Self {

@@ -2,9 +2,24 @@
 //! ground-truth script for a slow visitor (a 30–60 s demonstration, recorded
 //! with mocap noise and ground-truth labels), and the Pepper robot executing
 //! a script for any visitor.
+//!
+//! Two demonstrator models ([`HumanKind`]): the realistic person of
+//! [`crate::person`] with a realistic pedestrian visitor
+//! ([`crate::pedestrian`]) and the human mocap preset
+//! ([`MocapNoise::human`]), and the ideal demonstrator (the robot's
+//! controllers plus a constant delay, [`crate::human`]) with today's slow
+//! scripted visitor. [`demonstrate_as`] runs either.
+//!
+//! Stop rule of a realistic demonstration ([`realistic_limits`]): 4 s after
+//! the visitor is within 0.65 m of the stand (the realistic visitor stops
+//! 0.47–0.58 m from it), but not before 20 s, and at most 60 s.
 
 use crate::body::{BodyParams, Pose};
+use crate::control::{Target, Translation};
 use crate::drive::{DriveError, ScriptPolicy};
+use crate::pedestrian::Pedestrian;
+use crate::person::{PersonRun, PersonTraits, RunLimits};
+use crate::sim::Observation;
 use crate::error::ConfigError;
 use crate::record::{record, MocapNoise, Recording};
 use crate::sim::{simulate, AgentConfig, Policy, StopRule, Trajectory};
@@ -189,4 +204,171 @@ pub fn run_script(
     let mut visitor = ScriptedVisitor::sampled(behavior, &world, seed)?;
     let mut policy = ScriptPolicy::new(program.clone())?;
     run_robot(&world, &mut visitor, &mut policy, seconds)
+}
+
+/// Which demonstrator model executes the truth script.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HumanKind {
+    /// The realistic person of [`crate::person`] (the default).
+    #[default]
+    Realistic,
+    /// The ideal demonstrator: the robot's controllers plus a constant
+    /// reaction delay and velocity noise ([`crate::human`]).
+    Ideal,
+}
+
+impl HumanKind {
+    /// Both kinds, realistic first.
+    pub const ALL: [HumanKind; 2] = [HumanKind::Realistic, HumanKind::Ideal];
+
+    /// Canonical name: `realistic` or `ideal`.
+    pub fn name(self) -> &'static str {
+        match self {
+            HumanKind::Realistic => "realistic",
+            HumanKind::Ideal => "ideal",
+        }
+    }
+
+    /// The kind with this canonical name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+}
+
+/// The demonstration visitor of `kind` (realistic: the realistic pedestrian;
+/// ideal: today's `demonstration_visitor`).
+pub fn visitor_for(
+    kind: HumanKind,
+    behavior: Behavior,
+    world: &WorldConfig,
+    seed: u64,
+) -> Result<Box<dyn VisitorMotion>, ConfigError> {
+    Ok(match kind {
+        HumanKind::Realistic => Box::new(Pedestrian::sampled(behavior, world, seed)?),
+        HumanKind::Ideal => Box::new(demonstration_visitor(behavior, world, seed)?),
+    })
+}
+
+/// The limits of a realistic demonstration (see the module documentation).
+pub fn realistic_limits() -> RunLimits {
+    RunLimits {
+        stop: StopRule {
+            max_duration: DEMONSTRATION_MAX_S,
+            visitor_reached: Some(0.65),
+            linger: 4.0,
+        },
+        min_duration: 20.0,
+    }
+}
+
+/// The target of the script's first walk: the first `go_toward` it decides
+/// as `d` falls from 8 m to 0 (a visitor coming in), `None` if it never walks.
+pub fn first_walk(truth: &Program) -> Result<Option<Target>, DriveError> {
+    let mut policy = ScriptPolicy::new(truth.clone())?;
+    let world = WorldConfig::default();
+    for i in 0..=800 {
+        let d = 8.0 - i as f64 * 0.01;
+        let obs = Observation {
+            t: i as f64 * 0.01,
+            visitor: world.stand(),
+            stand: world.stand(),
+            intercept: world.intercept(),
+            agent: Pose::start(&world),
+            head_yaw: 0.0,
+            d,
+        };
+        if let Some(Translation::GoToward(t)) = policy.decide(&obs).translation {
+            return Ok(Some(t));
+        }
+    }
+    Ok(None)
+}
+
+/// The set-up `kind` uses when none is given: realistic: the entrance side
+/// ([`DemonstratorSetup::from_entrance`]'s pose) when the script's first walk
+/// goes to the stand or the intercept point, otherwise
+/// [`DemonstratorSetup::beside_stand`]'s pose, at the person's own peak
+/// speed (drawn from `seed`); ideal: [`DemonstratorSetup::beside_stand`].
+pub fn default_setup(
+    kind: HumanKind,
+    truth: &Program,
+    world: &WorldConfig,
+    seed: u64,
+) -> Result<DemonstratorSetup, ScenarioError> {
+    world.validate()?;
+    let beside = DemonstratorSetup::beside_stand(world);
+    Ok(match kind {
+        HumanKind::Ideal => beside,
+        HumanKind::Realistic => {
+            let start = match first_walk(truth)? {
+                Some(Target::Stand | Target::Intercept) => {
+                    DemonstratorSetup::from_entrance(world).start
+                }
+                _ => beside.start,
+            };
+            DemonstratorSetup {
+                start,
+                pace: PersonTraits::draw(seed).peak_speed,
+            }
+        }
+    })
+}
+
+/// The realistic person of `seed` executing `truth` for `visitor` (set-up:
+/// `setup`, or [`default_setup`]); the run before motion capture.
+pub fn realistic_run<V: VisitorMotion + ?Sized>(
+    truth: &Program,
+    world: &WorldConfig,
+    visitor: &mut V,
+    setup: Option<&DemonstratorSetup>,
+    seed: u64,
+) -> Result<PersonRun, ScenarioError> {
+    let setup = match setup {
+        Some(s) => *s,
+        None => default_setup(HumanKind::Realistic, truth, world, seed)?,
+    };
+    // The same checks as the ideal demonstrator's (pace, pose inside).
+    setup.agent(world, seed)?;
+    let mut person = PersonTraits::draw(seed);
+    person.peak_speed = setup.pace;
+    let mut policy = ScriptPolicy::new(truth.clone())?;
+    Ok(crate::person::simulate(
+        world,
+        visitor,
+        &person,
+        setup.start,
+        &mut policy,
+        &realistic_limits(),
+        seed,
+    )?)
+}
+
+/// A demonstration of `truth` by `kind` for `visitor`; `setup: None` = the
+/// kind's default set-up (realistic: the entrance side when the script's
+/// first walk goes to the stand or the intercept, otherwise beside the
+/// stand; ideal: `DemonstratorSetup::beside_stand`); mocap noise = the
+/// kind's preset seeded with `seed`.
+pub fn demonstrate_as<V: VisitorMotion + ?Sized>(
+    kind: HumanKind,
+    truth: &Program,
+    world: &WorldConfig,
+    visitor: &mut V,
+    setup: Option<&DemonstratorSetup>,
+    seed: u64,
+) -> Result<Recording, ScenarioError> {
+    match kind {
+        HumanKind::Ideal => {
+            let setup = setup.copied().unwrap_or(DemonstratorSetup::beside_stand(world));
+            demonstrate_from(truth, world, visitor, &setup, seed, &MocapNoise::seeded(seed))
+        }
+        HumanKind::Realistic => {
+            let run = realistic_run(truth, world, visitor, setup, seed)?;
+            Ok(record(
+                &run.trajectory,
+                &MocapNoise::human(seed),
+                format!("simulated demonstration (realistic human), seed {seed}"),
+            )?)
+        }
+    }
 }

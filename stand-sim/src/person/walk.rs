@@ -1,0 +1,98 @@
+//! Walking (the wheels-translation resource): toward a target at the
+//! person's pace, slower sideways and backwards, slowing down inside the
+//! visitor's personal space, braking to stop short of the target; `go_stop`
+//! and a free resource brake to a halt.
+
+use nalgebra::{Point2, Vector2};
+
+use crate::body::limit_norm;
+use crate::control::{Target, Targets, Translation};
+
+use super::traits::PersonTraits;
+
+/// Time constant of the low-pass on the desired velocity (smooth
+/// acceleration onsets), s.
+const INTENT_TAU: f64 = 0.3;
+/// Distance beyond the stop distance at which an arrived person walks
+/// again, m (no creeping toward a target already reached).
+const RESTART_MARGIN: f64 = 0.3;
+/// The closest the person walks to the visitor's centre whatever the target, m.
+const MIN_CLEARANCE: f64 = 0.5;
+
+/// The walking state of one person.
+#[derive(Debug, Clone, Default)]
+pub struct Walk {
+    /// Progression velocity (world frame, no gait sway), m/s.
+    pub velocity: Vector2<f64>,
+    intent: Vector2<f64>,
+    arrived: Option<Target>,
+}
+
+/// Speed factor of walking in a direction `angle` off the body's heading.
+pub fn direction_factor(traits: &PersonTraits, angle: f64) -> f64 {
+    let c = angle.cos();
+    let side = traits.side_factor;
+    if c >= 0.0 {
+        side + (1.0 - side) * c * c
+    } else {
+        side + (traits.back_factor - side) * c * c
+    }
+}
+
+impl Walk {
+    /// One step of `dt` under `command` (perceived `targets`), from
+    /// `position` with heading `yaw`; returns the new progression velocity.
+    pub fn step(
+        &mut self,
+        command: Option<Translation>,
+        position: Point2<f64>,
+        yaw: f64,
+        targets: &Targets,
+        traits: &PersonTraits,
+        dt: f64,
+    ) -> Vector2<f64> {
+        let mut desired = Vector2::zeros();
+        if let Some(Translation::GoToward(target)) = command {
+            let to = targets.get(target) - position;
+            let dist = to.norm();
+            let remaining = dist - traits.stop_distance_of(target);
+            if self.arrived == Some(target) && remaining > RESTART_MARGIN {
+                self.arrived = None;
+            }
+            if self.arrived != Some(target) && dist > 1e-6 {
+                if remaining <= 0.02 {
+                    self.arrived = Some(target);
+                } else {
+                    let dir = to / dist;
+                    let off = dir.y.atan2(dir.x) - yaw;
+                    let mut speed = traits.peak_speed * direction_factor(traits, off);
+                    speed = speed.min((2.0 * traits.brake * remaining).sqrt());
+                    let to_visitor = nalgebra::distance(&targets.visitor, &position);
+                    if to_visitor < traits.personal_space {
+                        let span = (traits.personal_space - MIN_CLEARANCE).max(1e-3);
+                        speed *= ((to_visitor - MIN_CLEARANCE) / span).clamp(0.0, 1.0) * 0.7 + 0.3;
+                        if to_visitor <= MIN_CLEARANCE {
+                            speed = 0.0;
+                        }
+                    }
+                    desired = dir * speed;
+                }
+            }
+        } else {
+            self.arrived = None;
+        }
+        let a = 1.0 - (-dt / INTENT_TAU).exp();
+        self.intent += (desired - self.intent) * a;
+        if desired == Vector2::zeros() && self.intent.norm() < 1e-3 {
+            self.intent = Vector2::zeros();
+        }
+        let slowing = self.intent.norm() < self.velocity.norm();
+        let limit = if slowing { traits.brake } else { traits.accel };
+        let change = limit_norm(self.intent - self.velocity, limit * dt);
+        self.velocity += change;
+        if self.velocity.norm() < 1e-4 && desired == Vector2::zeros() {
+            self.velocity = Vector2::zeros();
+        }
+        self.velocity
+    }
+}
