@@ -1,0 +1,203 @@
+//! The robustness harness ([`stand_sim::harness`]) over the project's truth
+//! scripts: for each demonstrator model, each script and seeds 1..=N, one
+//! demonstration with an approaching visitor, learned by `lrpd_core::learn`,
+//! and the learned script scored against the truth in approach, pass-by and
+//! return (visitor seeds 1 and 2) and on five ETH/UCY pedestrians.
+//!
+//! ```text
+//! cargo run --release -p stand-sim --example robustness -- \
+//!     [--human realistic|ideal|both] [--seeds N] [--tracks N] [--threads N] \
+//!     [--script NAME]... [--out FILE.json] [--cases]
+//! ```
+//!
+//! Prints one Markdown table per demonstrator (per script: share of runs
+//! with the behavior reproduced, mean command agreement per resource,
+//! largest boundary error, mean worst-resource open-loop agreement,
+//! structure match, share no longer than the truth; and the total), and
+//! writes the same, with every case, as JSON (default
+//! `lrpd-out/robustness.json`). `--cases` also prints each learned script.
+
+use std::error::Error;
+use std::path::{Path, PathBuf};
+
+use lrpd_core::demo::Demonstration;
+use playful::{Library, Program};
+use stand_sim::harness::{self, Case, Grid, Summary};
+use stand_sim::scenario::{self, first_walk, DemonstratorSetup, HumanKind};
+use stand_sim::visitor::Behavior;
+use stand_sim::{Target, WorldConfig};
+
+/// The truth scripts: the paper's two strategies and six of the project's.
+const SCRIPTS: [&str; 8] = [
+    "demonstrator1",
+    "demonstrator2",
+    "greeter",
+    "pointer",
+    "watcher",
+    "escort",
+    "beckoner",
+    "flagger",
+];
+
+struct Args {
+    kinds: Vec<HumanKind>,
+    seeds: u64,
+    tracks: usize,
+    threads: usize,
+    scripts: Vec<String>,
+    out: PathBuf,
+    cases: bool,
+}
+
+fn args() -> Result<Args, String> {
+    let mut a = Args {
+        kinds: HumanKind::ALL.to_vec(),
+        seeds: 5,
+        tracks: 5,
+        threads: std::thread::available_parallelism().map_or(2, |n| n.get()),
+        scripts: Vec::new(),
+        out: PathBuf::from("lrpd-out/robustness.json"),
+        cases: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
+        match flag.as_str() {
+            "--human" => {
+                let v = value()?;
+                a.kinds = match v.as_str() {
+                    "both" => HumanKind::ALL.to_vec(),
+                    other => vec![HumanKind::from_name(other).ok_or(format!(
+                        "--human {other}: expected realistic, ideal or both"
+                    ))?],
+                };
+            }
+            "--seeds" => a.seeds = value()?.parse().map_err(|e| format!("--seeds: {e}"))?,
+            "--tracks" => a.tracks = value()?.parse().map_err(|e| format!("--tracks: {e}"))?,
+            "--threads" => a.threads = value()?.parse().map_err(|e| format!("--threads: {e}"))?,
+            "--script" => a.scripts.push(value()?),
+            "--out" => a.out = PathBuf::from(value()?),
+            "--cases" => a.cases = true,
+            other => return Err(format!("unknown argument {other}")),
+        }
+    }
+    if a.scripts.is_empty() {
+        a.scripts = SCRIPTS.iter().map(|s| s.to_string()).collect();
+    }
+    Ok(a)
+}
+
+fn load(name: &str) -> Result<Program, String> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples/scripts")
+        .join(format!("{name}.pf"));
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    playful::compile_str(&path.display().to_string(), &text, &Library::pepper())
+}
+
+/// The set-up of a case: the kind's default; for the ideal demonstrator,
+/// the entrance at a stroll when the script's first walk goes to the stand
+/// or the intercept (the rule the realistic person follows by default), so
+/// that the walk is visible for both.
+fn setup(kind: HumanKind, truth: &Program, seed: u64) -> Result<DemonstratorSetup, String> {
+    let world = WorldConfig::default();
+    match kind {
+        HumanKind::Realistic => {
+            scenario::default_setup(kind, truth, &world, seed).map_err(|e| e.to_string())
+        }
+        HumanKind::Ideal => Ok(match first_walk(truth).map_err(|e| e.to_string())? {
+            Some(Target::Stand | Target::Intercept) => DemonstratorSetup::from_entrance(&world),
+            _ => DemonstratorSetup::beside_stand(&world),
+        }),
+    }
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<(), Box<dyn Error>> {
+    let args = args()?;
+    let scripts = args
+        .scripts
+        .iter()
+        .map(|s| Ok((s.clone(), load(s)?)))
+        .collect::<Result<Vec<_>, String>>()?;
+    let runs = harness::default_runs(args.tracks)?;
+    let learn = |demos: &[Demonstration]| {
+        let demo = demos.first().ok_or("no demonstration")?;
+        lrpd_core::learn(demo, &Library::pepper(), &Default::default()).map_err(|e| e.to_string())
+    };
+    let mut report = serde_json::Map::new();
+    for kind in &args.kinds {
+        let kind = *kind;
+        let demonstrate = move |truth: &Program, seed: u64| {
+            let world = WorldConfig::default();
+            let setup = setup(kind, truth, seed)?;
+            let mut visitor = scenario::visitor_for(kind, Behavior::Approach, &world, seed)
+                .map_err(|e| e.to_string())?;
+            scenario::demonstrate_as(kind, truth, &world, &mut *visitor, Some(&setup), seed)
+                .map(|r| vec![r])
+                .map_err(|e| e.to_string())
+        };
+        let grid = Grid {
+            demonstrator: kind.name().to_string(),
+            scripts: scripts.clone(),
+            seeds: (1..=args.seeds).collect(),
+            runs: runs.clone(),
+            demonstrate: &demonstrate,
+            learn: &learn,
+            threads: args.threads,
+        };
+        let started = std::time::Instant::now();
+        let cases: Vec<Case> = harness::run_grid(&grid);
+        let rows: Vec<Summary> = harness::summaries(&grid, &cases);
+        if args.cases {
+            for c in &cases {
+                println!(
+                    "--- {} seed {} ({}): reproduced {}/{}, worst open loop {:.2}{}\n{}",
+                    c.script,
+                    c.seed,
+                    kind.name(),
+                    c.reproduced(),
+                    grid.runs.len(),
+                    c.worst_open_loop,
+                    c.error
+                        .as_ref()
+                        .map(|e| format!(", error: {e}"))
+                        .unwrap_or_default(),
+                    c.learned
+                );
+            }
+        }
+        println!("{}", harness::render(kind.name(), &rows));
+        println!(
+            "({} cases x {} runs in {:.1} s)\n",
+            cases.len(),
+            grid.runs.len(),
+            started.elapsed().as_secs_f64()
+        );
+        report.insert(
+            kind.name().to_string(),
+            serde_json::json!({
+                "runs": grid.runs.iter().map(|(s, seed)| format!("{} (seed {seed})", s.name())).collect::<Vec<_>>(),
+                "summary": rows,
+                "cases": cases,
+            }),
+        );
+    }
+    if let Some(dir) = args.out.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir)?;
+        }
+    }
+    let json = serde_json::to_string_pretty(&report)? + "\n";
+    let tmp = args.out.with_extension("json.tmp");
+    std::fs::write(&tmp, json)?;
+    std::fs::rename(&tmp, &args.out)?;
+    println!("wrote {}", args.out.display());
+    Ok(())
+}
