@@ -9,6 +9,7 @@
 //! the `activation_accuracy_uniform_vs_sticky` test, which asserts it and
 //! prints both figures).
 
+use crate::evaluate::segment::ALIAS_NATS;
 use crate::features::{compute_range_into, FeatureScratch, FrameFeatures};
 use crate::hmm::{HmmError, StreamingViterbi, Transitions};
 use crate::inverse::{log_emissions_into, Association, InverseParams, Primitive};
@@ -28,6 +29,11 @@ pub struct ResourceActivations {
     pub path: Vec<usize>,
     /// The path's log-probability.
     pub log_prob: f64,
+    /// Per frame, the association states whose log emission is within
+    /// [`ALIAS_NATS`] of the frame's best state (bit `s` for state `s`;
+    /// states past 31 are never marked): which associations explain the
+    /// frame as well as the decoded one, for the evaluation's aliasing cost.
+    pub masks: Vec<u32>,
 }
 
 /// Errors of the detection step.
@@ -212,18 +218,20 @@ fn detect_from(
         });
     }
     let mut rows = Vec::new();
+    let mut masks: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
     for start in (0..n).step_by(BLOCK_FRAMES) {
         let block = source.range(start, start + BLOCK_FRAMES);
         each_block(block);
-        for (states, stream) in assoc.iter().zip(&mut streams) {
+        for ((states, stream), mask) in assoc.iter().zip(&mut streams).zip(&mut masks) {
             if let Some(stream) = stream {
                 emission_rows(states, block, params, idle, &mut rows);
+                alias_masks(&rows, states.len() + 1, mask);
                 stream.push(&rows).map_err(decode)?;
             }
         }
     }
     let mut out = Vec::new();
-    for (r, (states, stream)) in assoc.into_iter().zip(streams).enumerate() {
+    for (r, ((states, stream), masks)) in assoc.into_iter().zip(streams).zip(masks).enumerate() {
         let Some(stream) = stream else { continue };
         let k = states.len() + 1;
         let path = stream.finish().map_err(decode)?;
@@ -247,6 +255,7 @@ fn detect_from(
             states,
             path: states_path,
             log_prob: path.log_prob,
+            masks,
         });
     }
     Ok(out)
@@ -268,6 +277,21 @@ fn emission_rows(
     for (j, (_, a)) in states.iter().enumerate() {
         let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
         log_emissions_into(*a, block, params, column);
+    }
+}
+
+/// Appends, per row of width `k` (the last column idle), the mask of the
+/// association columns within [`ALIAS_NATS`] of the row's best.
+fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>) {
+    for row in rows.chunks_exact(k) {
+        let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mut m = 0u32;
+        for (j, &x) in row[..k - 1].iter().enumerate().take(32) {
+            if x >= best - ALIAS_NATS {
+                m |= 1 << j;
+            }
+        }
+        out.push(m);
     }
 }
 

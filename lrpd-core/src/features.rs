@@ -13,7 +13,7 @@ pub const SHOULDER_OFFSET: [f64; 3] = [0.0, 0.2, 1.4];
 pub const TARGETS: [&str; 3] = ["visitor", "stand", "intercept"];
 
 /// Half-width of the centred window used to differentiate positions, seconds.
-pub const DERIVATIVE_WINDOW_S: f64 = 0.1;
+pub const DERIVATIVE_WINDOW_S: f64 = 0.2;
 
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
 pub const WAVING_WINDOW_S: f64 = 0.6;
@@ -22,6 +22,11 @@ pub const WAVING_WINDOW_S: f64 = 0.6;
 /// least-squares line through its body-frame positions) is measured,
 /// seconds: long enough to hold two waving periods, whose slope averages out.
 pub const DRIFT_WINDOW_S: f64 = 1.4;
+
+/// The sideways hand speed a reversal must cross in both directions, m/s
+/// (well above the ~0.07 m/s a 1 cm mocap noise gives the differentiated
+/// position, well below the 0.75–2.5 m/s of a wave's peak).
+pub const REVERSAL_HYSTERESIS: f64 = 0.15;
 
 /// Wraps an angle to (-π, π].
 #[inline]
@@ -72,6 +77,12 @@ pub struct FrameFeatures {
     /// least-squares line through its positions over [`DRIFT_WINDOW_S`], m/s.
     /// Separates raising or lowering the arm from oscillating it.
     pub hand_drift_speed: f64,
+    /// Reversals of the hand's sideways (body-frame) velocity over the
+    /// drift window ([`DRIFT_WINDOW_S`], centred), with a hysteresis of
+    /// [`REVERSAL_HYSTERESIS`]: a wave at `f` Hz gives about `2·f·1.4`
+    /// (3.4 at 1.2 Hz, 5.6 at 2 Hz), raising, lowering or holding the arm
+    /// at most one.
+    pub hand_reversals: f64,
     /// RMS distance of the body-relative hand position from its mean over
     /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
     /// amplitude/√2 for a waving one.
@@ -144,6 +155,7 @@ pub struct FeatureScratch {
     pos: Vec<Vector3<f64>>,
     pos_sq: Vec<f64>,
     kpos: Vec<Vector3<f64>>,
+    reversals: Vec<u32>,
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -179,6 +191,7 @@ pub fn compute_range_into(
         pos,
         pos_sq,
         kpos,
+        reversals,
     } = scratch;
     yaw_sc.clear();
     yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
@@ -230,6 +243,7 @@ pub fn compute_range_into(
             targets,
             arm,
             hand_drift_speed: 0.0,
+            hand_reversals: 0.0,
             hand_spread: 0.0,
             bearings,
             distances,
@@ -252,6 +266,31 @@ pub fn compute_range_into(
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
         kpos[i + 1] = kpos[i] + r * (i as f64);
     }
+    // Reversals of the sideways hand velocity (hysteretic sign), as a
+    // prefix count over lo..hi.
+    reversals.clear();
+    reversals.resize(m + 1, 0);
+    let mut sign = 0i8;
+    for j in 0..m {
+        let (a, b) = (j.saturating_sub(half), (j + half).min(m - 1));
+        let v = if b > a {
+            (rel[b].y - rel[a].y) / ((b - a) as f64 * dt.max(1e-9))
+        } else {
+            0.0
+        };
+        let now = if v > REVERSAL_HYSTERESIS {
+            1
+        } else if v < -REVERSAL_HYSTERESIS {
+            -1
+        } else {
+            sign
+        };
+        let flip = u32::from(sign != 0 && now != sign);
+        if now != 0 {
+            sign = now;
+        }
+        reversals[j + 1] = reversals[j] + flip;
+    }
     for (o, i) in out.iter_mut().zip(start..end) {
         let a = i.saturating_sub(w / 2) - lo;
         let b = (i + w / 2).min(n - 1) - lo;
@@ -260,6 +299,7 @@ pub fn compute_range_into(
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
         let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
+        o.hand_reversals = f64::from(reversals[b + 1] - reversals[a]);
         let m = (b - a + 1) as f64;
         // Slope over frame indices (uniform sampling), per axis: the
         // indices a..=b have mean (a + b) / 2 and variance (m² − 1) / 12.

@@ -89,10 +89,24 @@ pub struct InverseParams {
     pub sigma_reach: f64,
     /// Spread of the body-relative hand position of waving, m.
     pub waving_spread: f64,
-    /// Steady hand drift that rules waving out, m/s.
-    pub waving_drift: f64,
+    /// Fewest sideways reversals of the hand over the drift window for
+    /// waving (one full period; [`FrameFeatures::hand_reversals`]).
+    pub waving_reversals: f64,
+    /// σ of the reversal shortfall.
+    pub sigma_reversals: f64,
     /// σ of the hand spread (`arm_freeze`, and waving's shortfall), m.
     pub sigma_spread: f64,
+    /// Heading error a standing person tolerates before stepping round,
+    /// rad: within it, `turn_toward` expects no turning (people turn in
+    /// steps with a dead-band of 5–10°, plus a few degrees of aim).
+    pub turn_deadband: f64,
+    /// Deceleration with which a walker brakes toward where they stop,
+    /// m/s per metre left (`go_toward`'s expected speed ramps down to 0 at
+    /// the arrival band).
+    pub braking_gain: f64,
+    /// Largest yaw of the head relative to the body, rad (a person's neck:
+    /// ±75–85°): `look_at` a target further round expects the head there.
+    pub neck_limit: f64,
     /// Residual added to `arm_freeze` when the still arm is aimed at a
     /// target (then pointing explains the pose better).
     pub freeze_aimed_penalty: f64,
@@ -116,16 +130,20 @@ impl Default for InverseParams {
             sigma_stop: 0.08,
             safety_person: 0.5,
             safety_point: 0.3,
-            arrival_band: 0.15,
-            arrival_penalty: 0.0,
+            arrival_band: 0.7,
+            arrival_penalty: 0.5,
+            turn_deadband: 0.2,
+            braking_gain: 0.8,
+            neck_limit: 1.35,
             sigma_head: 0.15,
             sigma_point: 0.2,
             point_reach: 0.4,
             sigma_reach: 0.1,
-            waving_spread: 0.07,
-            waving_drift: 0.25,
+            waving_spread: 0.04,
+            waving_reversals: 2.0,
+            sigma_reversals: 0.7,
             sigma_spread: 0.02,
-            freeze_aimed_penalty: 1.5,
+            freeze_aimed_penalty: 2.5,
             idle_residual: 3.0,
         }
     }
@@ -180,7 +198,9 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// k·e, limited to `max_yaw_rate` (turning that reduces the error). The
 /// rate residual is scaled by σ_ω (`sigma_yaw_rate`) plus half the ideal
 /// rate, because people turn with their own gain. The heading error itself
-/// counts with the wide σ_heading, so that facing away from T never fits —
+/// counts with the wide σ_heading, so that facing away from T never fits.
+/// Within `turn_deadband` of T not turning fits too (a standing person
+/// steps round only once the error exceeds a few degrees) —
 /// except in the share the body is already turning toward T: turning at the
 /// ideal rate (a turn from one target to the next) costs no heading
 /// penalty, so the whole turn is explained by the target it ends on rather
@@ -195,7 +215,14 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         0.0
     };
     let heading = (e / p.sigma_heading) * (1.0 - progress);
-    rate * rate + heading * heading
+    let turning = rate * rate + heading * heading;
+    if e.abs() < p.turn_deadband {
+        // Within the dead-band a person may also stand without turning,
+        // the error spread over the band.
+        let still = (f.yaw_rate / p.sigma_yaw_rate).powi(2) + (e / p.turn_deadband).powi(2);
+        return turning.min(still);
+    }
+    turning
 }
 
 /// `turn_stop`. Geometry: the body's yaw rate ω; ideal 0; r = |ω| / σ_ω.
@@ -206,8 +233,11 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// `go_toward T`. Geometry: the body velocity v split along and across the
 /// unit bearing u from the body to T. Away from T the body moves along u
 /// at least at `approach_speed` with no sideways component (σ_forward,
-/// σ_lateral); within the safety distance (0.5 m to the visitor, 0.3 m to a
-/// point) plus `arrival_band` it stands still (σ_stop).
+/// σ_lateral). Within the safety distance (0.5 m to the visitor, 0.3 m to a
+/// point) plus `arrival_band` (people stop 0.5–1.1 m short of a target) it
+/// either stands still (σ_stop, plus `arrival_penalty`, so that standing is
+/// `go_stop` unless the walk explains it better) or still walks in, at a
+/// speed ramping down to 0 at the safety distance (`braking_gain`).
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
     let dist = f.distance(t);
@@ -216,13 +246,25 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     } else {
         p.safety_point
     };
-    if dist <= safety + p.arrival_band || dist < 1e-9 {
+    if dist < 1e-9 {
         return f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
             + p.arrival_penalty * p.arrival_penalty;
     }
     let u = to / dist;
     let along = f.velocity.dot(&u);
     let across = (f.velocity - u * along).norm();
+    if dist <= safety + p.arrival_band {
+        // Arrived, or arriving: standing, or still walking toward it.
+        let standing = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
+            + p.arrival_penalty * p.arrival_penalty;
+        let expected = p
+            .approach_speed
+            .min(p.braking_gain * (dist - safety).max(0.0));
+        let walking = (across / p.sigma_lateral).powi(2)
+            + ((expected - along).max(0.0) / p.sigma_forward).powi(2)
+            + p.arrival_penalty * p.arrival_penalty;
+        return standing.min(walking);
+    }
     let short = (p.approach_speed - along).max(0.0);
     (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)
 }
@@ -233,9 +275,26 @@ pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 }
 
 /// `look_at T`. Geometry: the head's world heading against the bearing from
-/// the body to T; r = |wrap(bearing − head yaw)| / σ_head.
+/// the body to T; r = |wrap(bearing − head yaw)| / σ_head. A target further
+/// round than a person's neck turns (`neck_limit`) is looked at with the
+/// head at that limit, or at the bearing itself (a robot's head turns
+/// further), whichever is nearer.
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
-    (wrap(f.bearing(t) - f.head_yaw) / p.sigma_head).powi(2)
+    let wanted = wrap(f.bearing(t) - f.body_yaw);
+    let head = wrap(f.head_yaw - f.body_yaw);
+    let e = if wanted.abs() <= p.neck_limit {
+        wrap(wanted - head)
+    } else {
+        // At the neck's limit, or (a robot's head) at the bearing itself.
+        let limit = p.neck_limit.copysign(wanted) - head;
+        let bearing = wrap(wanted - head);
+        if limit.abs() < bearing.abs() {
+            limit
+        } else {
+            bearing
+        }
+    };
+    (e / p.sigma_head).powi(2)
 }
 
 /// `point_toward T`. Geometry: the horizontal direction of the
@@ -248,17 +307,18 @@ pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     (e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)
 }
 
-/// `waving`. Geometry: the oscillation energy of the hand relative to the
-/// body — the RMS spread of its body-frame position over a sliding window
-/// of [`crate::features::WAVING_WINDOW_S`] — must reach `waving_spread`
-/// (σ_spread), with the hand no more than 0.3 m below the shoulder and no
-/// steady drift (raising or lowering the arm is not waving; `waving_drift`).
+/// `waving`, recognised by its frequency band. Geometry: the hand's sideways
+/// velocity (body frame) reverses at least `waving_reversals` times over the
+/// 1.4 s drift window (a wave at 1.2–2 Hz reverses 3.4–5.6 times, raising,
+/// lowering or holding the arm at most once; σ_reversals), with some
+/// oscillation energy — the RMS spread of the body-frame hand over a sliding
+/// window of [`crate::features::WAVING_WINDOW_S`] reaches `waving_spread`
+/// (σ_spread) — and the hand no more than 0.3 m below the shoulder.
 pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
     let low = (-0.3 - f.arm.z).max(0.0);
-    (short / p.sigma_spread).powi(2)
-        + (low / 0.1).powi(2)
-        + (f.hand_drift_speed / p.waving_drift).powi(2)
+    let few = (p.waving_reversals - f.hand_reversals).max(0.0);
+    (short / p.sigma_spread).powi(2) + (low / 0.1).powi(2) + (few / p.sigma_reversals).powi(2)
 }
 
 /// `arm_freeze`. Geometry: the hand is still relative to the body — the

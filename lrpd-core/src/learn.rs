@@ -1,22 +1,51 @@
-//! The LRPD algorithm end to end: a demonstration in, a checked Playful
-//! script and a learning report out.
+//! The LRPD algorithm end to end: one or several demonstrations in, a
+//! checked Playful script and a learning report out.
 //!
-//! 1. features and inverse-model emissions for every frame;
-//! 2. per resource, Viterbi over the resource's associations;
-//! 3. per active association, an evaluation (intervals of `d`);
-//! 4. the flat tree, rounded to the printing grid and made disjoint per resource;
-//! 5. factorization into branches (tolerance Δ);
-//! 6. the script, printed by the language's canonical printer and checked.
+//! 1. **detect**: per demonstration, features and inverse-model emissions
+//!    for every frame, and per resource, Viterbi over the resource's
+//!    associations ([`activation`]);
+//! 2. **evaluate**: per resource, when each association is active, as
+//!    intervals of `d` — by default the parsimonious segmentation of
+//!    [`segment`](crate::evaluate::segment), which also estimates the
+//!    resource's reaction delay; or any [`Classifier`] with the constant
+//!    delay prior ([`learn_with`]);
+//! 3. **flat tree**: rounded to the printing grid and made disjoint per
+//!    resource;
+//! 4. **groups**: factorization into branches (tolerance Δ);
+//! 5. **script**: printed by the language's canonical printer and checked.
+//!
+//! Several demonstrations of one strategy (different visitors, start
+//! poses, people) are **pooled** ([`learn_pooled`]): each is decoded on its
+//! own, and the evaluations are learned from all their frames together, so
+//! that one demonstration's evidence resolves another's ambiguities.
 
 use crate::activation::{self, ActivationError, ResourceActivations, SegmentMerge, DEFAULT_STAY};
 use crate::demo::Demonstration;
-use crate::evaluate::{Classifier, IntervalClassifier, Samples};
+use crate::evaluate::segment::{self, Evidence, SegmentParams};
+use crate::evaluate::{Classifier, Domain, IntervalClassifier, Samples};
 use crate::factor::{self, FlatEntry};
 use crate::hmm::Transitions;
 use crate::inverse::InverseParams;
 use crate::report::{self, Report};
 use playful::ast::Script;
 use playful::{Library, Program};
+
+/// How the evaluations (the `whenever` conditions) are learned.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Evaluator {
+    /// The parsimonious segmentation of `d` per resource, with the reaction
+    /// delay estimated per resource (the default).
+    Segments(SegmentParams),
+    /// The paper's intervals of `d`, per association, with the constant
+    /// delay [`LearnOptions::reaction_delay_s`].
+    Intervals(IntervalClassifier),
+}
+
+impl Default for Evaluator {
+    fn default() -> Self {
+        Evaluator::Segments(SegmentParams::default())
+    }
+}
 
 /// Learner settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,16 +54,18 @@ pub struct LearnOptions {
     pub inverse: InverseParams,
     /// HMM transitions (default: sticky, stay = [`DEFAULT_STAY`]).
     pub transitions: Transitions,
-    /// The evaluation classifier.
-    pub classifier: IntervalClassifier,
+    /// How the evaluations are learned.
+    pub evaluator: Evaluator,
     /// Δ: domains matching within this many metres are grouped (paper: 0.3).
     pub tolerance: f64,
     /// Interval ends are rounded to this grid, m (paper: 0.1).
     pub grid: f64,
     /// Associations active for less than this long in total are dropped, s.
     pub min_active_s: f64,
-    /// The demonstrator's reaction delay, s: activations are matched with
-    /// the value of `d` this long before (0 = none).
+    /// The demonstrator's reaction delay, s, for classifiers that take it
+    /// as given ([`Evaluator::Intervals`], [`learn_with`]): activations are
+    /// matched with the value of `d` this long before (0 = none). The
+    /// segmentation estimates its own per resource.
     pub reaction_delay_s: f64,
     /// Decoded segments shorter than this are relabelled to a neighbour
     /// when it explains them almost as well (see [`SegmentMerge`]), s.
@@ -48,7 +79,7 @@ impl Default for LearnOptions {
         LearnOptions {
             inverse: InverseParams::default(),
             transitions: Transitions::Sticky { stay: DEFAULT_STAY },
-            classifier: IntervalClassifier::default(),
+            evaluator: Evaluator::default(),
             tolerance: 0.3,
             grid: 0.1,
             min_active_s: 0.5,
@@ -68,6 +99,9 @@ pub enum LearnError {
     /// Fewer than two frames.
     #[error("a demonstration needs at least 2 frames, this one has {0}")]
     TooShort(usize),
+    /// Nothing to learn from.
+    #[error("no demonstration given")]
+    NoDemonstration,
     /// The learned script did not pass the checker (a learner bug).
     #[error("the learned script does not check:\n{0}")]
     Check(String),
@@ -94,73 +128,243 @@ pub struct Learned {
 
 /// Learns a script from `demo` for `library` (the Pepper library, or one
 /// whose primitives and targets the inverse models know), with the
-/// options' [`IntervalClassifier`].
+/// options' [`Evaluator`].
 pub fn learn(
     demo: &Demonstration,
     library: &Library,
     options: &LearnOptions,
 ) -> Result<Learned, LearnError> {
-    learn_with(demo, library, options, &options.classifier)
+    learn_pooled(std::slice::from_ref(demo), library, options)
+}
+
+/// Learns one script from several demonstrations of the same strategy
+/// (see the module documentation), with the options' [`Evaluator`].
+pub fn learn_pooled(
+    demos: &[Demonstration],
+    library: &Library,
+    options: &LearnOptions,
+) -> Result<Learned, LearnError> {
+    let detected = detect_all(demos, library, options)?;
+    let evaluated = match &options.evaluator {
+        Evaluator::Segments(p) => evaluate_segments(&detected, p),
+        Evaluator::Intervals(c) => evaluate_with(&detected, options, c),
+    };
+    finish(demos, detected, evaluated, library, options)
 }
 
 /// [`learn`] with any evaluation classifier (e.g.
-/// [`TreeClassifier`](crate::evaluate::TreeClassifier)); `options.classifier`
-/// is not used.
+/// [`TreeClassifier`](crate::evaluate::TreeClassifier)) and the constant
+/// reaction delay; `options.evaluator` is not used.
 pub fn learn_with(
     demo: &Demonstration,
     library: &Library,
     options: &LearnOptions,
     classifier: &dyn Classifier,
 ) -> Result<Learned, LearnError> {
-    if demo.frames.len() < 2 {
-        return Err(LearnError::TooShort(demo.frames.len()));
-    }
-    let n = demo.frames.len();
-    let dt = (demo.frames[n - 1].t - demo.frames[0].t) / (n as f64 - 1.0);
-    let merge = SegmentMerge {
-        min_frames: if dt > 0.0 {
-            (options.merge_below_s / dt).round() as usize
-        } else {
-            0
-        },
-        max_loss: options.merge_max_loss,
+    let demos = std::slice::from_ref(demo);
+    let detected = detect_all(demos, library, options)?;
+    let evaluated = evaluate_with(&detected, options, classifier);
+    finish(demos, detected, evaluated, library, options)
+}
+
+/// Stage 1: every demonstration decoded, concatenated frame by frame.
+struct Pooled {
+    /// Per resource, the activations over all frames (paths and masks
+    /// concatenated).
+    acts: Vec<ResourceActivations>,
+    /// Each frame's time (each demonstration's own clock).
+    t: Vec<f64>,
+    /// Each frame's `d`.
+    d: Vec<f64>,
+    /// The first frame of each demonstration after the first.
+    starts: Vec<usize>,
+    /// Frame duration, s (the first demonstration's mean step).
+    dt: f64,
+}
+
+fn detect_all(
+    demos: &[Demonstration],
+    library: &Library,
+    options: &LearnOptions,
+) -> Result<Pooled, LearnError> {
+    let first = demos.first().ok_or(LearnError::NoDemonstration)?;
+    let mut pooled: Option<Pooled> = None;
+    let step = |demo: &Demonstration| {
+        let n = demo.frames.len();
+        (demo.frames[n - 1].t - demo.frames[0].t) / (n as f64 - 1.0)
     };
-    let activation::Detected {
-        activations: acts,
-        t: ts,
-        d: ds,
-    } = activation::detect_demo(
-        demo,
-        library,
-        &options.inverse,
-        &options.transitions,
-        &merge,
-    )?;
-    let shift = if dt > 0.0 {
-        (options.reaction_delay_s / dt).round() as usize
+    for demo in demos {
+        if demo.frames.len() < 2 {
+            return Err(LearnError::TooShort(demo.frames.len()));
+        }
+    }
+    let dt = step(first);
+    for demo in demos {
+        let merge = SegmentMerge {
+            min_frames: if dt > 0.0 {
+                (options.merge_below_s / step(demo).max(1e-9)).round() as usize
+            } else {
+                0
+            },
+            max_loss: options.merge_max_loss,
+        };
+        let detected = activation::detect_demo(
+            demo,
+            library,
+            &options.inverse,
+            &options.transitions,
+            &merge,
+        )?;
+        match &mut pooled {
+            None => {
+                pooled = Some(Pooled {
+                    acts: detected.activations,
+                    t: detected.t,
+                    d: detected.d,
+                    starts: Vec::new(),
+                    dt,
+                })
+            }
+            Some(p) => {
+                p.starts.push(p.d.len());
+                p.t.extend(detected.t);
+                p.d.extend(detected.d);
+                for (acc, ra) in p.acts.iter_mut().zip(detected.activations) {
+                    acc.path.extend(ra.path);
+                    acc.masks.extend(ra.masks);
+                    acc.log_prob += ra.log_prob;
+                }
+            }
+        }
+    }
+    pooled.ok_or(LearnError::NoDemonstration)
+}
+
+/// Stage 2: per resource, each state's domain (`None`: never active) and
+/// the reaction delay used.
+struct Evaluated {
+    domains: Vec<Vec<Option<Domain>>>,
+    delays: Vec<f64>,
+    /// Associations active less than `min_active_s` are dropped (the
+    /// segmentation prices statements itself).
+    drop_short: bool,
+}
+
+fn target_bit(ra: &ResourceActivations, s: usize) -> u8 {
+    ra.states
+        .get(s)
+        .and_then(|(_, a)| a.target)
+        .map_or(0, |t| 1u8 << t.min(7))
+}
+
+/// The target another resource is decoded with at frame `t`, as a bit, when
+/// that is unambiguous: no state with another target explains the frame as
+/// well ([`ResourceActivations::masks`]).
+fn clear_target(ra: &ResourceActivations, t: usize) -> u8 {
+    let s = ra.path[t];
+    let bit = target_bit(ra, s);
+    let mask = ra.masks.get(t).copied().unwrap_or(0);
+    let rivals = (0..ra.states.len().min(32))
+        .filter(|&j| mask & (1 << j) != 0)
+        .any(|j| {
+            let b = target_bit(ra, j);
+            b != 0 && b != bit
+        });
+    if rivals {
+        0
+    } else {
+        bit
+    }
+}
+
+fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
+    let n = p.d.len();
+    let mut domains = Vec::new();
+    let mut delays = Vec::new();
+    for (r, ra) in p.acts.iter().enumerate() {
+        let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
+        let primitives: Vec<u8> = ra
+            .states
+            .iter()
+            .map(|(motor, _)| (*motor).min(255) as u8)
+            .collect();
+        let others: Vec<u8> = (0..n)
+            .map(|t| {
+                p.acts
+                    .iter()
+                    .enumerate()
+                    .filter(|(o, _)| *o != r)
+                    .fold(0u8, |acc, (_, o)| acc | clear_target(o, t))
+            })
+            .collect();
+        let ev = Evidence {
+            path: &ra.path,
+            masks: &ra.masks,
+            target_bits: &bits,
+            primitives: &primitives,
+            others: &others,
+            k: ra.states.len(),
+            starts: &p.starts,
+        };
+        let seg = segment::segment(&ev, &p.d, p.dt, params);
+        delays.push(seg.delay_s);
+        domains.push(seg.domains);
+    }
+    Evaluated {
+        domains,
+        delays,
+        drop_short: false,
+    }
+}
+
+fn evaluate_with(p: &Pooled, options: &LearnOptions, classifier: &dyn Classifier) -> Evaluated {
+    let shift = if p.dt > 0.0 {
+        (options.reaction_delay_s / p.dt).round() as usize
     } else {
         0
     };
-    let columns = vec![(0..n)
-        .map(|i| ds[i.saturating_sub(shift)])
-        .collect::<Vec<f64>>()];
+    // d delayed within each demonstration.
+    let mut column = Vec::with_capacity(p.d.len());
+    let mut bounds = vec![0];
+    bounds.extend(&p.starts);
+    bounds.push(p.d.len());
+    for w in bounds.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        column.extend((a..b).map(|i| p.d[i.saturating_sub(shift).max(a)]));
+    }
+    let columns = vec![column];
     let names = ["d"];
     let samples = Samples {
         names: &names,
         columns: &columns,
     };
-    let min_frames = if dt > 0.0 {
-        (options.min_active_s / dt).ceil() as usize
-    } else {
-        1
-    };
-    let paths: Vec<(&[usize], usize)> = acts
+    let paths: Vec<(&[usize], usize)> = p
+        .acts
         .iter()
         .map(|ra| (ra.path.as_slice(), ra.states.len()))
         .collect();
-    let all_domains = classifier.fit_resources(samples, &paths);
+    Evaluated {
+        domains: classifier.fit_resources(samples, &paths),
+        delays: vec![options.reaction_delay_s; p.acts.len()],
+        drop_short: true,
+    }
+}
+
+/// Stages 3–5: flat tree, groups, script, report.
+fn finish(
+    demos: &[Demonstration],
+    p: Pooled,
+    evaluated: Evaluated,
+    library: &Library,
+    options: &LearnOptions,
+) -> Result<Learned, LearnError> {
+    let min_frames = if p.dt > 0.0 {
+        (options.min_active_s / p.dt).ceil() as usize
+    } else {
+        1
+    };
     let mut flat = Vec::new();
-    for (ra, domains) in acts.iter().zip(all_domains) {
+    for (ra, domains) in p.acts.iter().zip(evaluated.domains) {
         let mut counts = vec![0usize; ra.states.len() + 1];
         for &s in &ra.path {
             if let Some(c) = counts.get_mut(s) {
@@ -168,7 +372,7 @@ pub fn learn_with(
             }
         }
         for (si, ((motor, assoc), domain)) in ra.states.iter().zip(domains).enumerate() {
-            if counts[si] < min_frames {
+            if evaluated.drop_short && counts[si] < min_frames {
                 continue;
             }
             if let Some(domain) = domain {
@@ -183,11 +387,11 @@ pub fn learn_with(
     }
     factor::round_and_separate(&mut flat, options.grid);
     flat.retain(|e| !e.domain.intervals.is_empty());
-    let range = ds
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
-            (a.min(d), b.max(d))
-        });
+    let range =
+        p.d.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
+                (a.min(d), b.max(d))
+            });
     let mut groups = factor::group(&flat, options.tolerance, range, options.grid);
     let mut script = factor::build_script(&flat, &mut groups, library);
     let mut text = playful::print(&script);
@@ -203,16 +407,34 @@ pub fn learn_with(
                 .map_err(|flat| LearnError::Check(format!("{grouped}\n{flat}")))?
         }
     };
-    let report = report::build(
-        demo, &ts, &ds, &acts, &flat, &groups, &program, library, &text,
+    let mut report = report::build(
+        &demos[0], &p.t, &p.d, &p.acts, &flat, &groups, &program, library, &text,
     );
+    if demos.len() > 1 {
+        report.source = demos
+            .iter()
+            .map(|d| d.source.as_str())
+            .collect::<Vec<_>>()
+            .join(" + ");
+    }
+    report.demonstrations = demos.len();
+    report.delays = p
+        .acts
+        .iter()
+        .zip(&evaluated.delays)
+        .map(|(ra, &delay_s)| report::Delay {
+            resource: library.resources[ra.resource].name.clone(),
+            delay_s,
+            estimated: !evaluated.drop_short,
+        })
+        .collect();
     Ok(Learned {
         script,
         text,
         program,
         flat,
         groups,
-        activations: acts,
+        activations: p.acts,
         report,
     })
 }

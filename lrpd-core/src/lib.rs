@@ -15,4 +15,4 @@ pub mod inverse;
 pub mod learn;
 pub mod report;
 
-pub use learn::{learn, learn_with, LearnError, LearnOptions, Learned};
+pub use learn::{learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned};

@@ -93,6 +93,27 @@ pub struct Report {
     pub fit: f64,
     /// The learned script.
     pub script: String,
+    /// How many demonstrations were pooled.
+    #[serde(default = "one")]
+    pub demonstrations: usize,
+    /// Per resource, the reaction delay the evaluations used.
+    #[serde(default)]
+    pub delays: Vec<Delay>,
+}
+
+fn one() -> usize {
+    1
+}
+
+/// One resource's reaction delay.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Delay {
+    /// Resource name.
+    pub resource: String,
+    /// The delay, s: activations were matched with `d` this long before.
+    pub delay_s: f64,
+    /// Estimated from the demonstration (true) or the options' constant.
+    pub estimated: bool,
 }
 
 fn finite(x: f64) -> Option<f64> {
@@ -215,6 +236,8 @@ pub fn build(
         branches,
         fit: agree_total as f64 / count_total.max(1) as f64,
         script: text.to_string(),
+        demonstrations: 1,
+        delays: Vec::new(),
     }
 }
 

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use lrpd_core::demo::Demonstration;
-use lrpd_core::evaluate::{Classifier, TreeClassifier};
+use lrpd_core::evaluate::{IntervalClassifier, TreeClassifier};
 use lrpd_core::{LearnOptions, Learned};
 use playful::Library;
 
@@ -33,16 +33,21 @@ pub struct Args {
     /// Also write the learning report as JSON (a directory when DEMO is one).
     #[arg(long, value_name = "REPORT.json")]
     pub report: Option<PathBuf>,
-    /// The evaluation classifier: `interval` (the paper's intervals of d,
-    /// majority per bin) or `tree` (a depth-limited decision tree over d).
-    #[arg(long, value_enum, default_value_t = ClassifierKind::Interval)]
+    /// How the `whenever` conditions are learned: `segment` (the default:
+    /// the simplest segmentation of d per resource that explains the
+    /// decoded activations, with each resource's reaction delay estimated),
+    /// `interval` (the paper's intervals of d, majority per bin, 0.4 s delay)
+    /// or `tree` (a depth-limited decision tree over d, 0.4 s delay).
+    #[arg(long, value_enum, default_value_t = ClassifierKind::Segment)]
     pub classifier: ClassifierKind,
 }
 
 /// Which evaluation classifier learns the `whenever` conditions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ClassifierKind {
-    /// `lrpd_core::evaluate::IntervalClassifier` (default).
+    /// `lrpd_core::evaluate::segment` (default).
+    Segment,
+    /// `lrpd_core::evaluate::IntervalClassifier`.
     Interval,
     /// `lrpd_core::evaluate::TreeClassifier`, depth 3.
     Tree,
@@ -60,13 +65,17 @@ pub fn learn(
         tolerance,
         ..LearnOptions::default()
     };
-    let tree = TreeClassifier::default();
-    let classifier: &dyn Classifier = match classifier {
-        ClassifierKind::Interval => &options.classifier,
-        ClassifierKind::Tree => &tree,
+    let library = Library::pepper();
+    let learned = match classifier {
+        ClassifierKind::Segment => lrpd_core::learn(demo, &library, &options),
+        ClassifierKind::Interval => {
+            lrpd_core::learn_with(demo, &library, &options, &IntervalClassifier::default())
+        }
+        ClassifierKind::Tree => {
+            lrpd_core::learn_with(demo, &library, &options, &TreeClassifier::default())
+        }
     };
-    lrpd_core::learn_with(demo, &Library::pepper(), &options, classifier)
-        .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
+    learned.map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
 }
 
 /// The report as pretty JSON.

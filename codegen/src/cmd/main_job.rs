@@ -139,7 +139,7 @@ pub fn run(args: &Args) -> Result<()> {
     let learned = learn::learn(
         &demo,
         args.tolerance,
-        learn::ClassifierKind::Interval,
+        learn::ClassifierKind::Segment,
         DEMONSTRATION_NAME,
     )?;
     let library = Library::pepper();

@@ -13,8 +13,10 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod segment;
 mod tree;
 
+pub use segment::{SegmentParams, Segmentation};
 pub use tree::TreeClassifier;
 
 /// Where an evaluation is true, on one feature: a sorted list of disjoint

@@ -1,0 +1,543 @@
+//! The default evaluation: one **parsimonious segmentation** of `d` per
+//! resource. Instead of a majority vote per association and per bin (the
+//! paper's intervals, [`super::IntervalClassifier`]), every resource's
+//! decoded activations are explained jointly by the simplest labelling of
+//! `d` that fits them nearly as well as the best one.
+//!
+//! # The criterion
+//!
+//! `d` (delayed by the resource's reaction delay) is cut into bins of
+//! [`SegmentParams::bin`]. A labelling gives every bin one of the
+//! resource's states (an association, or *idle*: no statement). Its cost, in
+//! seconds of demonstration, is
+//!
+//! ```text
+//! cost = Σ_frames mismatch(frame, label of its bin)
+//!      + switch_cost_s × (number of segments − 1)
+//!      + statement_cost_s × (number of associations used)
+//! ```
+//!
+//! with `mismatch` 0 where the decoded state is the label, `alias_cost`
+//! where the label's association explains the frame within
+//! [`ALIAS_NATS`] of the best one (the emission mask of detection), 1
+//! otherwise, each times the frame's duration; plus `branch_cost` where the
+//! label's target is none of the targets the other resources are decoded
+//! with at that frame (body, head and arm usually share one). Segments are
+//! at least `min_width` wide. It is a description-length trade-off: a
+//! segment or a statement is worth keeping only when it explains more than
+//! its price of demonstration time, so a few mislabelled frames never make
+//! an interval, two aliased targets never alternate (the persistent one is
+//! cheaper, and the frames where they differ decide), and bins no frame
+//! fell in take their neighbours' label (gap filling).
+//!
+//! The minimum is found exactly by dynamic programming over (bin, label,
+//! run length capped at the minimum width): O(bins × labels² × width).
+//! Statements are then dropped greedily while dropping one costs less than
+//! `statement_cost_s`.
+//!
+//! # The reaction delay
+//!
+//! Each resource's delay is the lag `L` in `[0, max_delay_s]` (steps of
+//! `delay_step_s`) whose delayed `d(t − L)` the resource's activations are
+//! the cleanest function of: the lowest segmentation cost, plus the prior
+//! `delay_prior_weight × (L − delay_prior_s)²`. A demonstration in which `d`
+//! only decreases (one approach) cannot tell lags apart, and the prior
+//! decides; one where the visitor also comes back or leaves (a return, or
+//! several pooled demonstrations) can, because a wrong lag puts the same
+//! switch at two values of `d`.
+
+use serde::{Deserialize, Serialize};
+
+use super::Domain;
+
+/// An association "explains" a frame as well as the best one when its log
+/// emission is within this many nats of the best state's.
+pub const ALIAS_NATS: f64 = 1.0;
+
+/// Constants of the criterion (see the module documentation).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentParams {
+    /// Bin width along `d`, m.
+    pub bin: f64,
+    /// Narrowest segment, m.
+    pub min_width: f64,
+    /// Price of one more segment, seconds of demonstration.
+    pub switch_cost_s: f64,
+    /// Price of one more statement (association used), seconds.
+    pub statement_cost_s: f64,
+    /// Mismatch of a frame whose decoded state the label explains as well.
+    pub alias_cost: f64,
+    /// Extra mismatch of a label whose target no other resource has there.
+    pub branch_cost: f64,
+    /// An interval end this close to the covered range's end is left open, m.
+    pub edge_margin: f64,
+    /// Largest reaction delay tried, s.
+    pub max_delay_s: f64,
+    /// Step of the delays tried, s.
+    pub delay_step_s: f64,
+    /// The prior's centre, s.
+    pub delay_prior_s: f64,
+    /// The prior's weight, seconds of cost per s² of lag difference.
+    pub delay_prior_weight: f64,
+}
+
+impl Default for SegmentParams {
+    /// 0.02 m bins, 0.2 m segments, 0.25 s per segment, 0.5 s per statement,
+    /// aliased frames at 0.15, branch inconsistency 0.15, 0.2 m edges;
+    /// delays 0–0.8 s by 0.05 s around a 0.35 s prior (visual latency
+    /// ~0.1 s plus a human's 0.15–0.5 s reaction) weighted 2 s/s².
+    fn default() -> Self {
+        SegmentParams {
+            bin: 0.02,
+            min_width: 0.2,
+            switch_cost_s: 0.25,
+            statement_cost_s: 0.5,
+            alias_cost: 0.15,
+            branch_cost: 0.15,
+            edge_margin: 0.2,
+            max_delay_s: 0.8,
+            delay_step_s: 0.05,
+            delay_prior_s: 0.35,
+            delay_prior_weight: 2.0,
+        }
+    }
+}
+
+/// One resource's evidence for the segmentation.
+#[derive(Debug, Clone, Copy)]
+pub struct Evidence<'a> {
+    /// Decoded state per frame (`k` is idle).
+    pub path: &'a [usize],
+    /// Per frame, the states within [`ALIAS_NATS`] of the best (bit `s`).
+    pub masks: &'a [u32],
+    /// Per state, its target bit (`1 << target`), 0 when untargeted.
+    pub target_bits: &'a [u8],
+    /// Per state, an id of its primitive: only states of one primitive
+    /// (the same motion toward different targets) alias each other.
+    pub primitives: &'a [u8],
+    /// Per frame, the targets the other resources are decoded with.
+    pub others: &'a [u8],
+    /// Number of association states (idle is `k`).
+    pub k: usize,
+    /// The first frame of each pooled recording after the first (ascending;
+    /// empty for one recording): the delay never reaches across them.
+    pub starts: &'a [usize],
+}
+
+/// The result for one resource.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segmentation {
+    /// The chosen reaction delay, s.
+    pub delay_s: f64,
+    /// Per association state, its domain (`None` when unused).
+    pub domains: Vec<Option<Domain>>,
+    /// The criterion's value, seconds.
+    pub cost: f64,
+}
+
+/// Per-bin label costs (seconds) over frames `0, stride, 2·stride, …` with
+/// `d` delayed by `shift` frames.
+fn bin_costs(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    shift: usize,
+    stride: usize,
+    dt: f64,
+    (lo, bins): (f64, usize),
+    p: &SegmentParams,
+) -> Vec<f64> {
+    let labels = ev.k + 1;
+    let mut cost = vec![0.0; bins * labels];
+    let w = dt * stride as f64;
+    let mut t = 0;
+    let mut next_start = 0;
+    let mut start = 0;
+    while t < ev.path.len() {
+        while next_start < ev.starts.len() && ev.starts[next_start] <= t {
+            start = ev.starts[next_start];
+            next_start += 1;
+        }
+        let x = d[t.saturating_sub(shift).max(start)];
+        if x.is_finite() {
+            let b = (((x - lo) / p.bin) as usize).min(bins - 1);
+            let row = &mut cost[b * labels..(b + 1) * labels];
+            let s = ev.path[t];
+            let mask = ev.masks.get(t).copied().unwrap_or(0);
+            let others = ev.others.get(t).copied().unwrap_or(0);
+            for (l, c) in row.iter_mut().enumerate() {
+                let mut m = if l == s {
+                    0.0
+                } else if l < 32 && mask & (1 << l) != 0 {
+                    p.alias_cost
+                } else {
+                    1.0
+                };
+                let bit = ev.target_bits.get(l).copied().unwrap_or(0);
+                if bit != 0 && others != 0 && others & bit == 0 {
+                    m += p.branch_cost;
+                }
+                *c += m * w;
+            }
+        }
+        t += stride;
+    }
+    cost
+}
+
+/// The exact minimum of the criterion's first two terms over labellings of
+/// `bins` bins with runs of at least `width` bins, labels restricted to
+/// `allowed`: (cost, label per bin).
+fn best_labelling(
+    cost: &[f64],
+    labels: usize,
+    bins: usize,
+    width: usize,
+    switch: f64,
+    allowed: &[bool],
+) -> (f64, Vec<usize>) {
+    let w = width.clamp(1, bins.max(1));
+    let states = labels * w;
+    let idx = |l: usize, r: usize| l * w + (r - 1);
+    let mut score = vec![f64::INFINITY; states];
+    let mut back = vec![u32::MAX; bins * states];
+    for l in 0..labels {
+        if allowed[l] {
+            score[idx(l, 1)] = cost[l];
+        }
+    }
+    let mut next = vec![f64::INFINITY; states];
+    for b in 1..bins {
+        // The best finished run (length w) to switch from, and the second
+        // best (a switch must change the label).
+        let (mut best, mut best_l, mut second) = (f64::INFINITY, usize::MAX, f64::INFINITY);
+        for l in 0..labels {
+            let s = score[idx(l, w)];
+            if s < best {
+                second = best;
+                best = s;
+                best_l = l;
+            } else if s < second {
+                second = s;
+            }
+        }
+        next.iter_mut().for_each(|x| *x = f64::INFINITY);
+        let row = &cost[b * labels..(b + 1) * labels];
+        let bk = &mut back[b * states..(b + 1) * states];
+        for l in 0..labels {
+            if !allowed[l] {
+                continue;
+            }
+            // Continue a run.
+            for r in 1..=w {
+                let from = if r == w {
+                    // From a run of w−1 or of w (capped).
+                    let a = if w > 1 {
+                        score[idx(l, w - 1)]
+                    } else {
+                        f64::INFINITY
+                    };
+                    let c = score[idx(l, w)];
+                    if c <= a {
+                        (c, idx(l, w))
+                    } else {
+                        (a, idx(l, w - 1))
+                    }
+                } else if r > 1 {
+                    (score[idx(l, r - 1)], idx(l, r - 1))
+                } else {
+                    (f64::INFINITY, usize::MAX)
+                };
+                if from.0 < next[idx(l, r)] {
+                    next[idx(l, r)] = from.0 + row[l];
+                    bk[idx(l, r)] = from.1 as u32;
+                }
+            }
+            // Start a new run of l after a finished run of another label.
+            let (s, from_l) = if best_l != l {
+                (best, best_l)
+            } else {
+                (second, usize::MAX)
+            };
+            if s.is_finite() {
+                let v = s + switch + row[l];
+                if v < next[idx(l, 1)] {
+                    next[idx(l, 1)] = v;
+                    // Find the state of the run switched from.
+                    let from = if from_l != usize::MAX {
+                        idx(from_l, w)
+                    } else {
+                        (0..labels)
+                            .filter(|&m| m != l)
+                            .map(|m| idx(m, w))
+                            .min_by(|&a, &b| score[a].total_cmp(&score[b]))
+                            .unwrap_or(0)
+                    };
+                    bk[idx(l, 1)] = from as u32;
+                }
+            }
+        }
+        std::mem::swap(&mut score, &mut next);
+    }
+    // End on a finished run when one exists, otherwise on any.
+    let finished = (0..labels).map(|l| idx(l, w));
+    let mut end = finished
+        .min_by(|&a, &b| score[a].total_cmp(&score[b]))
+        .unwrap_or(0);
+    if !score[end].is_finite() {
+        end = (0..states)
+            .min_by(|&a, &b| score[a].total_cmp(&score[b]))
+            .unwrap_or(0);
+    }
+    let total = score[end];
+    let mut out = vec![0; bins];
+    let mut cur = end;
+    for b in (0..bins).rev() {
+        out[b] = cur / w;
+        if b > 0 {
+            let prev = back[b * states + cur];
+            if prev == u32::MAX {
+                break;
+            }
+            cur = prev as usize;
+        }
+    }
+    (total, out)
+}
+
+/// The labelling with the statement term: statements are dropped greedily
+/// while that lowers the full criterion. Returns (full cost, labels).
+fn parsimonious(
+    cost: &[f64],
+    labels: usize,
+    bins: usize,
+    width: usize,
+    p: &SegmentParams,
+) -> (f64, Vec<usize>) {
+    let idle = labels - 1;
+    let mut allowed = vec![true; labels];
+    let full = |allowed: &[bool]| {
+        let (c, l) = best_labelling(cost, labels, bins, width, p.switch_cost_s, allowed);
+        let mut used = vec![false; labels];
+        for &x in &l {
+            used[x] = true;
+        }
+        let statements = used
+            .iter()
+            .enumerate()
+            .filter(|(i, u)| **u && *i != idle)
+            .count();
+        (c + p.statement_cost_s * statements as f64, l, used)
+    };
+    let (mut best, mut labelling, mut used) = full(&allowed);
+    loop {
+        let mut improved: Option<(f64, Vec<usize>, Vec<bool>, Vec<bool>)> = None;
+        for l in 0..labels {
+            if l == idle || !used[l] {
+                continue;
+            }
+            let mut trial = allowed.clone();
+            trial[l] = false;
+            let (c, lab, u) = full(&trial);
+            if c < best && improved.as_ref().is_none_or(|(bc, ..)| c < *bc) {
+                improved = Some((c, lab, u, trial));
+            }
+        }
+        match improved {
+            Some((c, lab, u, trial)) => {
+                best = c;
+                labelling = lab;
+                used = u;
+                allowed = trial;
+            }
+            None => break,
+        }
+    }
+    (best, labelling)
+}
+
+/// Segments one resource: chooses the reaction delay, then the labelling,
+/// and turns it into a domain per association state.
+pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segmentation {
+    let labels = ev.k + 1;
+    let finite = d.iter().filter(|x| x.is_finite());
+    let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
+    let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+    if !(lo.is_finite() && hi.is_finite()) || ev.path.is_empty() || !(dt > 0.0) {
+        return Segmentation {
+            delay_s: 0.0,
+            domains: vec![None; ev.k],
+            cost: 0.0,
+        };
+    }
+    let bin = p.bin.max(1e-4);
+    let bins = (((hi - lo) / bin).ceil() as usize).clamp(1, 100_000);
+    let width = ((p.min_width / bin).round() as usize).max(1);
+    // The delay: on frames every ~0.05 s.
+    let stride = ((0.05 / dt).round() as usize).max(1);
+    let steps = if p.delay_step_s > 0.0 {
+        (p.max_delay_s / p.delay_step_s).floor().max(0.0) as usize
+    } else {
+        0
+    };
+    let mut best_delay = (f64::INFINITY, 0.0);
+    for i in 0..=steps {
+        let lag = i as f64 * p.delay_step_s;
+        let shift = (lag / dt).round() as usize;
+        let cost = bin_costs(ev, d, shift, stride, dt, (lo, bins), p);
+        let (c, _) = best_labelling(
+            &cost,
+            labels,
+            bins,
+            width,
+            p.switch_cost_s,
+            &vec![true; labels],
+        );
+        let total = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
+        if total < best_delay.0 {
+            best_delay = (total, lag);
+        }
+    }
+    let delay_s = best_delay.1;
+    let shift = (delay_s / dt).round() as usize;
+    let cost = bin_costs(ev, d, shift, 1, dt, (lo, bins), p);
+    let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
+    let mut domains: Vec<Option<Domain>> = vec![None; ev.k];
+    let mut b = 0;
+    while b < bins {
+        let l = labelling[b];
+        let start = b;
+        while b < bins && labelling[b] == l {
+            b += 1;
+        }
+        if l >= ev.k {
+            continue;
+        }
+        let a = lo + start as f64 * bin;
+        let z = lo + b as f64 * bin;
+        let a = if start == 0 || a - lo <= p.edge_margin {
+            f64::NEG_INFINITY
+        } else {
+            a
+        };
+        let z = if b == bins || hi - z <= p.edge_margin {
+            f64::INFINITY
+        } else {
+            z
+        };
+        domains[l]
+            .get_or_insert_with(Domain::default)
+            .intervals
+            .push((a, z));
+    }
+    Segmentation {
+        delay_s,
+        domains,
+        cost: total,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn evidence<'a>(path: &'a [usize], masks: &'a [u32], k: usize) -> Evidence<'a> {
+        Evidence {
+            path,
+            masks,
+            target_bits: &[],
+            primitives: &[0, 0, 0, 0],
+            others: &[],
+            k,
+            starts: &[],
+        }
+    }
+
+    /// d falls from 6 to 0 over 60 s at 100 Hz; `label(d)` per frame.
+    fn approach(label: impl Fn(f64) -> usize) -> (Vec<f64>, Vec<usize>) {
+        let d: Vec<f64> = (0..6000).map(|i| 6.0 - i as f64 * 0.001).collect();
+        let path = d.iter().map(|&x| label(x)).collect();
+        (d, path)
+    }
+
+    #[test]
+    fn a_fragmented_interval_set_collapses() {
+        // State 0 below 3 m, state 1 above, with islands of the other state
+        // 5–15 cm wide sprinkled in both halves (what a noisy decoder gives).
+        let (d, path) = approach(|x| {
+            let island = ((x * 10.0) as usize).is_multiple_of(7) && (x * 100.0) % 10.0 < 1.0;
+            match (x < 3.0, island) {
+                (true, false) | (false, true) => 0,
+                _ => 1,
+            }
+        });
+        let masks = vec![0u32; path.len()];
+        let s = segment(
+            &evidence(&path, &masks, 2),
+            &d,
+            0.01,
+            &SegmentParams {
+                max_delay_s: 0.0,
+                ..Default::default()
+            },
+        );
+        let a = s.domains[0].as_ref().expect("state 0");
+        let b = s.domains[1].as_ref().expect("state 1");
+        assert_eq!(a.intervals.len(), 1, "{a:?}");
+        assert_eq!(b.intervals.len(), 1, "{b:?}");
+        assert!((a.intervals[0].1 - 3.0).abs() < 0.05, "{a:?}");
+        assert_eq!(a.intervals[0].0, f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn an_aliased_stretch_keeps_the_persistent_label() {
+        // Decoded: 0 everywhere except a stretch at [2, 3] m decoded as 1
+        // while 0 explains it as well (the mask); and 1 is not aliased
+        // anywhere else. The persistent state 0 keeps the stretch.
+        let (d, path) = approach(|x| usize::from((2.0..3.0).contains(&x)));
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 1 { 0b11 } else { 0b01 })
+            .collect();
+        let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &Default::default());
+        assert!(s.domains[1].is_none(), "{:?}", s.domains);
+        let a = s.domains[0].as_ref().expect("state 0");
+        assert_eq!(a.intervals, vec![(f64::NEG_INFINITY, f64::INFINITY)]);
+        // Without the alias evidence, the stretch is its own statement.
+        let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &Default::default());
+        assert!(s.domains[1].is_some(), "{:?}", s.domains);
+    }
+
+    #[test]
+    fn the_delay_is_recovered_where_d_comes_back() {
+        // The visitor approaches (6 → 1 m), then leaves (1 → 6 m), at 0.5
+        // m/s; the demonstrator switches from state 1 to 0 when d crosses
+        // 3 m, 0.3 s late each time.
+        let dt = 0.01;
+        let n = 2000;
+        let d: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = i as f64 * dt;
+                if t < 10.0 {
+                    6.0 - 0.5 * t
+                } else {
+                    1.0 + 0.5 * (t - 10.0)
+                }
+            })
+            .collect();
+        let lag = 30;
+        let path: Vec<usize> = (0..n)
+            .map(|i: usize| usize::from(d[i.saturating_sub(lag)] >= 3.0))
+            .collect();
+        let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let p = SegmentParams {
+            delay_prior_weight: 0.1,
+            ..Default::default()
+        };
+        let s = segment(&evidence(&path, &masks, 2), &d, dt, &p);
+        assert!((s.delay_s - 0.3).abs() <= 0.1, "delay {}", s.delay_s);
+        let a = s.domains[0].as_ref().expect("state 0");
+        assert!((a.intervals[0].1 - 3.0).abs() < 0.06, "{a:?}");
+    }
+}
