@@ -128,6 +128,8 @@ fn embedded_demonstration_regenerates_with_the_same_seed() {
     let o = run(&[
         "demonstrate",
         s(&scripts("demonstrator1.pf")),
+        "--human",
+        "ideal",
         "--visitor",
         "approach",
         "--seed",
@@ -144,7 +146,7 @@ fn embedded_demonstration_regenerates_with_the_same_seed() {
     assert_status(&o, 0);
     let made = std::fs::read_to_string(&out).unwrap_or_default();
     let stored = std::fs::read_to_string(demo_csv(dir.path())).unwrap_or_default();
-    assert_eq!(made, stored, "codegen/data/demonstrator1.csv is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf --visitor approach --seed 1 --start 0.5,2.5,0 --pace 0.15 -o codegen/data/demonstrator1.csv`");
+    assert_eq!(made, stored, "codegen/data/demonstrator1.csv is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf --human ideal --visitor approach --seed 1 --start 0.5,2.5,0 --pace 0.15 -o codegen/data/demonstrator1.csv`");
     let l = std::fs::read_to_string(&labels).unwrap_or_default();
     assert!(
         l.starts_with("t,resource,primitive,target"),

@@ -64,11 +64,11 @@ pub use error::{ConfigError, OutputError, PlotError, TrackError};
 pub use human::{HumanModel, Imperfection};
 pub use pedestrian::{Pedestrian, PedestrianParams};
 pub use person::{PersonRun, PersonTraits};
-pub use scenario::HumanKind;
 pub use plot::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown};
 pub use record::{
     record, LabelRow, MocapNoise, MocapTable, Recording, LABEL_COLUMNS, MOCAP_COLUMNS,
 };
+pub use scenario::HumanKind;
 pub use sim::{simulate, AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory};
 pub use strategy::{Demonstrator1, Demonstrator2};
 pub use track::{Placement, Track, TrackSample, TrackVisitor};

@@ -35,6 +35,8 @@ use crate::world::WorldConfig;
 pub const SPEED_RANGE: (f64, f64) = (0.3, 1.3);
 /// Generator stream of the visitor (distinct from the person's).
 const STREAM: u64 = 21;
+/// Deceleration available when the planned braking comes too late, m/s².
+const HARD_BRAKE: f64 = 1.0;
 /// How far ahead on its lane the pedestrian aims, m.
 const LOOKAHEAD: f64 = 2.0;
 
@@ -91,7 +93,9 @@ impl PedestrianParams {
         let width = world.corridor_width;
         let lane = match behavior {
             Behavior::Approach => u(0.9, 1.8).min(width - 0.3),
-            Behavior::PassBy | Behavior::Return => (stand.y - u(1.05, 1.45)).clamp(0.3, width - 0.3),
+            Behavior::PassBy | Behavior::Return => {
+                (stand.y - u(1.05, 1.45)).clamp(0.3, width - 0.3)
+            }
         };
         let bow = match behavior {
             Behavior::Approach => u(-0.3, 0.3),
@@ -175,7 +179,11 @@ impl PedestrianParams {
             }
         }
         if self.speed > 10.0 || self.speed_variation > 1.0 {
-            return Err(bad("speed", self.speed, "at most 10 m/s with a variation of at most 1"));
+            return Err(bad(
+                "speed",
+                self.speed,
+                "at most 10 m/s with a variation of at most 1",
+            ));
         }
         Ok(())
     }
@@ -185,7 +193,7 @@ impl PedestrianParams {
 enum Phase {
     Waiting,
     Walking,
-    ToStand { goal: Point2<f64> },
+    ToStand,
     AtStand { remaining: f64 },
     Leaving,
 }
@@ -229,7 +237,11 @@ impl Pedestrian {
     }
 
     /// A pedestrian of `behavior` drawn with [`PedestrianParams::sample`].
-    pub fn sampled(behavior: Behavior, world: &WorldConfig, seed: u64) -> Result<Self, ConfigError> {
+    pub fn sampled(
+        behavior: Behavior,
+        world: &WorldConfig,
+        seed: u64,
+    ) -> Result<Self, ConfigError> {
         Self::new(PedestrianParams::sample(behavior, world, seed)?, world)
     }
 
@@ -255,13 +267,6 @@ impl Pedestrian {
         (y - self.position.y).atan2(x - self.position.x)
     }
 
-    fn stop_point(&self) -> Point2<f64> {
-        let away = self.position - self.stand;
-        let n = away.norm();
-        let dir = if n > 1e-6 { away / n } else { Vector2::new(-1.0, -1.0).normalize() };
-        self.stand + dir * self.params.stop_distance
-    }
-
     /// Desired heading and speed (before the fluctuations' speed factor).
     fn intent(&mut self, dt: f64) -> (f64, f64, bool) {
         let p = self.params;
@@ -276,20 +281,22 @@ impl Pedestrian {
                 }
                 Phase::Walking => {
                     let turn = match p.behavior {
-                        Behavior::Approach => nalgebra::distance(&self.position, &self.stand) <= p.divert_distance,
+                        Behavior::Approach => {
+                            nalgebra::distance(&self.position, &self.stand) <= p.divert_distance
+                        }
                         Behavior::PassBy => false,
                         Behavior::Return => self.position.x >= p.turn_x,
                     };
                     if turn {
-                        self.phase = Phase::ToStand { goal: self.stop_point() };
+                        self.phase = Phase::ToStand;
                         continue;
                     }
                     return (self.lane_heading(1.0), 1.0, true);
                 }
-                Phase::ToStand { goal } => {
-                    let to = goal - self.position;
-                    let r = to.norm();
-                    if r < 0.02 || (r < 0.1 && to.dot(&Vector2::new(self.heading.cos(), self.heading.sin())) <= 0.0) {
+                Phase::ToStand => {
+                    let to = self.stand - self.position;
+                    let r = to.norm() - p.stop_distance;
+                    if r < 0.02 {
                         self.phase = Phase::AtStand { remaining: p.dwell };
                         continue;
                     }
@@ -301,12 +308,27 @@ impl Pedestrian {
                         self.phase = Phase::Leaving;
                         continue;
                     }
-                    self.phase = Phase::AtStand { remaining: remaining - dt };
+                    self.phase = Phase::AtStand {
+                        remaining: remaining - dt,
+                    };
                     // Facing the stand while there.
                     let to = self.stand - self.position;
                     return (to.y.atan2(to.x), 0.0, false);
                 }
-                Phase::Leaving => return (self.lane_heading(-1.0), 1.0, true),
+                Phase::Leaving => {
+                    // Stepping away from the stand before taking the lane
+                    // (never walking through it).
+                    let lane = self.lane_heading(-1.0);
+                    let away = self.position - self.stand;
+                    let d = away.norm();
+                    if d < p.stop_distance + 0.5 && d > 1e-6 {
+                        let dir = away / d + Vector2::new(lane.cos(), lane.sin());
+                        if dir.norm() > 1e-6 {
+                            return (dir.y.atan2(dir.x), 1.0, false);
+                        }
+                    }
+                    return (lane, 1.0, true);
+                }
             }
         }
     }
@@ -329,18 +351,29 @@ impl VisitorMotion for Pedestrian {
         let (a_s, a_w) = ((-dt / p.speed_tau).exp(), (-dt / p.wander_tau).exp());
         let n1 = standard_normal(&mut self.rng);
         let n2 = standard_normal(&mut self.rng);
-        self.speed_noise = a_s * self.speed_noise + (1.0 - a_s * a_s).sqrt() * p.speed_variation * n1;
+        self.speed_noise =
+            a_s * self.speed_noise + (1.0 - a_s * a_s).sqrt() * p.speed_variation * n1;
         self.wander = a_w * self.wander + (1.0 - a_w * a_w).sqrt() * p.wander * n2;
         let (heading, fraction, wanders) = self.intent(dt);
-        let wanted = if wanders { heading + self.wander } else { heading };
+        let wanted = if wanders {
+            heading + self.wander
+        } else {
+            heading
+        };
         let error = wrap_angle(wanted - self.heading);
         let max_turn = p.turn_rate * dt;
         self.heading = wrap_angle(self.heading + error.clamp(-max_turn, max_turn));
-        let cruise = (p.speed * (1.0 + self.speed_noise)).clamp(SPEED_RANGE.0, SPEED_RANGE.1.max(p.speed));
-        // Slower while turning sharply.
-        let turning = error.cos().max(0.3);
-        let desired = if fraction <= 0.0 { 0.0 } else { (cruise * turning).min(cruise * fraction) };
-        let change = (desired - self.speed).clamp(-p.brake.max(p.accel) * dt, p.accel * dt);
+        let cruise =
+            (p.speed * (1.0 + self.speed_noise)).clamp(SPEED_RANGE.0, SPEED_RANGE.1.max(p.speed));
+        // Slower while turning sharply; turning on the spot first when the
+        // wanted heading is more than 60° off.
+        let turning = if error.cos() < 0.5 { 0.0 } else { error.cos() };
+        let desired = if fraction <= 0.0 {
+            0.0
+        } else {
+            (cruise * turning).min(cruise * fraction)
+        };
+        let change = (desired - self.speed).clamp(-HARD_BRAKE.max(p.brake) * dt, p.accel * dt);
         self.speed = (self.speed + change).max(0.0);
         self.position += Vector2::new(self.heading.cos(), self.heading.sin()) * (self.speed * dt);
         self.t += dt;
@@ -364,11 +397,20 @@ mod tests {
     fn seeded_and_valid() {
         let w = WorldConfig::default();
         let a = Pedestrian::sampled(Behavior::Approach, &w, 3).unwrap();
-        assert_eq!(a.params(), Pedestrian::sampled(Behavior::Approach, &w, 3).unwrap().params());
+        assert_eq!(
+            a.params(),
+            Pedestrian::sampled(Behavior::Approach, &w, 3)
+                .unwrap()
+                .params()
+        );
         let mut bad = *a.params();
         bad.speed = f64::NAN;
         assert!(Pedestrian::new(bad, &w).is_err());
-        let r = run(&mut Pedestrian::sampled(Behavior::Return, &w, 5).unwrap(), 30.0, 0.01);
+        let r = run(
+            &mut Pedestrian::sampled(Behavior::Return, &w, 5).unwrap(),
+            30.0,
+            0.01,
+        );
         assert!(r.iter().all(|p| p.x.is_finite() && p.y.is_finite()));
     }
 }

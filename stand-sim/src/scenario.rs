@@ -17,11 +17,11 @@
 use crate::body::{BodyParams, Pose};
 use crate::control::{Target, Translation};
 use crate::drive::{DriveError, ScriptPolicy};
+use crate::error::ConfigError;
 use crate::pedestrian::Pedestrian;
 use crate::person::{PersonRun, PersonTraits, RunLimits};
-use crate::sim::Observation;
-use crate::error::ConfigError;
 use crate::record::{record, MocapNoise, Recording};
+use crate::sim::Observation;
 use crate::sim::{simulate, AgentConfig, Policy, StopRule, Trajectory};
 use crate::visitor::{Behavior, ScriptedVisitor, VisitorMotion, VisitorParams, VisitorVariation};
 use crate::world::WorldConfig;
@@ -359,8 +359,17 @@ pub fn demonstrate_as<V: VisitorMotion + ?Sized>(
 ) -> Result<Recording, ScenarioError> {
     match kind {
         HumanKind::Ideal => {
-            let setup = setup.copied().unwrap_or(DemonstratorSetup::beside_stand(world));
-            demonstrate_from(truth, world, visitor, &setup, seed, &MocapNoise::seeded(seed))
+            let setup = setup
+                .copied()
+                .unwrap_or(DemonstratorSetup::beside_stand(world));
+            demonstrate_from(
+                truth,
+                world,
+                visitor,
+                &setup,
+                seed,
+                &MocapNoise::seeded(seed),
+            )
         }
         HumanKind::Realistic => {
             let run = realistic_run(truth, world, visitor, setup, seed)?;

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use clap::Parser;
 use playful::Program;
-use stand_sim::scenario::{demonstrate_from, demonstration_visitor, DemonstratorSetup};
-use stand_sim::{MocapNoise, Pose, Recording, WorldConfig};
+use stand_sim::scenario::{default_setup, demonstrate_as, visitor_for, DemonstratorSetup};
+use stand_sim::{HumanKind, Pose, Recording, WorldConfig};
 
 use crate::error::{CliError, Result};
 use crate::input::{self, parse_visitor, VisitorSpec};
@@ -14,8 +14,12 @@ use crate::output;
 
 /// Simulates a human demonstrator executing a script.
 ///
-/// The demonstrator reacts with a human's delay and imperfect control to a
-/// slow visitor; the run is captured with motion-capture noise and dropouts
+/// `--human realistic` (the default): a person drawn from the seed who
+/// perceives with a latency and a drifting error, reacts with per-switch
+/// delays and moves with human walking, turning, gaze, arm and gait, for a
+/// realistic pedestrian visitor (0.3-1.3 m/s). `--human ideal`: the robot's
+/// controllers plus a constant reaction delay and noise, for a slow scripted
+/// visitor. The run is captured with motion-capture noise and dropouts
 /// (empty cells) and written as a demonstration CSV. Everything is seeded:
 /// one seed, one file.
 #[derive(Debug, Parser)]
@@ -38,13 +42,24 @@ pub struct Args {
     /// A library declaration file (default: the built-in Pepper library).
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// Which demonstrator model: `realistic` (default) or `ideal`.
+    #[arg(long, value_parser = parse_human, default_value = "realistic", value_name = "realistic|ideal")]
+    pub human: HumanKind,
     /// Where the demonstrator starts, `x,y,yaw` (metres, radians; default:
-    /// beside the stand, `4.7,2.2,0`).
+    /// ideal: beside the stand, `4.7,2.2,0`; realistic: the entrance side,
+    /// `0.5,2.5,0`, when the script's first walk goes to the stand or the
+    /// intercept point, otherwise beside the stand).
     #[arg(long, value_parser = parse_pose, value_name = "X,Y,YAW")]
     pub start: Option<Pose>,
-    /// The demonstrator's walking pace, m/s (default: a human's full 1.3).
+    /// The demonstrator's walking pace (peak speed), m/s (default: ideal: a
+    /// human's full 1.3; realistic: the person's own, 0.6-1.3).
     #[arg(long, value_name = "M/S")]
     pub pace: Option<f64>,
+}
+
+/// clap value parser for `--human`.
+fn parse_human(s: &str) -> std::result::Result<HumanKind, String> {
+    HumanKind::from_name(s).ok_or_else(|| format!("expected `realistic` or `ideal`, found `{s}`"))
 }
 
 /// clap value parser for `--start`: three comma-separated finite numbers.
@@ -69,25 +84,25 @@ fn parse_pose(s: &str) -> std::result::Result<Pose, String> {
     ))
 }
 
-/// The recording of a demonstrator set up as `setup` executing `program`
-/// for `visitor`.
+/// The recording of a `kind` demonstrator set up as `setup` executing
+/// `program` for `visitor`.
 pub fn record(
+    kind: HumanKind,
     program: &Program,
     visitor: &VisitorSpec,
     setup: &DemonstratorSetup,
     seed: u64,
 ) -> Result<Recording> {
-    let noise = MocapNoise::seeded(seed);
     let world = WorldConfig::default();
     let rec = match visitor {
         VisitorSpec::Scripted(b) => {
-            let mut v = demonstration_visitor(*b, &world, seed)
-                .map_err(|e| CliError::input(e.to_string()))?;
-            demonstrate_from(program, &world, &mut v, setup, seed, &noise)
+            let mut v =
+                visitor_for(kind, *b, &world, seed).map_err(|e| CliError::input(e.to_string()))?;
+            demonstrate_as(kind, program, &world, &mut *v, Some(setup), seed)
         }
         VisitorSpec::Track(path) => {
             let mut v = input::track_visitor(path, &world)?;
-            demonstrate_from(program, &world, &mut v, setup, seed, &noise)
+            demonstrate_as(kind, program, &world, &mut v, Some(setup), seed)
         }
     };
     rec.map_err(|e| CliError::input(e.to_string()))
@@ -97,21 +112,23 @@ pub fn record(
 pub fn run(args: &Args) -> Result<()> {
     let library = input::library(args.library.as_deref())?;
     let program = input::script(&args.script, &library)?;
-    let mut setup = DemonstratorSetup::beside_stand(&WorldConfig::default());
+    let mut setup = default_setup(args.human, &program, &WorldConfig::default(), args.seed)
+        .map_err(|e| CliError::input(e.to_string()))?;
     if let Some(start) = args.start {
         setup.start = start;
     }
     if let Some(pace) = args.pace {
         setup.pace = pace;
     }
-    let rec = record(&program, &args.visitor, &setup, args.seed)?;
+    let rec = record(args.human, &program, &args.visitor, &setup, args.seed)?;
     output::write_atomic(&args.output, rec.mocap.to_csv_string().as_bytes())?;
     if let Some(labels) = &args.labels {
         output::write_atomic(labels, rec.labels_csv_string().as_bytes())?;
     }
     say!(
-        "wrote {} ({} frames, {:.1} s)",
+        "wrote {} ({} demonstrator, {} frames, {:.1} s)",
         args.output.display(),
+        args.human.name(),
         rec.demonstration.frames.len(),
         rec.demonstration.frames.last().map_or(0.0, |f| f.t)
     );

@@ -114,7 +114,10 @@ impl ArmState {
         dt: f64,
         rng: &mut ChaCha8Rng,
     ) -> Vector3<f64> {
-        let moving = matches!(command, Some(ArmCommand::PointToward(_) | ArmCommand::Waving));
+        let moving = matches!(
+            command,
+            Some(ArmCommand::PointToward(_) | ArmCommand::Waving)
+        );
         if command != self.command {
             self.command = command;
             self.reach = moving.then(|| {
@@ -172,6 +175,9 @@ impl ArmState {
         let e = smooth(self.envelope);
         let lateral = e * traits.wave_amplitude * self.phase.sin();
         let dip = lateral * lateral / (2.0 * FOREARM);
-        limit_norm(self.base + Vector3::new(0.0, lateral, -dip), traits.arm_length)
+        limit_norm(
+            self.base + Vector3::new(0.0, lateral, -dip),
+            traits.arm_length,
+        )
     }
 }

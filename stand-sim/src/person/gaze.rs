@@ -92,8 +92,8 @@ impl Gaze {
         let wanted = raw.clamp(-neck, neck);
         let error = wanted - self.head;
         if error.abs() > traits.saccade_threshold && self.since >= REFRACTORY {
-            let undershoot = (traits.saccade_undershoot * (1.0 + 0.3 * standard_normal(rng)))
-                .clamp(0.0, 0.3);
+            let undershoot =
+                (traits.saccade_undershoot * (1.0 + 0.3 * standard_normal(rng))).clamp(0.0, 0.3);
             let amplitude = error * (1.0 - undershoot);
             let peak = traits.saccade_peak * (1.0 - (-amplitude.abs() / MAIN_SEQUENCE_A0).exp());
             let duration = (1.875 * amplitude.abs() / peak).max(MIN_SACCADE);
@@ -110,7 +110,11 @@ impl Gaze {
             self.head = (s.start + amplitude * min_jerk(tau).0).clamp(-neck, neck);
             return self.head;
         }
-        let vor = if raw.abs() < neck { -VOR_GAIN * yaw_rate } else { 0.0 };
+        let vor = if raw.abs() < neck {
+            -VOR_GAIN * yaw_rate
+        } else {
+            0.0
+        };
         let rate = (traits.pursuit_gain * error + vor).clamp(-PURSUIT_MAX, PURSUIT_MAX);
         self.head = (self.head + rate * dt).clamp(-neck, neck);
         self.head

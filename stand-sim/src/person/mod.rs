@@ -91,7 +91,9 @@ pub use traits::PersonTraits;
 use crate::body::{wrap_angle, BodyParams, Pose};
 use crate::control::{MotorCommands, Targets};
 use crate::error::ConfigError;
-use crate::sim::{AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory, MAX_TICKS};
+use crate::sim::{
+    AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory, MAX_TICKS,
+};
 use crate::visitor::VisitorMotion;
 use crate::world::WorldConfig;
 
@@ -206,11 +208,17 @@ where
     limits.stop.validate()?;
     let min_duration = limits.min_duration;
     if !(min_duration.is_finite() && min_duration >= 0.0) {
-        return Err(traits::invalid("min_duration", format!("{min_duration} must be finite and >= 0")));
+        return Err(traits::invalid(
+            "min_duration",
+            format!("{min_duration} must be finite and >= 0"),
+        ));
     }
     let p = start.position;
     if !(p.x.is_finite() && p.y.is_finite() && start.yaw.is_finite()) {
-        return Err(traits::invalid("start", "the start pose must be finite".to_string()));
+        return Err(traits::invalid(
+            "start",
+            "the start pose must be finite".to_string(),
+        ));
     }
     let dt = world.dt;
     let stop = limits.stop;
@@ -218,13 +226,19 @@ where
     if ticks_needed >= MAX_TICKS as f64 {
         return Err(traits::invalid(
             "max_duration",
-            format!("{} s at {dt} s steps exceeds {MAX_TICKS} ticks", stop.max_duration),
+            format!(
+                "{} s at {dt} s steps exceeds {MAX_TICKS} ticks",
+                stop.max_duration
+            ),
         ));
     }
     let max_ticks = ticks_needed as usize;
     let stand = world.stand();
     let intercept = world.intercept();
-    let (lo, hi) = (BODY_RADIUS, (world.corridor_width - BODY_RADIUS).max(BODY_RADIUS));
+    let (lo, hi) = (
+        BODY_RADIUS,
+        (world.corridor_width - BODY_RADIUS).max(BODY_RADIUS),
+    );
 
     let mut rng_reaction = stream(seed, REACTION_STREAM);
     let mut rng_perception = stream(seed, PERCEPTION_STREAM);
@@ -317,7 +331,15 @@ where
         };
         let velocity = walk.step(commands.translation, position, yaw, &targets, person, dt);
         let speed = velocity.norm();
-        let new_yaw = turn.step(commands.rotation, position, yaw, speed, &targets, person, dt);
+        let new_yaw = turn.step(
+            commands.rotation,
+            position,
+            yaw,
+            speed,
+            &targets,
+            person,
+            dt,
+        );
         gaze.step(
             t,
             commands.head,
@@ -329,8 +351,19 @@ where
             dt,
             &mut rng_event,
         );
-        let shoulder = (position + r * Vector2::new(0.0, person.shoulder_left), person.shoulder_height);
-        hand = arm.step(commands.arm, shoulder, yaw, &targets, person, dt, &mut rng_event);
+        let shoulder = (
+            position + r * Vector2::new(0.0, person.shoulder_left),
+            person.shoulder_height,
+        );
+        hand = arm.step(
+            commands.arm,
+            shoulder,
+            yaw,
+            &targets,
+            person,
+            dt,
+            &mut rng_event,
+        );
         position += velocity * dt;
         if position.y < lo {
             position.y = lo;

@@ -113,8 +113,17 @@ mod tests {
         let mut effective = Vec::new();
         for k in 0..300 {
             // A flip every 5 ticks: faster than any delay.
-            let c = if (k / 5) % 2 == 0 { look(Target::Visitor) } else { look(Target::Stand) };
-            effective.push(r.step(k as f64 * dt, dt, if k < 100 { c } else { look(Target::Stand) }, &mut rng));
+            let c = if (k / 5) % 2 == 0 {
+                look(Target::Visitor)
+            } else {
+                look(Target::Stand)
+            };
+            effective.push(r.step(
+                k as f64 * dt,
+                dt,
+                if k < 100 { c } else { look(Target::Stand) },
+                &mut rng,
+            ));
         }
         assert!(effective[..15].iter().all(|c| *c == MotorCommands::FREE));
         assert_eq!(*effective.last().unwrap(), look(Target::Stand));

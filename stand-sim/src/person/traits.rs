@@ -217,7 +217,10 @@ impl PersonTraits {
                 return Err(invalid(name, format!("{v} must be finite and >= 0")));
             }
         }
-        if self.gaze_bias.iter().any(|b| !b.is_finite() || b.abs() > 0.5)
+        if self
+            .gaze_bias
+            .iter()
+            .any(|b| !b.is_finite() || b.abs() > 0.5)
             || !self.shoulder_left.is_finite()
         {
             return Err(invalid(
@@ -229,9 +232,16 @@ impl PersonTraits {
             return Err(invalid("neck_limit", "must be below π".to_string()));
         }
         if self.saccade_undershoot >= 0.5 {
-            return Err(invalid("saccade_undershoot", "must be below 0.5".to_string()));
+            return Err(invalid(
+                "saccade_undershoot",
+                "must be below 0.5".to_string(),
+            ));
         }
-        if self.reaction_median.iter().any(|&m| m > crate::human::MAX_REACTION_DELAY) {
+        if self
+            .reaction_median
+            .iter()
+            .any(|&m| m > crate::human::MAX_REACTION_DELAY)
+        {
             return Err(invalid(
                 "reaction_median",
                 format!("exceeds {} s", crate::human::MAX_REACTION_DELAY),

@@ -66,7 +66,11 @@ impl Turn {
                 let tau = (s.elapsed / s.duration).min(1.0);
                 let (p, _) = min_jerk(tau);
                 let (_, v) = min_jerk((s.elapsed + 0.5 * dt).min(s.duration) / s.duration);
-                self.yaw_rate = if tau >= 1.0 { 0.0 } else { s.amplitude * v / s.duration };
+                self.yaw_rate = if tau >= 1.0 {
+                    0.0
+                } else {
+                    s.amplitude * v / s.duration
+                };
                 let new = wrap_angle(s.start + s.amplitude * p);
                 self.step = (tau < 1.0).then_some(s);
                 return new;
@@ -74,10 +78,17 @@ impl Turn {
             self.step = None;
         }
         let wanted = match error {
-            Some(e) if speed >= WALKING_SPEED => (traits.turn_gain * e).clamp(-traits.turn_peak, traits.turn_peak),
+            Some(e) if speed >= WALKING_SPEED => {
+                (traits.turn_gain * e).clamp(-traits.turn_peak, traits.turn_peak)
+            }
             Some(e) if self.yaw_rate.abs() < STILL_RATE && e.abs() > traits.turn_deadband => {
                 let duration = (1.875 * e.abs() / traits.turn_peak).max(MIN_STEP);
-                self.step = Some(Step { start: yaw, amplitude: e, elapsed: 0.0, duration });
+                self.step = Some(Step {
+                    start: yaw,
+                    amplitude: e,
+                    elapsed: 0.0,
+                    duration,
+                });
                 self.steps += 1;
                 self.yaw_rate = 0.0;
                 return yaw;

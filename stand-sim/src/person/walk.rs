@@ -52,6 +52,8 @@ impl Walk {
         dt: f64,
     ) -> Vector2<f64> {
         let mut desired = Vector2::zeros();
+        // The braking profile, applied after the smoothing of the intent.
+        let mut cap = f64::INFINITY;
         if let Some(Translation::GoToward(target)) = command {
             let to = targets.get(target) - position;
             let dist = to.norm();
@@ -59,14 +61,19 @@ impl Walk {
             if self.arrived == Some(target) && remaining > RESTART_MARGIN {
                 self.arrived = None;
             }
+            if self.arrived == Some(target) {
+                cap = 0.0;
+            }
             if self.arrived != Some(target) && dist > 1e-6 {
                 if remaining <= 0.02 {
                     self.arrived = Some(target);
+                    cap = 0.0;
                 } else {
                     let dir = to / dist;
                     let off = dir.y.atan2(dir.x) - yaw;
                     let mut speed = traits.peak_speed * direction_factor(traits, off);
-                    speed = speed.min((2.0 * traits.brake * remaining).sqrt());
+                    cap = (2.0 * traits.brake * remaining).sqrt();
+                    speed = speed.min(cap);
                     let to_visitor = nalgebra::distance(&targets.visitor, &position);
                     if to_visitor < traits.personal_space {
                         let span = (traits.personal_space - MIN_CLEARANCE).max(1e-3);
@@ -86,6 +93,7 @@ impl Walk {
         if desired == Vector2::zeros() && self.intent.norm() < 1e-3 {
             self.intent = Vector2::zeros();
         }
+        self.intent = limit_norm(self.intent, cap);
         let slowing = self.intent.norm() < self.velocity.norm();
         let limit = if slowing { traits.brake } else { traits.accel };
         let change = limit_norm(self.intent - self.velocity, limit * dt);
