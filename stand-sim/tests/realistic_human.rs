@@ -621,3 +621,72 @@ fn every_pepper_script_demonstrates_and_learns() {
         }
     }
 }
+
+#[test]
+fn walking_sways_the_pelvis_and_standing_sways_a_little() {
+    let text = "targeting stand: go_toward\ntargeting stand: turn_toward\n";
+    for seed in 1..=10 {
+        let r = run(text, Behavior::Approach, seed, None);
+        let t = &r.trajectory;
+        let v = smoothed_speeds(t);
+        let w = (0.55 / t.world.dt) as usize;
+        // Sideways (y) deviation from the stride-averaged path while
+        // walking along +x at speed.
+        let dev: Vec<f64> = (w..v.len().saturating_sub(w))
+            .filter(|&k| v[k - w] > 0.5 && v[k.saturating_sub(2 * w)] > 0.5)
+            .map(|k| {
+                let mean = t.ticks[k - w..=k + w]
+                    .iter()
+                    .map(|x| x.pose.position.y)
+                    .sum::<f64>()
+                    / (2 * w + 1) as f64;
+                t.ticks[k].pose.position.y - mean
+            })
+            .collect();
+        let sway = dev.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        // Standing at the end: postural sway of a few millimetres.
+        let end = &t.ticks[t.ticks.len() - 300..];
+        let mean = end.iter().map(|x| x.pose.position.x).sum::<f64>() / end.len() as f64;
+        let sd = (end
+            .iter()
+            .map(|x| (x.pose.position.x - mean).powi(2))
+            .sum::<f64>()
+            / end.len() as f64)
+            .sqrt();
+        println!(
+            "seed {seed}: sway {:.1} cm (drawn {:.1}), standing sd {:.1} mm",
+            sway * 100.0,
+            r.traits.sway_amplitude * 100.0,
+            sd * 1000.0
+        );
+        assert!(!dev.is_empty());
+        assert!((0.01..=0.035).contains(&sway), "seed {seed}: sway {sway} m");
+        assert!(
+            (0.0005..=0.008).contains(&sd),
+            "seed {seed}: standing sd {sd} m"
+        );
+    }
+}
+
+#[test]
+fn pass_by_and_return_demonstrations_learn_too() {
+    let world = WorldConfig::default();
+    for (name, p) in pepper_scripts() {
+        for behavior in [Behavior::PassBy, Behavior::Return] {
+            for seed in 1..=2 {
+                let mut v =
+                    scenario::visitor_for(HumanKind::Realistic, behavior, &world, seed).unwrap();
+                let rec =
+                    scenario::demonstrate_as(HumanKind::Realistic, &p, &world, &mut *v, None, seed)
+                        .unwrap_or_else(|e| panic!("{name} {behavior:?} seed {seed}: {e}"));
+                let duration = rec.demonstration.frames.last().unwrap().t;
+                assert!((20.0..=90.0).contains(&duration));
+                if let Err(e) =
+                    lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())
+                {
+                    panic!("{name} {behavior:?} seed {seed}: learning failed: {e}");
+                }
+            }
+        }
+    }
+}

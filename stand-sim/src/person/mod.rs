@@ -66,6 +66,12 @@
 //! the hand holds its place in the body frame (waving fades out). Only the
 //! gait and the postural sway go on.
 //!
+//! # Limits
+//! The visitor does not see the person: it follows its own path and may walk
+//! on toward a person who stopped short of it (the person does not step
+//! aside either). Bodies are points; the walls keep the body centre 0.25 m
+//! away.
+//!
 //! # Determinism
 //! Everything comes from ChaCha8 generators seeded with the run's seed, on
 //! separate streams (traits, reactions, perception, gait, arm and gaze

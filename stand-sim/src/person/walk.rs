@@ -104,3 +104,54 @@ impl Walk {
         self.velocity
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::WorldConfig;
+
+    #[test]
+    fn walks_to_a_standing_visitor_slows_down_and_stops_short() {
+        let w = WorldConfig::default();
+        for seed in 0..20 {
+            let traits = PersonTraits::draw(seed);
+            let targets = Targets {
+                visitor: Point2::new(1.0, 1.5),
+                stand: w.stand(),
+                intercept: w.intercept(),
+            };
+            let mut walk = Walk::default();
+            let mut p = Point2::new(4.5, 1.5);
+            let (mut peak, mut inside) = (0.0f64, 0.0f64);
+            for _ in 0..2000 {
+                let v = walk.step(
+                    Some(Translation::GoToward(Target::Visitor)),
+                    p,
+                    std::f64::consts::PI,
+                    &targets,
+                    &traits,
+                    0.01,
+                );
+                p += v * 0.01;
+                let gap = nalgebra::distance(&p, &targets.visitor);
+                peak = peak.max(v.norm());
+                if gap < traits.personal_space - 0.1 {
+                    inside = inside.max(v.norm());
+                }
+            }
+            let gap = nalgebra::distance(&p, &targets.visitor);
+            assert!(
+                (gap - traits.stop_distance[0]).abs() < 0.05,
+                "seed {seed}: {gap}"
+            );
+            assert!(
+                inside < 0.95 * peak,
+                "seed {seed}: {inside} inside vs {peak}"
+            );
+            assert!(
+                (peak - traits.peak_speed).abs() < 0.02,
+                "seed {seed}: {peak}"
+            );
+        }
+    }
+}
