@@ -135,7 +135,7 @@ mod tests {
                 p += v * 0.01;
                 let gap = nalgebra::distance(&p, &targets.visitor);
                 peak = peak.max(v.norm());
-                if gap < traits.personal_space - 0.1 {
+                if gap < traits.stop_distance[0] + 0.2 {
                     inside = inside.max(v.norm());
                 }
             }
