@@ -35,6 +35,8 @@ use crate::world::WorldConfig;
 pub const SPEED_RANGE: (f64, f64) = (0.3, 1.3);
 /// Generator stream of the visitor (distinct from the person's).
 const STREAM: u64 = 21;
+/// Deceleration available when the planned braking comes too late, m/s².
+const HARD_BRAKE: f64 = 1.0;
 /// How far ahead on its lane the pedestrian aims, m.
 const LOOKAHEAD: f64 = 2.0;
 
@@ -191,7 +193,7 @@ impl PedestrianParams {
 enum Phase {
     Waiting,
     Walking,
-    ToStand { goal: Point2<f64> },
+    ToStand,
     AtStand { remaining: f64 },
     Leaving,
 }
@@ -265,17 +267,6 @@ impl Pedestrian {
         (y - self.position.y).atan2(x - self.position.x)
     }
 
-    fn stop_point(&self) -> Point2<f64> {
-        let away = self.position - self.stand;
-        let n = away.norm();
-        let dir = if n > 1e-6 {
-            away / n
-        } else {
-            Vector2::new(-1.0, -1.0).normalize()
-        };
-        self.stand + dir * self.params.stop_distance
-    }
-
     /// Desired heading and speed (before the fluctuations' speed factor).
     fn intent(&mut self, dt: f64) -> (f64, f64, bool) {
         let p = self.params;
@@ -297,20 +288,15 @@ impl Pedestrian {
                         Behavior::Return => self.position.x >= p.turn_x,
                     };
                     if turn {
-                        self.phase = Phase::ToStand {
-                            goal: self.stop_point(),
-                        };
+                        self.phase = Phase::ToStand;
                         continue;
                     }
                     return (self.lane_heading(1.0), 1.0, true);
                 }
-                Phase::ToStand { goal } => {
-                    let to = goal - self.position;
-                    let r = to.norm();
-                    if r < 0.02
-                        || (r < 0.1
-                            && to.dot(&Vector2::new(self.heading.cos(), self.heading.sin())) <= 0.0)
-                    {
+                Phase::ToStand => {
+                    let to = self.stand - self.position;
+                    let r = to.norm() - p.stop_distance;
+                    if r < 0.02 {
                         self.phase = Phase::AtStand { remaining: p.dwell };
                         continue;
                     }
@@ -329,7 +315,20 @@ impl Pedestrian {
                     let to = self.stand - self.position;
                     return (to.y.atan2(to.x), 0.0, false);
                 }
-                Phase::Leaving => return (self.lane_heading(-1.0), 1.0, true),
+                Phase::Leaving => {
+                    // Stepping away from the stand before taking the lane
+                    // (never walking through it).
+                    let lane = self.lane_heading(-1.0);
+                    let away = self.position - self.stand;
+                    let d = away.norm();
+                    if d < p.stop_distance + 0.5 && d > 1e-6 {
+                        let dir = away / d + Vector2::new(lane.cos(), lane.sin());
+                        if dir.norm() > 1e-6 {
+                            return (dir.y.atan2(dir.x), 1.0, false);
+                        }
+                    }
+                    return (lane, 1.0, true);
+                }
             }
         }
     }
@@ -366,14 +365,15 @@ impl VisitorMotion for Pedestrian {
         self.heading = wrap_angle(self.heading + error.clamp(-max_turn, max_turn));
         let cruise =
             (p.speed * (1.0 + self.speed_noise)).clamp(SPEED_RANGE.0, SPEED_RANGE.1.max(p.speed));
-        // Slower while turning sharply.
-        let turning = error.cos().max(0.3);
+        // Slower while turning sharply; turning on the spot first when the
+        // wanted heading is more than 60° off.
+        let turning = if error.cos() < 0.5 { 0.0 } else { error.cos() };
         let desired = if fraction <= 0.0 {
             0.0
         } else {
             (cruise * turning).min(cruise * fraction)
         };
-        let change = (desired - self.speed).clamp(-p.brake.max(p.accel) * dt, p.accel * dt);
+        let change = (desired - self.speed).clamp(-HARD_BRAKE.max(p.brake) * dt, p.accel * dt);
         self.speed = (self.speed + change).max(0.0);
         self.position += Vector2::new(self.heading.cos(), self.heading.sin()) * (self.speed * dt);
         self.t += dt;

@@ -52,6 +52,8 @@ impl Walk {
         dt: f64,
     ) -> Vector2<f64> {
         let mut desired = Vector2::zeros();
+        // The braking profile, applied after the smoothing of the intent.
+        let mut cap = f64::INFINITY;
         if let Some(Translation::GoToward(target)) = command {
             let to = targets.get(target) - position;
             let dist = to.norm();
@@ -59,14 +61,19 @@ impl Walk {
             if self.arrived == Some(target) && remaining > RESTART_MARGIN {
                 self.arrived = None;
             }
+            if self.arrived == Some(target) {
+                cap = 0.0;
+            }
             if self.arrived != Some(target) && dist > 1e-6 {
                 if remaining <= 0.02 {
                     self.arrived = Some(target);
+                    cap = 0.0;
                 } else {
                     let dir = to / dist;
                     let off = dir.y.atan2(dir.x) - yaw;
                     let mut speed = traits.peak_speed * direction_factor(traits, off);
-                    speed = speed.min((2.0 * traits.brake * remaining).sqrt());
+                    cap = (2.0 * traits.brake * remaining).sqrt();
+                    speed = speed.min(cap);
                     let to_visitor = nalgebra::distance(&targets.visitor, &position);
                     if to_visitor < traits.personal_space {
                         let span = (traits.personal_space - MIN_CLEARANCE).max(1e-3);
@@ -86,6 +93,7 @@ impl Walk {
         if desired == Vector2::zeros() && self.intent.norm() < 1e-3 {
             self.intent = Vector2::zeros();
         }
+        self.intent = limit_norm(self.intent, cap);
         let slowing = self.intent.norm() < self.velocity.norm();
         let limit = if slowing { traits.brake } else { traits.accel };
         let change = limit_norm(self.intent - self.velocity, limit * dt);
@@ -94,5 +102,56 @@ impl Walk {
             self.velocity = Vector2::zeros();
         }
         self.velocity
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::WorldConfig;
+
+    #[test]
+    fn walks_to_a_standing_visitor_slows_down_and_stops_short() {
+        let w = WorldConfig::default();
+        for seed in 0..20 {
+            let traits = PersonTraits::draw(seed);
+            let targets = Targets {
+                visitor: Point2::new(1.0, 1.5),
+                stand: w.stand(),
+                intercept: w.intercept(),
+            };
+            let mut walk = Walk::default();
+            let mut p = Point2::new(4.5, 1.5);
+            let (mut peak, mut inside) = (0.0f64, 0.0f64);
+            for _ in 0..2000 {
+                let v = walk.step(
+                    Some(Translation::GoToward(Target::Visitor)),
+                    p,
+                    std::f64::consts::PI,
+                    &targets,
+                    &traits,
+                    0.01,
+                );
+                p += v * 0.01;
+                let gap = nalgebra::distance(&p, &targets.visitor);
+                peak = peak.max(v.norm());
+                if gap < traits.stop_distance[0] + 0.2 {
+                    inside = inside.max(v.norm());
+                }
+            }
+            let gap = nalgebra::distance(&p, &targets.visitor);
+            assert!(
+                (gap - traits.stop_distance[0]).abs() < 0.05,
+                "seed {seed}: {gap}"
+            );
+            assert!(
+                inside < 0.95 * peak,
+                "seed {seed}: {inside} inside vs {peak}"
+            );
+            assert!(
+                (peak - traits.peak_speed).abs() < 0.02,
+                "seed {seed}: {peak}"
+            );
+        }
     }
 }
