@@ -77,8 +77,10 @@ pub struct InverseParams {
     /// Residual of `go_toward` on arrival on top of standing still, so that
     /// standing still is `go_stop` unless the demonstrator just walked there.
     pub arrival_penalty: f64,
-    /// Band beyond the safety distance counted as "arrived", m.
-    pub arrival_band: f64,
+    /// Band beyond the safety distance counted as "arrived", per target
+    /// (visitor, stand, intercept), m: people stop 0.8–1.1 m from a person,
+    /// 0.6–0.9 m from the stand and 0.5–0.7 m from a floor point.
+    pub arrival_band: [f64; 3],
     /// σ of the head-yaw error of `look_at`, rad.
     pub sigma_head: f64,
     /// σ of the pointing azimuth error of `point_toward`, rad.
@@ -130,7 +132,7 @@ impl Default for InverseParams {
             sigma_stop: 0.08,
             safety_person: 0.5,
             safety_point: 0.3,
-            arrival_band: 0.7,
+            arrival_band: [0.6, 0.6, 0.4],
             arrival_penalty: 0.5,
             turn_deadband: 0.2,
             braking_gain: 0.8,
@@ -253,7 +255,7 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let u = to / dist;
     let along = f.velocity.dot(&u);
     let across = (f.velocity - u * along).norm();
-    if dist <= safety + p.arrival_band {
+    if dist <= safety + p.arrival_band[t.min(2)] {
         // Arrived, or arriving: standing, or still walking toward it.
         let standing = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
             + p.arrival_penalty * p.arrival_penalty;

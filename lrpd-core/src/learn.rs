@@ -3,7 +3,8 @@
 //!
 //! 1. **detect**: per demonstration, features and inverse-model emissions
 //!    for every frame, and per resource, Viterbi over the resource's
-//!    associations ([`activation`]);
+//!    associations ([`activation`]), with persistence at the recording's
+//!    ends ([`activation::persist_ends`]);
 //! 2. **evaluate**: per resource, when each association is active, as
 //!    intervals of `d` — by default the parsimonious segmentation of
 //!    [`segment`](crate::evaluate::segment), which also estimates the
@@ -208,13 +209,17 @@ fn detect_all(
             },
             max_loss: options.merge_max_loss,
         };
-        let detected = activation::detect_demo(
+        let mut detected = activation::detect_demo(
             demo,
             library,
             &options.inverse,
             &options.transitions,
             &merge,
         )?;
+        let onset = (1.0 / step(demo).max(1e-9)).round() as usize;
+        for ra in &mut detected.activations {
+            activation::persist_ends(ra, onset);
+        }
         match &mut pooled {
             None => {
                 pooled = Some(Pooled {
@@ -245,6 +250,8 @@ fn detect_all(
 struct Evaluated {
     domains: Vec<Vec<Option<Domain>>>,
     delays: Vec<f64>,
+    /// Per resource, the segments the demonstration cannot single out.
+    ambiguities: Vec<Vec<segment::Ambiguity>>,
     /// Associations active less than `min_active_s` are dropped (the
     /// segmentation prices statements itself).
     drop_short: bool,
@@ -281,6 +288,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let n = p.d.len();
     let mut domains = Vec::new();
     let mut delays = Vec::new();
+    let mut ambiguities = Vec::new();
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let primitives: Vec<u8> = ra
@@ -309,10 +317,12 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         let seg = segment::segment(&ev, &p.d, p.dt, params);
         delays.push(seg.delay_s);
         domains.push(seg.domains);
+        ambiguities.push(seg.ambiguities);
     }
     Evaluated {
         domains,
         delays,
+        ambiguities,
         drop_short: false,
     }
 }
@@ -346,6 +356,7 @@ fn evaluate_with(p: &Pooled, options: &LearnOptions, classifier: &dyn Classifier
     Evaluated {
         domains: classifier.fit_resources(samples, &paths),
         delays: vec![options.reaction_delay_s; p.acts.len()],
+        ambiguities: vec![Vec::new(); p.acts.len()],
         drop_short: true,
     }
 }
@@ -364,7 +375,7 @@ fn finish(
         1
     };
     let mut flat = Vec::new();
-    for (ra, domains) in p.acts.iter().zip(evaluated.domains) {
+    for (ra, domains) in p.acts.iter().zip(evaluated.domains.iter().cloned()) {
         let mut counts = vec![0usize; ra.states.len() + 1];
         for &s in &ra.path {
             if let Some(c) = counts.get_mut(s) {
@@ -428,6 +439,36 @@ fn finish(
             estimated: !evaluated.drop_short,
         })
         .collect();
+    let name = |ra: &ResourceActivations, s: usize| {
+        ra.states
+            .get(s)
+            .map(|(m, a)| a.label(&library.motors[*m].name))
+            .unwrap_or_default()
+    };
+    for (ra, found) in p.acts.iter().zip(&evaluated.ambiguities) {
+        for a in found {
+            let chosen = name(ra, a.chosen);
+            let alternatives: Vec<String> =
+                a.alternatives.iter().map(|(s, _)| name(ra, *s)).collect();
+            let mut ways: Vec<String> = alternatives
+                .iter()
+                .map(|b| format!("from {b}: {}", report::separating_demonstration(&chosen, b)))
+                .collect();
+            ways.dedup();
+            let separate_by = ways.join("; ");
+            report.ambiguities.push(report::Ambiguity {
+                resource: library.resources[ra.resource].name.clone(),
+                d: [a.d.0, a.d.1],
+                chosen,
+                alternatives,
+                why: format!(
+                    "decoded on most of its {:.1} s and the cheaper labelling (fewest statements, intervals and switches)",
+                    a.seconds
+                ),
+                separate_by,
+            });
+        }
+    }
     Ok(Learned {
         script,
         text,

@@ -99,6 +99,72 @@ pub struct Report {
     /// Per resource, the reaction delay the evaluations used.
     #[serde(default)]
     pub delays: Vec<Delay>,
+    /// What the demonstration could not tell apart.
+    #[serde(default)]
+    pub ambiguities: Vec<Ambiguity>,
+}
+
+/// A learned segment another association explains as well: the
+/// demonstration cannot tell the two apart there.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Ambiguity {
+    /// Resource name.
+    pub resource: String,
+    /// The range of `d`, m.
+    pub d: [f64; 2],
+    /// The association the script uses there.
+    pub chosen: String,
+    /// Those that explain the same frames as well.
+    pub alternatives: Vec<String>,
+    /// Why the chosen one.
+    pub why: String,
+    /// Which demonstration would separate them.
+    pub separate_by: String,
+}
+
+impl Ambiguity {
+    /// One line: `head: look_at visitor or look_at intercept for d in [2.0, 3.1]: ...`.
+    pub fn line(&self) -> String {
+        format!(
+            "{}: {} or {} for d in [{:.1}, {:.1}]: chose {} ({}); to tell them apart: {}",
+            self.resource,
+            self.chosen,
+            self.alternatives.join(" or "),
+            self.d[0],
+            self.d[1],
+            self.chosen,
+            self.why,
+            self.separate_by
+        )
+    }
+}
+
+/// Which demonstration would separate association `a` from `b` (names as
+/// `primitive [target]`).
+pub fn separating_demonstration(a: &str, b: &str) -> String {
+    let prim = |s: &str| s.split(' ').next().unwrap_or("").to_string();
+    let target = |s: &str| s.split(' ').nth(1).map(str::to_string);
+    let (pa, pb) = (prim(a), prim(b));
+    let mut pair = [pa.as_str(), pb.as_str()];
+    pair.sort_unstable();
+    match pair {
+        ["go_stop", "go_toward"] => {
+            let t = target(a).or_else(|| target(b)).unwrap_or_default();
+            format!("start farther from the {t}, so that walking there is visible")
+        }
+        ["turn_stop", "turn_toward"] => {
+            "a visitor who moves across the demonstrator's view (a pass-by), so that turning with them shows".into()
+        }
+        ["arm_freeze", "point_toward"] => {
+            "a target that moves while pointed at (the visitor), or a freeze away from every target".into()
+        }
+        _ if pa == pb => format!(
+            "a visitor who passes by or comes back, so that the {} and the {} lie in different directions",
+            target(a).unwrap_or_default(),
+            target(b).unwrap_or_default()
+        ),
+        _ => "a demonstration in which the two move the body differently".into(),
+    }
 }
 
 fn one() -> usize {
@@ -238,6 +304,7 @@ pub fn build(
         script: text.to_string(),
         demonstrations: 1,
         delays: Vec::new(),
+        ambiguities: Vec::new(),
     }
 }
 

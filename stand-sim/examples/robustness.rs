@@ -7,8 +7,12 @@
 //! ```text
 //! cargo run --release -p stand-sim --example robustness -- \
 //!     [--human realistic|ideal|both] [--seeds N] [--tracks N] [--threads N] \
-//!     [--script NAME]... [--out FILE.json] [--cases]
+//!     [--script NAME]... [--out FILE.json] [--cases] [--pool]
 //! ```
+//!
+//! `--pool`: each case learns from three pooled demonstrations by the same
+//! person (seed), with an approaching, a passing-by and a returning visitor
+//! (`lrpd_core::learn_pooled`), instead of one approach.
 //!
 //! Prints one Markdown table per demonstrator (per script: share of runs
 //! with the behavior reproduced, mean command agreement per resource,
@@ -47,6 +51,7 @@ struct Args {
     scripts: Vec<String>,
     out: PathBuf,
     cases: bool,
+    pool: bool,
 }
 
 fn args() -> Result<Args, String> {
@@ -58,6 +63,7 @@ fn args() -> Result<Args, String> {
         scripts: Vec::new(),
         out: PathBuf::from("lrpd-out/robustness.json"),
         cases: false,
+        pool: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -78,6 +84,7 @@ fn args() -> Result<Args, String> {
             "--script" => a.scripts.push(value()?),
             "--out" => a.out = PathBuf::from(value()?),
             "--cases" => a.cases = true,
+            "--pool" => a.pool = true,
             other => return Err(format!("unknown argument {other}")),
         }
     }
@@ -128,23 +135,37 @@ fn run() -> Result<(), Box<dyn Error>> {
         .collect::<Result<Vec<_>, String>>()?;
     let runs = harness::default_runs(args.tracks)?;
     let learn = |demos: &[Demonstration]| {
-        let demo = demos.first().ok_or("no demonstration")?;
-        lrpd_core::learn(demo, &Library::pepper(), &Default::default()).map_err(|e| e.to_string())
+        lrpd_core::learn_pooled(demos, &Library::pepper(), &Default::default())
+            .map_err(|e| e.to_string())
+    };
+    let behaviors: Vec<Behavior> = if args.pool {
+        vec![Behavior::Approach, Behavior::PassBy, Behavior::Return]
+    } else {
+        vec![Behavior::Approach]
     };
     let mut report = serde_json::Map::new();
     for kind in &args.kinds {
         let kind = *kind;
+        let behaviors = &behaviors;
         let demonstrate = move |truth: &Program, seed: u64| {
             let world = WorldConfig::default();
             let setup = setup(kind, truth, seed)?;
-            let mut visitor = scenario::visitor_for(kind, Behavior::Approach, &world, seed)
-                .map_err(|e| e.to_string())?;
-            scenario::demonstrate_as(kind, truth, &world, &mut *visitor, Some(&setup), seed)
-                .map(|r| vec![r])
-                .map_err(|e| e.to_string())
+            behaviors
+                .iter()
+                .map(|b| {
+                    let mut visitor =
+                        scenario::visitor_for(kind, *b, &world, seed).map_err(|e| e.to_string())?;
+                    scenario::demonstrate_as(kind, truth, &world, &mut *visitor, Some(&setup), seed)
+                        .map_err(|e| e.to_string())
+                })
+                .collect::<Result<Vec<_>, String>>()
         };
         let grid = Grid {
-            demonstrator: kind.name().to_string(),
+            demonstrator: if args.pool {
+                format!("{} (3 pooled)", kind.name())
+            } else {
+                kind.name().to_string()
+            },
             scripts: scripts.clone(),
             seeds: (1..=args.seeds).collect(),
             runs: runs.clone(),
@@ -173,7 +194,7 @@ fn run() -> Result<(), Box<dyn Error>> {
                 );
             }
         }
-        println!("{}", harness::render(kind.name(), &rows));
+        println!("{}", harness::render(&grid.demonstrator, &rows));
         println!(
             "({} cases x {} runs in {:.1} s)\n",
             cases.len(),

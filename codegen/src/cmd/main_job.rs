@@ -115,6 +115,25 @@ fn summary(report: &Report, fidelity: &Fidelity) -> String {
         "fit: {:.1}% of frames agree with the decoded activations\n",
         100.0 * report.fit
     ));
+    let delays: Vec<String> = report
+        .delays
+        .iter()
+        .map(|d| format!("{} {:.2} s", d.resource, d.delay_s))
+        .collect();
+    out.push_str(&format!(
+        "reaction delays (estimated per resource): {}\n",
+        delays.join(", ")
+    ));
+    if report.ambiguities.is_empty() {
+        out.push_str(
+            "identifiability: every learned segment is singled out by the demonstration\n",
+        );
+    } else {
+        out.push_str("identifiability: the demonstration cannot tell apart\n");
+        for a in &report.ambiguities {
+            out.push_str(&format!("  {}\n", a.line()));
+        }
+    }
     out.push_str("fidelity to demonstrator 1's strategy (examples/scripts/demonstrator1.pf):\n");
     for line in score_cmd::render(fidelity).lines() {
         out.push_str(&format!("  {line}\n"));

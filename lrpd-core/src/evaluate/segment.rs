@@ -134,6 +134,27 @@ pub struct Segmentation {
     pub domains: Vec<Option<Domain>>,
     /// The criterion's value, seconds.
     pub cost: f64,
+    /// Segments the demonstration cannot tell from another association.
+    pub ambiguities: Vec<Ambiguity>,
+}
+
+/// Share of a segment's frames on which another association must explain
+/// the motion as well as the chosen one for the segment to count as
+/// ambiguous.
+pub const AMBIGUOUS_SHARE: f64 = 0.8;
+
+/// A segment of the labelling that another association explains as well
+/// (within [`ALIAS_NATS`]) on at least [`AMBIGUOUS_SHARE`] of its frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ambiguity {
+    /// The segment's range of (delayed) `d`, m.
+    pub d: (f64, f64),
+    /// The state chosen.
+    pub chosen: usize,
+    /// The states that explain it as well, with the share of its frames.
+    pub alternatives: Vec<(usize, f64)>,
+    /// Seconds of demonstration in the segment.
+    pub seconds: f64,
 }
 
 /// Per-bin label costs (seconds) over frames `0, stride, 2·stride, …` with
@@ -368,6 +389,7 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
             delay_s: 0.0,
             domains: vec![None; ev.k],
             cost: 0.0,
+            ambiguities: Vec::new(),
         };
     }
     let bin = p.bin.max(1e-4);
@@ -430,11 +452,83 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
             .intervals
             .push((a, z));
     }
+    let ambiguities = ambiguities(ev, d, shift, dt, (lo, bins), &labelling, p);
     Segmentation {
         delay_s,
         domains,
         cost: total,
+        ambiguities,
     }
+}
+
+/// The segments of `labelling` another state explains as well.
+fn ambiguities(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    shift: usize,
+    dt: f64,
+    (lo, bins): (f64, usize),
+    labelling: &[usize],
+    p: &SegmentParams,
+) -> Vec<Ambiguity> {
+    let k = ev.k.min(32);
+    // Per bin: frames, and frames on which state j is as good as the label.
+    let mut total = vec![0u32; bins];
+    let mut alias = vec![0u32; bins * k];
+    let mut next_start = 0;
+    let mut start = 0;
+    for t in 0..ev.path.len() {
+        while next_start < ev.starts.len() && ev.starts[next_start] <= t {
+            start = ev.starts[next_start];
+            next_start += 1;
+        }
+        let x = d[t.saturating_sub(shift).max(start)];
+        if !x.is_finite() {
+            continue;
+        }
+        let b = (((x - lo) / p.bin) as usize).min(bins - 1);
+        let l = labelling[b];
+        let mask = ev.masks.get(t).copied().unwrap_or(0);
+        if l >= k || (mask & (1 << l) == 0 && ev.path[t] != l) {
+            continue;
+        }
+        total[b] += 1;
+        for j in (0..k).filter(|&j| j != l && mask & (1 << j) != 0) {
+            alias[b * k + j] += 1;
+        }
+    }
+    let mut out = Vec::new();
+    let mut b = 0;
+    while b < bins {
+        let l = labelling[b];
+        let first = b;
+        while b < bins && labelling[b] == l {
+            b += 1;
+        }
+        if l >= k {
+            continue;
+        }
+        let frames: u32 = total[first..b].iter().sum();
+        if frames == 0 {
+            continue;
+        }
+        let alternatives: Vec<(usize, f64)> = (0..k)
+            .filter_map(|j| {
+                let n: u32 = (first..b).map(|i| alias[i * k + j]).sum();
+                let share = f64::from(n) / f64::from(frames);
+                (j != l && share >= AMBIGUOUS_SHARE).then_some((j, share))
+            })
+            .collect();
+        if !alternatives.is_empty() {
+            out.push(Ambiguity {
+                d: (lo + first as f64 * p.bin, lo + b as f64 * p.bin),
+                chosen: l,
+                alternatives,
+                seconds: f64::from(frames) * dt,
+            });
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -491,10 +585,10 @@ mod tests {
 
     #[test]
     fn an_aliased_stretch_keeps_the_persistent_label() {
-        // Decoded: 0 everywhere except a stretch at [2, 3] m decoded as 1
-        // while 0 explains it as well (the mask); and 1 is not aliased
+        // Decoded: 0 everywhere except a 5 s stretch at [2, 2.5] m decoded
+        // as 1 while 0 explains it as well (the mask); and 1 is not aliased
         // anywhere else. The persistent state 0 keeps the stretch.
-        let (d, path) = approach(|x| usize::from((2.0..3.0).contains(&x)));
+        let (d, path) = approach(|x| usize::from((2.0..2.5).contains(&x)));
         let masks: Vec<u32> = path
             .iter()
             .map(|&s| if s == 1 { 0b11 } else { 0b01 })
@@ -507,6 +601,29 @@ mod tests {
         let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
         let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &Default::default());
         assert!(s.domains[1].is_some(), "{:?}", s.domains);
+    }
+
+    #[test]
+    fn an_unidentifiable_segment_is_reported() {
+        // Below 2 m state 1 is decoded, and state 0 explains every one of
+        // those frames as well (a reached target and a stop).
+        let (d, path) = approach(|x| usize::from(x < 2.0));
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 1 { 0b11 } else { 0b01 })
+            .collect();
+        let p = SegmentParams {
+            statement_cost_s: 0.0,
+            alias_cost: 1.0,
+            ..Default::default()
+        };
+        let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &p);
+        assert_eq!(s.ambiguities.len(), 1, "{:?}", s.ambiguities);
+        let a = &s.ambiguities[0];
+        assert_eq!(a.chosen, 1);
+        assert_eq!(a.alternatives.len(), 1);
+        assert_eq!(a.alternatives[0].0, 0);
+        assert!(a.d.1 <= 2.05 && a.seconds > 15.0, "{a:?}");
     }
 
     #[test]
