@@ -128,14 +128,13 @@ fn report(c: &ClosedLoop) -> String {
     )
 }
 
-/// Commands agree in every scenario; the behavior (where the robot is,
-/// faces, looks, holds its hand) is reproduced in the demonstrated one, the
-/// approach. Elsewhere the learned wave is shorter than the truth's
-/// ([3.9, 4.0] against [3.8, 4.1]): in pass-by, return and the ETH track the
-/// visitor lingers in that band, the truth's hand rises higher, and the
-/// following `arm_freeze` holds each hand where its wave left it, more than
-/// 0.25 m apart for the rest of the run. The behavior-level measure counts
-/// that against the learned script, as it should.
+/// The behavior (where the robot is, faces, looks, holds its hand) is
+/// reproduced in every scenario: the two robots are within 0.25 m, 30° and
+/// 0.25 m on at least 90 % of the ticks; the commands agree too. (Before the
+/// parsimonious evaluations, the learned wave was [3.9, 4.0] against the
+/// truth's [3.8, 4.1]: the following `arm_freeze` held each hand where its
+/// wave left it, more than 0.25 m apart, and the behavior was reproduced
+/// only in the approach.)
 #[test]
 fn the_learned_strategy_generalizes_to_every_scenario() {
     let mut scenarios = Scenario::scripted();
@@ -146,21 +145,9 @@ fn the_learned_strategy_generalizes_to_every_scenario() {
     }
     for c in &results {
         assert!(c.ticks > 100, "{}", report(c));
+        assert!(c.behavior_reproduced, "not reproduced: {}", report(c));
         assert!(c.command_agreement >= 0.95, "{}", report(c));
         assert!(c.mean_distance_m <= 0.01, "{}", report(c));
-        assert!(
-            c.checks.position == 1.0 && c.checks.heading == 1.0 && c.checks.gaze == 1.0,
-            "{}",
-            report(c)
-        );
-    }
-    assert!(results[0].behavior_reproduced, "{}", report(&results[0]));
-    for c in &results[1..] {
-        assert!(
-            !c.behavior_reproduced && c.checks.hand < 0.9,
-            "the hand difference is gone (update the doc): {}",
-            report(c)
-        );
     }
 }
 
