@@ -289,6 +289,12 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let mut domains = Vec::new();
     let mut delays = Vec::new();
     let mut ambiguities = Vec::new();
+    // Each resource's unambiguous target per frame, once.
+    let clear: Vec<Vec<u8>> = p
+        .acts
+        .iter()
+        .map(|ra| (0..n).map(|t| clear_target(ra, t)).collect())
+        .collect();
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let primitives: Vec<u8> = ra
@@ -298,11 +304,11 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             .collect();
         let others: Vec<u8> = (0..n)
             .map(|t| {
-                p.acts
+                clear
                     .iter()
                     .enumerate()
                     .filter(|(o, _)| *o != r)
-                    .fold(0u8, |acc, (_, o)| acc | clear_target(o, t))
+                    .fold(0u8, |acc, (_, c)| acc | c[t])
             })
             .collect();
         let ev = Evidence {

@@ -170,7 +170,26 @@ fn bin_costs(
 ) -> Vec<f64> {
     let labels = ev.k + 1;
     let mut cost = vec![0.0; bins * labels];
+    let mut total = vec![0.0; bins];
     let w = dt * stride as f64;
+    // Per value of `others`, the labels whose target it lacks (bit l).
+    let penalised: Vec<u64> = (0..256u32)
+        .map(|others| {
+            if others == 0 {
+                return 0;
+            }
+            (0..labels.min(64)).fold(0u64, |acc, l| {
+                let bit = u32::from(ev.target_bits.get(l).copied().unwrap_or(0));
+                if bit != 0 && others & bit == 0 {
+                    acc | (1 << l)
+                } else {
+                    acc
+                }
+            })
+        })
+        .collect();
+    let alias_gain = (1.0 - p.alias_cost) * w;
+    let branch = p.branch_cost * w;
     let mut t = 0;
     let mut next_start = 0;
     let mut start = 0;
@@ -181,27 +200,38 @@ fn bin_costs(
         }
         let x = d[t.saturating_sub(shift).max(start)];
         if x.is_finite() {
+            // Every label costs w, less what the frame's evidence forgives.
             let b = (((x - lo) / p.bin) as usize).min(bins - 1);
+            total[b] += w;
             let row = &mut cost[b * labels..(b + 1) * labels];
             let s = ev.path[t];
-            let mask = ev.masks.get(t).copied().unwrap_or(0);
-            let others = ev.others.get(t).copied().unwrap_or(0);
-            for (l, c) in row.iter_mut().enumerate() {
-                let mut m = if l == s {
-                    0.0
-                } else if l < 32 && mask & (1 << l) != 0 {
-                    p.alias_cost
-                } else {
-                    1.0
-                };
-                let bit = ev.target_bits.get(l).copied().unwrap_or(0);
-                if bit != 0 && others != 0 && others & bit == 0 {
-                    m += p.branch_cost;
+            if let Some(c) = row.get_mut(s) {
+                *c -= w;
+            }
+            let mut mask =
+                ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
+            while mask != 0 {
+                let l = mask.trailing_zeros() as usize;
+                if let Some(c) = row.get_mut(l) {
+                    *c -= alias_gain;
                 }
-                *c += m * w;
+                mask &= mask - 1;
+            }
+            let mut pen = penalised[usize::from(ev.others.get(t).copied().unwrap_or(0))];
+            while pen != 0 {
+                let l = pen.trailing_zeros() as usize;
+                if let Some(c) = row.get_mut(l) {
+                    *c += branch;
+                }
+                pen &= pen - 1;
             }
         }
         t += stride;
+    }
+    for (b, &tot) in total.iter().enumerate() {
+        for c in &mut cost[b * labels..(b + 1) * labels] {
+            *c += tot;
+        }
     }
     cost
 }
@@ -399,34 +429,46 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     let bin = p.bin.max(1e-4);
     let bins = (((hi - lo) / bin).ceil() as usize).clamp(1, 100_000);
     let width = ((p.min_width / bin).round() as usize).max(1);
-    // The delay: on frames every ~0.05 s.
-    let stride = ((0.05 / dt).round() as usize).max(1);
+    // The delay: on frames every ~0.1 s, coarse steps of two
+    // `delay_step_s` first, then the neighbours of the best.
+    let stride = ((0.1 / dt).round() as usize)
+        .max(ev.path.len() / 20_000)
+        .max(1);
     let steps = if p.delay_step_s > 0.0 {
         (p.max_delay_s / p.delay_step_s).floor().max(0.0) as usize
     } else {
         0
     };
-    let mut best_delay = (f64::INFINITY, 0.0);
-    for i in 0..=steps {
-        let lag = i as f64 * p.delay_step_s;
-        let shift = (lag / dt).round() as usize;
-        let cost = bin_costs(ev, d, shift, stride, dt, (lo, bins), p);
-        let (c, _) = best_labelling(
-            &cost,
-            labels,
-            bins,
-            width,
-            p.switch_cost_s,
-            &vec![true; labels],
-        );
-        let total = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
-        if total < best_delay.0 {
-            best_delay = (total, lag);
+    let allowed = vec![true; labels];
+    let mut tried = vec![f64::NAN; steps + 1];
+    let mut try_lag = |i: usize| -> f64 {
+        if tried[i].is_nan() {
+            let lag = i as f64 * p.delay_step_s;
+            let shift = (lag / dt).round() as usize;
+            let cost = bin_costs(ev, d, shift, stride, dt, (lo, bins), p);
+            let (c, _) = best_labelling(&cost, labels, bins, width, p.switch_cost_s, &allowed);
+            tried[i] = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
+        }
+        tried[i]
+    };
+    let mut best_i = 0;
+    for i in (0..=steps).step_by(2) {
+        if try_lag(i) < try_lag(best_i) {
+            best_i = i;
         }
     }
+    for i in [best_i.saturating_sub(1), (best_i + 1).min(steps)] {
+        if try_lag(i) < try_lag(best_i) {
+            best_i = i;
+        }
+    }
+    let best_delay = (try_lag(best_i), best_i as f64 * p.delay_step_s);
     let delay_s = best_delay.1;
     let shift = (delay_s / dt).round() as usize;
-    let cost = bin_costs(ev, d, shift, 1, dt, (lo, bins), p);
+    // The labelling itself on frames every ~0.02 s (50 Hz is finer than
+    // the bins: a visitor crosses a 2 cm bin in 0.02–0.07 s).
+    let fine = ((0.02 / dt).round() as usize).max(1);
+    let cost = bin_costs(ev, d, shift, fine, dt, (lo, bins), p);
     let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
     let mut domains: Vec<Option<Domain>> = vec![None; ev.k];
     let mut b = 0;
@@ -456,7 +498,7 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
             .intervals
             .push((a, z));
     }
-    let ambiguities = ambiguities(ev, d, shift, dt, (lo, bins), &labelling, p);
+    let ambiguities = ambiguities(ev, d, shift, fine, dt, (lo, bins), &labelling, p);
     Segmentation {
         delay_s,
         domains,
@@ -466,10 +508,12 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
 }
 
 /// The segments of `labelling` another state explains as well.
+#[allow(clippy::too_many_arguments)]
 fn ambiguities(
     ev: &Evidence<'_>,
     d: &[f64],
     shift: usize,
+    stride: usize,
     dt: f64,
     (lo, bins): (f64, usize),
     labelling: &[usize],
@@ -481,7 +525,7 @@ fn ambiguities(
     let mut alias = vec![0u32; bins * k];
     let mut next_start = 0;
     let mut start = 0;
-    for t in 0..ev.path.len() {
+    for t in (0..ev.path.len()).step_by(stride.max(1)) {
         while next_start < ev.starts.len() && ev.starts[next_start] <= t {
             start = ev.starts[next_start];
             next_start += 1;
@@ -528,7 +572,7 @@ fn ambiguities(
                 d: (lo + first as f64 * p.bin, lo + b as f64 * p.bin),
                 chosen: l,
                 alternatives,
-                seconds: f64::from(frames) * dt,
+                seconds: f64::from(frames) * dt * stride.max(1) as f64,
             });
         }
     }
