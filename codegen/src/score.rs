@@ -58,40 +58,30 @@ pub fn resource_names(program: &Program) -> Vec<String> {
 /// Ticks `program` over `values` of feature `feature`; per sample, the
 /// command of each resource (library order) by names.
 pub fn sweep(program: &Program, feature: usize, values: &[f64]) -> Vec<Vec<Named>> {
+    sweep_recording(program, feature, values).commands_named(program)
+}
+
+/// Ticks `program` over `values` of feature `feature` (every other feature
+/// NaN, every evaluation false) with the host recorder.
+pub fn sweep_recording(
+    program: &Program,
+    feature: usize,
+    values: &[f64],
+) -> playful::trace::Recorder {
     let lib = &program.library;
     let mut world = SimpleWorld {
         features: vec![f64::NAN; lib.features.len()],
         evaluations: vec![false; lib.evaluations.len()],
     };
     let mut interp = Interpreter::new(program.clone());
-    let mut out = Vec::with_capacity(values.len());
+    let mut recorder = playful::trace::Recorder::default();
     for &v in values {
         if let Some(slot) = world.features.get_mut(feature) {
             *slot = v;
         }
-        let step = interp.tick(&world);
-        out.push(
-            step.commands
-                .iter()
-                .map(|c| {
-                    c.map(|c| {
-                        let prim = lib
-                            .motors
-                            .get(c.motor)
-                            .map(|m| m.name.clone())
-                            .unwrap_or_default();
-                        let target = c
-                            .target
-                            .and_then(|t| lib.targets.get(t))
-                            .map(|t| t.name.clone())
-                            .unwrap_or_default();
-                        (prim, target)
-                    })
-                })
-                .collect(),
-        );
+        interp.tick_traced(&world, &mut recorder);
     }
-    out
+    recorder
 }
 
 /// One association: resource, primitive, target (`""` when untargeted).

@@ -23,6 +23,7 @@
 
 use crate::ir::*;
 use crate::library::Literal;
+use playful_trace::{NoTracer, Tracer};
 
 /// What the interpreter reads from the robot's world state.
 pub trait World {
@@ -89,6 +90,7 @@ pub struct Interpreter {
     best: Vec<Option<NodeId>>,
     step: Step,
     ticks: u64,
+    used_features: Vec<FeatureId>,
 }
 
 impl Interpreter {
@@ -118,6 +120,7 @@ impl Interpreter {
                 ..Step::default()
             },
             ticks: 0,
+            used_features: program.used_features(),
             program,
         }
     }
@@ -150,6 +153,23 @@ impl Interpreter {
 
     /// Evaluates the whole tree once against `world`.
     pub fn tick<W: World + ?Sized>(&mut self, world: &W) -> &Step {
+        self.tick_traced(world, &mut NoTracer)
+    }
+
+    /// [`Interpreter::tick`], telling `tracer` what happens (see
+    /// [`playful_trace`]): the features the program uses, read once each in
+    /// library order; every node's activation; every resource's winning node
+    /// and whether its command changed. Compiled modules' `tick_traced` make
+    /// the very same calls.
+    pub fn tick_traced<W: World + ?Sized, T: Tracer + ?Sized>(
+        &mut self,
+        world: &W,
+        tracer: &mut T,
+    ) -> &Step {
+        tracer.begin();
+        for &f in &self.used_features {
+            tracer.feature(f, world.feature(f));
+        }
         let prog = &self.program;
         for b in &mut self.best {
             *b = None;
@@ -199,11 +219,15 @@ impl Interpreter {
             }
             i += 1;
         }
+        for (n, a) in self.active.iter().enumerate() {
+            tracer.activation(n, *a);
+        }
         self.step.started.clear();
         self.step.stopped.clear();
         for r in 0..self.best.len() {
             let new = self.best[r].and_then(|n| command_of(prog, n));
             let old = self.step.commands[r];
+            tracer.winner(r, self.best[r], new != old);
             if new != old {
                 if let Some(o) = old {
                     self.step.stopped.push((r, o));

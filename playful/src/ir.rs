@@ -210,6 +210,30 @@ impl Program {
             .collect()
     }
 
+    /// The features the program's conditions and priority clauses read, in
+    /// library order: what a traced tick reports, once each.
+    pub fn used_features(&self) -> Vec<FeatureId> {
+        let mut used = vec![false; self.library.features.len()];
+        for n in &self.nodes {
+            let conds = n
+                .condition
+                .iter()
+                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
+            for c in conds {
+                c.for_each_feature(&mut |f| {
+                    if let Some(u) = used.get_mut(f) {
+                        *u = true;
+                    }
+                });
+            }
+        }
+        used.iter()
+            .enumerate()
+            .filter(|(_, u)| **u)
+            .map(|(f, _)| f)
+            .collect()
+    }
+
     /// Whether every node's priority is a single constant, so each resource's
     /// winner order is known at compile time.
     pub fn has_static_priorities(&self) -> bool {

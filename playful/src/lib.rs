@@ -19,6 +19,7 @@ pub mod printer;
 pub mod rustgen;
 pub mod span;
 pub mod suggest;
+pub mod trace;
 
 pub use check::check;
 pub use diag::Diagnostic;

@@ -5,6 +5,7 @@
 use crate::control::{Arm, Head, MotorCommands, Rotation, Target, Translation};
 use crate::sim::{Observation, Policy};
 use playful::interp::{Interpreter, SimpleWorld, Step};
+use playful::trace::Recorder;
 use playful::Program;
 
 /// Errors turning a script into a policy.
@@ -74,6 +75,8 @@ pub struct ScriptPolicy {
     interp: Interpreter,
     world: SimpleWorld,
     d: usize,
+    /// The host tracer (the one `codegen trace` uses), when recording.
+    recorder: Option<Recorder>,
 }
 
 impl ScriptPolicy {
@@ -110,7 +113,20 @@ impl ScriptPolicy {
             interp: Interpreter::new(program),
             world,
             d,
+            recorder: None,
         })
+    }
+
+    /// Records every tick with the host tracer ([`Recorder`], the one
+    /// `codegen trace` uses): features read, activations, winners.
+    pub fn recording(mut self) -> ScriptPolicy {
+        self.recorder = Some(Recorder::default());
+        self
+    }
+
+    /// The recording so far, when [`ScriptPolicy::recording`] was asked for.
+    pub fn recorder(&self) -> Option<&Recorder> {
+        self.recorder.as_ref()
     }
 
     /// The interpreter (e.g. to read the last step's transitions).
@@ -124,7 +140,7 @@ impl Policy for ScriptPolicy {
         if let Some(v) = self.world.features.get_mut(self.d) {
             *v = obs.d;
         }
-        self.interp.tick(&self.world);
+        self.interp.tick_traced(&self.world, &mut self.recorder);
         commands_of(self.interp.program(), self.interp.last())
     }
 }

@@ -294,6 +294,15 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
             quote_spanned!(sp=> let #local: f64 = world.#m();)
         });
     let reads: Vec<TokenStream> = reads.collect();
+    let trace_features: Vec<TokenStream> = used_f
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| **u)
+        .map(|(f, _)| {
+            let local = g.feature(f);
+            quote!(tracer.feature(#f, #local);)
+        })
+        .collect();
 
     // Activations and priorities, node by node.
     let n = prog.nodes.len();
@@ -390,6 +399,9 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     // Each resource's winner.
     let mut needs_fold = false;
     let mut winners: Vec<TokenStream> = Vec::new();
+    // For `tick_traced`: each resource's winning node (the same order or
+    // fold, without merging equal commands).
+    let mut winner_nodes: Vec<TokenStream> = Vec::new();
     for r in 0..lib.resources.len() {
         let ty = names.resource_types[r].id();
         let local = format_ident!("r{}", r);
@@ -418,6 +430,66 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 .as_ref()
                 .and_then(|paths| linear_order(&cands, paths))
         };
+        let wlocal = format_ident!("w{}", r);
+        let wvalue = match &order {
+            Some(order) => {
+                let mut chain: Vec<(B, NodeId)> = Vec::new();
+                for &k in order {
+                    let c = cands[k];
+                    chain.push((active[c].clone(), c));
+                    if matches!(active[c], B::Const(true)) {
+                        break;
+                    }
+                }
+                let mut value = quote!(::core::option::Option::None);
+                let mut is_if = false;
+                for (b, c) in chain.iter().rev() {
+                    let some = quote!(::core::option::Option::Some(#c));
+                    value = match b {
+                        B::Const(_) => some,
+                        B::Expr(e) => else_if(e, some, &value, is_if),
+                    };
+                    is_if = matches!(b, B::Expr(_));
+                }
+                value
+            }
+            None => {
+                let depth = cands.iter().map(|&c| prog.path(c).len()).max().unwrap_or(0);
+                let picks = cands.iter().map(|&c| {
+                    let mut items: Vec<TokenStream> = prog
+                        .path(c)
+                        .iter()
+                        .map(|&k| match prio.get(k) {
+                            Some(P::Const(v)) => num(*v),
+                            Some(P::Var(id)) => quote!(#id),
+                            None => quote!(::core::primitive::f64::NAN),
+                        })
+                        .collect();
+                    while items.len() < depth {
+                        items.push(quote!(::core::primitive::f64::NAN));
+                    }
+                    let pick = quote!(__playful_pick(&mut best, #c, [#(#items),*]););
+                    match &active[c] {
+                        B::Const(_) => pick,
+                        B::Expr(e) => quote!(if #e { #pick }),
+                    }
+                });
+                let picks: Vec<TokenStream> = picks.collect();
+                quote!({
+                    let mut best: ::core::option::Option<(usize, [f64; #depth])> = ::core::option::Option::None;
+                    #(#picks)*
+                    match best {
+                        ::core::option::Option::Some((c, _)) => ::core::option::Option::Some(c),
+                        ::core::option::Option::None => ::core::option::Option::None,
+                    }
+                })
+            }
+        };
+        let rfield = names.resource_fields[r].id();
+        winner_nodes.push(quote! {
+            let #wlocal: ::core::option::Option<usize> = #wvalue;
+            tracer.winner(#r, #wlocal, commands.#rfield != old.#rfield);
+        });
         let value = match order {
             Some(order) => {
                 // Group consecutive candidates giving the same command.
@@ -511,6 +583,15 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
         }
     }
 
+    let trace_active: Vec<TokenStream> = active
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            let a = a.tokens();
+            quote!(tracer.activation(#i, #a);)
+        })
+        .collect();
+    let trace_names = trace_names(prog, names);
     let helpers = if needs_fold { fold_helpers() } else { quote!() };
     let doc = behavior_doc();
     quote! {
@@ -551,8 +632,77 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 self.commands = commands;
                 Step { commands, started, stopped, sensors }
             }
+            /// [`Behavior::tick`], telling `tracer` what happens: the
+            /// features read, every node's activation (indices into
+            /// [`NODES`]), every resource's winning node and whether its
+            /// command changed — the calls the reference interpreter's
+            /// `tick_traced` makes. With `::playful_trace::NoTracer` it
+            /// compiles to `tick`.
+            #[inline]
+            pub fn tick_traced<W: World + ?::core::marker::Sized, T: ::playful_trace::Tracer + ?::core::marker::Sized>(
+                &mut self,
+                world: &W,
+                tracer: &mut T,
+            ) -> Step {
+                tracer.begin();
+                #(#reads)*
+                #(#trace_features)*
+                #(#lets)*
+                #(#trace_active)*
+                #(#winners)*
+                let commands = Commands { #(#rfields: #rlocals),* };
+                let sensors = Sensors { #(#sensor_values),* };
+                let old = self.commands;
+                let mut started = Commands::NONE;
+                let mut stopped = Commands::NONE;
+                #(
+                    if commands.#rfields != old.#rfields {
+                        started.#rfields = commands.#rfields;
+                        stopped.#rfields = old.#rfields;
+                    }
+                )*
+                #(#winner_nodes)*
+                self.commands = commands;
+                Step { commands, started, stopped, sensors }
+            }
         }
+        #trace_names
     }
+}
+
+/// `TRACE_NAMES`: what a dump of the ring-buffer recorder needs to be read
+/// without the script (`::playful_trace::Ring::write_csv`).
+fn trace_names(prog: &Program, _names: &Names) -> TokenStream {
+    let owned = crate::trace::OwnedNames::new(prog);
+    owned.with(|n| {
+        let features = n.features.iter();
+        let resources = n.resources.iter();
+        let nodes = n.nodes.iter().map(|node| {
+            let name = node.name;
+            let target = match node.target {
+                Some(t) => quote!(::core::option::Option::Some(#t)),
+                None => quote!(::core::option::Option::None),
+            };
+            let resource = match node.resource {
+                Some(r) => quote!(::core::option::Option::Some(#r)),
+                None => quote!(::core::option::Option::None),
+            };
+            let parent = match node.parent {
+                Some(p) => quote!(::core::option::Option::Some(#p)),
+                None => quote!(::core::option::Option::None),
+            };
+            quote!(::playful_trace::NodeName { name: #name, target: #target, resource: #resource, parent: #parent })
+        });
+        quote! {
+            /// The names a trace dump needs (`::playful_trace::Ring::write_csv`):
+            /// library features and resources, and the expanded tree.
+            pub const TRACE_NAMES: ::playful_trace::Names<'static> = ::playful_trace::Names {
+                features: &[#(#features),*],
+                resources: &[#(#resources),*],
+                nodes: &[#(#nodes),*],
+            };
+        }
+    })
 }
 
 fn behavior_doc() -> TokenStream {
@@ -622,6 +772,21 @@ pub(super) fn stub_behavior(_lib: &Library, _names: &Names) -> TokenStream {
                     sensors: Sensors::NONE,
                 }
             }
+            /// Commands nothing (the script failed to compile).
+            pub fn tick_traced<W: World + ?::core::marker::Sized, T: ::playful_trace::Tracer + ?::core::marker::Sized>(
+                &mut self,
+                world: &W,
+                tracer: &mut T,
+            ) -> Step {
+                tracer.begin();
+                self.tick(world)
+            }
         }
+        /// The names a trace dump needs (the script failed to compile: no nodes).
+        pub const TRACE_NAMES: ::playful_trace::Names<'static> = ::playful_trace::Names {
+            features: &[],
+            resources: &[],
+            nodes: &[],
+        };
     }
 }
