@@ -70,6 +70,7 @@ enum Command {
     Plot(cmd::plot::Args),
     Dot(cmd::dot::Args),
     Trace(cmd::trace::Args),
+    Btcpp(cmd::btcpp::Args),
 }
 
 fn main() -> ExitCode {
@@ -88,6 +89,7 @@ fn main() -> ExitCode {
         Some(Command::Plot(a)) => cmd::plot::run(&a),
         Some(Command::Dot(a)) => cmd::dot::run(&a),
         Some(Command::Trace(a)) => cmd::trace::run(&a),
+        Some(Command::Btcpp(a)) => cmd::btcpp::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -8,6 +8,7 @@
 //! ```
 
 pub mod ast;
+pub mod btcpp;
 pub mod check;
 pub mod diag;
 pub mod interp;

@@ -1,5 +1,6 @@
 //! One module per subcommand; each has an `Args` (clap) and a `run`.
 
+pub mod btcpp;
 pub mod check;
 pub mod demonstrate;
 pub mod dot;

@@ -93,7 +93,7 @@
 
 mod names;
 mod shapes;
-mod tick;
+pub(crate) mod tick;
 
 use std::path::PathBuf;
 

@@ -246,7 +246,7 @@ impl Gen<'_> {
 /// greater path, or a tied path and declared earlier). `None` when the
 /// interpreter's rule is not a total order on them (a path tied with two
 /// paths that differ, through the prefix rule).
-fn linear_order(cands: &[NodeId], paths: &[Vec<f64>]) -> Option<Vec<usize>> {
+pub(crate) fn linear_order(cands: &[NodeId], paths: &[Vec<f64>]) -> Option<Vec<usize>> {
     if cands.len() > 256 {
         return None;
     }
