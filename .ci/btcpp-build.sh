@@ -7,7 +7,7 @@ set -euo pipefail
 src=$(cd "${1:?usage: btcpp-build.sh BTCPP_SOURCE_DIR}" && pwd)
 version=$(basename "$src")
 cache=${XDG_CACHE_HOME:-$HOME/.cache}/lrpd-btcpp/$version
-if [ -f "$cache/install/.complete" ]; then
+if [ -f "$cache/install/.complete" ] && [ -f "$cache/install/lib/libtinyxml2.a" ]; then
   echo "$cache/install"
   exit 0
 fi
@@ -22,6 +22,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
     -DBUILD_TESTING=OFF -DBTCPP_UNIT_TESTS=OFF -DBTCPP_GROOT_INTERFACE=OFF -DBTCPP_SQLITE_LOGGING=OFF
   nice -n 19 cmake --build "$cache/build" -j "$jobs"
   nice -n 19 cmake --install "$cache/build"
+  # The static library needs its bundled third-party archives (tinyxml2, minitrace).
+  find "$cache/build/3rdparty" -name 'lib*.a' -exec cp {} "$cache/install/lib/" \;
 } >"$cache/build.log" 2>&1 || { echo "btcpp-build: failed, see $cache/build.log" >&2; tail -20 "$cache/build.log" >&2; exit 1; }
 touch "$cache/install/.complete"
 echo "$cache/install"

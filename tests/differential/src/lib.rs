@@ -15,6 +15,7 @@ use std::fmt::Write as _;
 use playful::interp::Command;
 use playful::library::Literal;
 use playful::{Interpreter, Program};
+pub use playful::trace::{Recorder, TickRecord};
 
 /// An evaluation argument, as both sides pass it.
 #[derive(Debug, Clone, Copy)]
@@ -163,6 +164,8 @@ impl Observed {
 pub trait Compiled {
     /// Ticks once and records what the tick reported.
     fn step(&mut self, world: &TestWorld, out: &mut Observed);
+    /// The same through `tick_traced`, recording into `rec`.
+    fn step_traced(&mut self, world: &TestWorld, out: &mut Observed, rec: &mut Recorder);
     /// Back to tick 0.
     fn reset(&mut self);
 }
@@ -171,6 +174,29 @@ pub trait Compiled {
 pub fn observe(c: &mut dyn Compiled, world: &TestWorld, out: &mut Observed) {
     out.clear();
     c.step(world, out);
+}
+
+/// [`observe`] through `tick_traced`.
+pub fn observe_traced(
+    c: &mut dyn Compiled,
+    world: &TestWorld,
+    out: &mut Observed,
+    rec: &mut Recorder,
+) {
+    out.clear();
+    c.step_traced(world, out, rec);
+}
+
+/// Whether two tick records are equal (feature values compared by bits, so
+/// NaN equals NaN).
+fn same_record(a: &TickRecord, b: &TickRecord) -> bool {
+    a.active == b.active
+        && a.winners == b.winners
+        && a.features.len() == b.features.len()
+        && a.features
+            .iter()
+            .zip(&b.features)
+            .all(|(x, y)| x.0 == y.0 && x.1.to_bits() == y.1.to_bits())
 }
 
 /// One generated script.
@@ -332,8 +358,18 @@ pub fn compare(
         };
         for t in 0..ticks {
             next_world(&mut rng, &bounds, &mut world);
-            let step = interp.tick(&world);
-            observe(compiled, &world, &mut out);
+            // Odd sequences run through `tick_traced` on both sides, and
+            // the tracers' records must agree too.
+            let traced = j % 2 == 1;
+            let mut want_rec = Recorder::default();
+            let mut got_rec = Recorder::default();
+            let step = if traced {
+                observe_traced(compiled, &world, &mut out, &mut got_rec);
+                interp.tick_traced(&world, &mut want_rec)
+            } else {
+                observe(compiled, &world, &mut out);
+                interp.tick(&world)
+            };
             let mut render = |c: &Command| {
                 expected
                     .entry(*c)
@@ -371,6 +407,16 @@ pub fn compare(
                     "sensors: interpreter {want_sensors:?}, compiled {got_sensors:?}"
                 ));
             }
+            if traced {
+                let (w, g) = (want_rec.ticks.first(), got_rec.ticks.first());
+                let same = match (w, g) {
+                    (Some(w), Some(g)) => want_rec.ticks.len() == 1 && got_rec.ticks.len() == 1 && same_record(w, g),
+                    _ => false,
+                };
+                if !same {
+                    diffs.push(format!("tracer: interpreter {w:?}, compiled {g:?}"));
+                }
+            }
             if !diffs.is_empty() {
                 return Err(format!(
                     "{name}: compiled and interpreted differ at sequence {j}, tick {t}\n\
@@ -389,7 +435,7 @@ pub fn compare(
 /// The modules the build script generated, with their glue.
 #[allow(clippy::all)]
 pub mod generated {
-    use super::{Arg, Case, Compiled, Observed, TestWorld};
+    use super::{Arg, Case, Compiled, Observed, Recorder, TestWorld};
     include!(concat!(env!("OUT_DIR"), "/modules.rs"));
     include!(concat!(env!("OUT_DIR"), "/cases.rs"));
 }

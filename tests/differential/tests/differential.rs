@@ -9,7 +9,7 @@
 use playful::{Library, Program};
 use playful_differential::generated::{compiled, CASES, FOLD_MODULES, SCRIPT_SEED};
 use playful_differential::{
-    compare, world_seed, Arg, Compiled, Observed, TestWorld, CUSTOM_LIBRARY,
+    compare, world_seed, Arg, Compiled, Observed, Recorder, TestWorld, CUSTOM_LIBRARY,
 };
 
 /// World sequences per script, ticks per sequence.
@@ -146,6 +146,19 @@ impl listing1::World for TestWorld {
 impl Compiled for listing1::Behavior {
     fn step(&mut self, w: &TestWorld, o: &mut Observed) {
         let s = self.tick(w);
+        listing1_record(&s, o);
+    }
+    fn step_traced(&mut self, w: &TestWorld, o: &mut Observed, rec: &mut Recorder) {
+        let s = self.tick_traced(w, rec);
+        listing1_record(&s, o);
+    }
+    fn reset(&mut self) {
+        listing1::Behavior::reset(self)
+    }
+}
+
+fn listing1_record(s: &listing1::Step, o: &mut Observed) {
+    {
         o.resource(
             0,
             dbg(&s.commands.head),
@@ -162,9 +175,36 @@ impl Compiled for listing1::Behavior {
             o.sensor(0, 0);
         }
     }
-    fn reset(&mut self) {
-        listing1::Behavior::reset(self)
-    }
+}
+
+macro_rules! pepper_record {
+    ($s:ident, $o:ident) => {{
+        let (c, st, sp) = (&$s.commands, &$s.started, &$s.stopped);
+        $o.resource(
+            0,
+            dbg(&c.wheels_rotation),
+            dbg(&st.wheels_rotation),
+            dbg(&sp.wheels_rotation),
+        );
+        $o.resource(
+            1,
+            dbg(&c.wheels_translation),
+            dbg(&st.wheels_translation),
+            dbg(&sp.wheels_translation),
+        );
+        $o.resource(2, dbg(&c.head), dbg(&st.head), dbg(&sp.head));
+        $o.resource(3, dbg(&c.arm), dbg(&st.arm), dbg(&sp.arm));
+        let sensors = [
+            $s.sensors.human_detection,
+            $s.sensors.odometry_stand,
+            $s.sensors.odometry_intercept,
+        ];
+        for (k, (sensor, target)) in [(0, 0), (1, 1), (1, 2)].into_iter().enumerate() {
+            if sensors[k] {
+                $o.sensor(sensor, target);
+            }
+        }
+    }};
 }
 
 macro_rules! pepper_glue {
@@ -177,31 +217,11 @@ macro_rules! pepper_glue {
         impl Compiled for $m::Behavior {
             fn step(&mut self, w: &TestWorld, o: &mut Observed) {
                 let s = self.tick(w);
-                let (c, st, sp) = (&s.commands, &s.started, &s.stopped);
-                o.resource(
-                    0,
-                    dbg(&c.wheels_rotation),
-                    dbg(&st.wheels_rotation),
-                    dbg(&sp.wheels_rotation),
-                );
-                o.resource(
-                    1,
-                    dbg(&c.wheels_translation),
-                    dbg(&st.wheels_translation),
-                    dbg(&sp.wheels_translation),
-                );
-                o.resource(2, dbg(&c.head), dbg(&st.head), dbg(&sp.head));
-                o.resource(3, dbg(&c.arm), dbg(&st.arm), dbg(&sp.arm));
-                let sensors = [
-                    s.sensors.human_detection,
-                    s.sensors.odometry_stand,
-                    s.sensors.odometry_intercept,
-                ];
-                for (k, (sensor, target)) in [(0, 0), (1, 1), (1, 2)].into_iter().enumerate() {
-                    if sensors[k] {
-                        o.sensor(sensor, target);
-                    }
-                }
+                pepper_record!(s, o);
+            }
+            fn step_traced(&mut self, w: &TestWorld, o: &mut Observed, rec: &mut Recorder) {
+                let s = self.tick_traced(w, rec);
+                pepper_record!(s, o);
             }
             fn reset(&mut self) {
                 $m::Behavior::reset(self)
