@@ -7,10 +7,13 @@
 // every other input to NaN. Prints the trace in `codegen trace`'s format:
 // `tick,FEATURE,resource,primitive,target`.
 //
-// usage: harness TREE.xml FEATURE < values
+// usage: harness TREE.xml FEATURE [TRUE_EVALUATIONS] < values
+// (TRUE_EVALUATIONS: comma-separated evaluation names that hold; as
+// `codegen trace --true`; values may be `NaN`.)
 
 #include <behaviortree_cpp/bt_factory.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -83,13 +86,16 @@ private:
 class EvaluationStub : public BT::ConditionNode
 {
 public:
-  EvaluationStub(const std::string& name, const BT::NodeConfig& config)
-    : BT::ConditionNode(name, config)
+  EvaluationStub(const std::string& name, const BT::NodeConfig& config, bool holds)
+    : BT::ConditionNode(name, config), holds_(holds)
   {}
   BT::NodeStatus tick() override
   {
-    return BT::NodeStatus::FAILURE;
+    return holds_ ? BT::NodeStatus::SUCCESS : BT::NodeStatus::FAILURE;
   }
+
+private:
+  bool holds_;
 };
 
 std::string slurp(const std::string& path)
@@ -118,15 +124,25 @@ std::vector<std::string> all(const std::string& text, const std::regex& re)
 
 int main(int argc, char** argv)
 {
-  if(argc != 3)
+  if(argc != 3 && argc != 4)
   {
-    std::cerr << "usage: harness TREE.xml FEATURE < values\n";
+    std::cerr << "usage: harness TREE.xml FEATURE [TRUE_EVALUATIONS] < values\n";
     return 2;
   }
   try
   {
     const std::string xml = slurp(argv[1]);
     const std::string feature = argv[2];
+    std::vector<std::string> truths;
+    if(argc == 4)
+    {
+      std::stringstream ts(argv[3]);
+      std::string t;
+      while(std::getline(ts, t, ','))
+      {
+        truths.push_back(t);
+      }
+    }
 
     const auto resources = all(xml, std::regex("name=\"resource:([^\"]+)\""));
     std::map<std::string, int> resource_index;
@@ -195,9 +211,10 @@ int main(int argc, char** argv)
       else
       {
         manifest.type = BT::NodeType::CONDITION;
+        const bool holds = std::find(truths.begin(), truths.end(), id) != truths.end();
         factory.registerBuilder(
-            manifest, [](const std::string& name, const BT::NodeConfig& config) {
-              return std::make_unique<EvaluationStub>(name, config);
+            manifest, [holds](const std::string& name, const BT::NodeConfig& config) {
+              return std::make_unique<EvaluationStub>(name, config, holds);
             });
       }
     }

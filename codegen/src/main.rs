@@ -71,6 +71,7 @@ enum Command {
     Dot(cmd::dot::Args),
     Trace(cmd::trace::Args),
     Btcpp(cmd::btcpp::Args),
+    Replay(cmd::replay::Args),
 }
 
 fn main() -> ExitCode {
@@ -90,6 +91,7 @@ fn main() -> ExitCode {
         Some(Command::Dot(a)) => cmd::dot::run(&a),
         Some(Command::Trace(a)) => cmd::trace::run(&a),
         Some(Command::Btcpp(a)) => cmd::btcpp::run(&a),
+        Some(Command::Replay(a)) => cmd::replay::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -58,21 +58,27 @@ pub fn resource_names(program: &Program) -> Vec<String> {
 /// Ticks `program` over `values` of feature `feature`; per sample, the
 /// command of each resource (library order) by names.
 pub fn sweep(program: &Program, feature: usize, values: &[f64]) -> Vec<Vec<Named>> {
-    sweep_recording(program, feature, values).commands_named(program)
+    sweep_recording(program, feature, values, &[]).commands_named(program)
 }
 
 /// Ticks `program` over `values` of feature `feature` (every other feature
-/// NaN, every evaluation false) with the host recorder.
+/// NaN, every evaluation false but those in `truths`) with the host recorder.
 pub fn sweep_recording(
     program: &Program,
     feature: usize,
     values: &[f64],
+    truths: &[usize],
 ) -> playful::trace::Recorder {
     let lib = &program.library;
     let mut world = SimpleWorld {
         features: vec![f64::NAN; lib.features.len()],
         evaluations: vec![false; lib.evaluations.len()],
     };
+    for &e in truths {
+        if let Some(slot) = world.evaluations.get_mut(e) {
+            *slot = true;
+        }
+    }
     let mut interp = Interpreter::new(program.clone());
     let mut recorder = playful::trace::Recorder::default();
     for &v in values {

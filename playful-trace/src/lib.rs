@@ -312,7 +312,8 @@ impl<const N: usize> Tracer for Ring<N> {
 pub struct NodeName<'a> {
     /// The canonical primitive name, or the branch name.
     pub name: &'a str,
-    /// The target in effect, for targeted primitives (and branch uses).
+    /// The command's target for a targeted primitive, the target fed for a
+    /// sensor, the target in effect for a branch use; none otherwise.
     pub target: Option<&'a str>,
     /// The resource a motor node drives (none for branches and sensors).
     pub resource: Option<usize>,

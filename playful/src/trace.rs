@@ -180,10 +180,21 @@ impl OwnedNames {
                         (lib.sensors.get(sensor).map(|s| s.name.clone()), None)
                     }
                 };
-                let target = n
-                    .target
-                    .and_then(|t| lib.targets.get(t))
-                    .map(|t| t.name.clone());
+                // Motor nodes: the command's target (targeted primitives
+                // only); sensors: the target fed; branches: the one in effect.
+                let target = match n.kind {
+                    NodeKind::Motor { motor, .. } => {
+                        if lib.motors.get(motor).is_some_and(|m| m.targeted) {
+                            n.target
+                        } else {
+                            None
+                        }
+                    }
+                    NodeKind::Sensor { out, .. } => Some(out),
+                    NodeKind::Branch(_) => n.target,
+                }
+                .and_then(|t| lib.targets.get(t))
+                .map(|t| t.name.clone());
                 (name.unwrap_or_default(), target, resource, n.parent)
             })
             .collect();

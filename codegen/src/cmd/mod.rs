@@ -7,6 +7,7 @@ pub mod dot;
 pub mod learn;
 pub mod main_job;
 pub mod plot;
+pub mod replay;
 pub mod rust;
 pub mod score;
 pub mod simulate;

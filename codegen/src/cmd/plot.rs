@@ -157,7 +157,7 @@ fn plot_err(e: PlotError) -> CliError {
 
 /// Draws with `draw(svg, png)` into `output` only (the other format goes to
 /// a scratch file), atomically.
-fn one_figure(
+pub(crate) fn one_figure(
     output: &Path,
     draw: impl FnOnce(&Path, &Path) -> std::result::Result<(), PlotError>,
 ) -> Result<()> {

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Parser;
 
 use crate::error::{CliError, Result};
-use crate::score::{resource_names, sweep, sweep_values};
+use crate::score::{resource_names, sweep_recording, sweep_values};
 use crate::{input, output};
 
 /// Ticks the reference interpreter over a sweep of a feature.
@@ -29,6 +29,17 @@ pub struct Args {
     /// A library declaration file (default: the built-in Pepper library).
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// Makes every N-th tick's feature NaN (unknown), from tick N-1 on.
+    #[arg(long, value_name = "N")]
+    pub nan_every: Option<usize>,
+    /// Evaluations that hold on every tick (comma-separated names; the
+    /// others are false).
+    #[arg(long = "true", value_name = "EVAL,EVAL", value_delimiter = ',')]
+    pub truths: Vec<String>,
+    /// Also write the tracer's full recording (features read, activations,
+    /// winners) as a dump: CSV (`# playful-trace v1`) or JSON, by extension.
+    #[arg(long, value_name = "DUMP.csv|json")]
+    pub dump: Option<PathBuf>,
 }
 
 /// A parsed `--sweep`.
@@ -108,8 +119,37 @@ pub fn run(args: &Args) -> Result<()> {
             known.join(", ")
         ))
     })?;
-    let values = sweep_values(sw.from, sw.to, sw.step);
-    let samples = sweep(&program, feature, &values);
+    let mut values = sweep_values(sw.from, sw.to, sw.step);
+    if let Some(n) = args.nan_every {
+        if n == 0 {
+            return Err(CliError::usage("--nan-every must be at least 1"));
+        }
+        for (i, v) in values.iter_mut().enumerate() {
+            if i % n == n - 1 {
+                *v = f64::NAN;
+            }
+        }
+    }
+    let mut truths = Vec::new();
+    for name in &args.truths {
+        let e = program
+            .library
+            .evaluations
+            .iter()
+            .position(|e| e.name == *name)
+            .ok_or_else(|| CliError::input(format!("--true: the library has no evaluation `{name}`")))?;
+        truths.push(e);
+    }
+    let recording = sweep_recording(&program, feature, &values, &truths);
+    let samples = recording.commands_named(&program);
+    if let Some(path) = &args.dump {
+        let text = if crate::cmd::replay::is_json(path) {
+            crate::cmd::replay::to_json(&program, &recording)
+        } else {
+            recording.to_csv(&program)
+        };
+        output::write_atomic(path, text.as_bytes())?;
+    }
     let resources = resource_names(&program);
     let mut out = format!("tick,{},resource,primitive,target\n", sw.feature);
     for (tick, (v, cmds)) in values.iter().zip(&samples).enumerate() {
