@@ -9,8 +9,12 @@
 //! 4. `bonsai_bt`: one bonsai-bt tree per resource, a reactive selector
 //!    (re-run from its root every tick) over guard/action sequences.
 //!
-//! Before measuring, all four are run over the whole sequence and must agree
-//! tick by tick. Run with `cargo bench --bench tick`.
+//! Beside them, the compiled behavior's `tick_traced` with the no-op tracer
+//! (`compiled_traced_noop`, which must cost what `compiled` costs) and with
+//! the firmware's ring-buffer recorder (`compiled_traced_ring`).
+//!
+//! Before measuring, all of them are run over the whole sequence and must
+//! agree tick by tick. Run with `cargo bench --bench tick`.
 
 use std::hint::black_box;
 
@@ -37,6 +41,18 @@ impl listing2::World for Visitor {
 #[inline(never)]
 fn compiled_tick(b: &mut listing2::Behavior, d: f64) -> Step {
     b.tick(&Visitor(d))
+}
+
+/// The traced tick with the no-op tracer, behind the same call boundary.
+#[inline(never)]
+fn compiled_tick_noop(b: &mut listing2::Behavior, d: f64) -> Step {
+    b.tick_traced(&Visitor(d), &mut playful_trace::NoTracer)
+}
+
+/// The traced tick recording into a ring buffer.
+#[inline(never)]
+fn compiled_tick_ring(b: &mut listing2::Behavior, d: f64, ring: &mut playful_trace::Ring<4096>) -> Step {
+    b.tick_traced(&Visitor(d), ring)
 }
 
 /// d from 6 to 0 over 1 000 ticks, with ±5 cm of noise and a lost track
@@ -290,8 +306,13 @@ fn check_agreement(ds: &[f64]) {
         features: vec![0.0],
         evaluations: Vec::new(),
     };
+    let mut traced = listing2::Behavior::new();
+    let mut ring = playful_trace::Ring::<4096>::new();
+    let mut ringed = listing2::Behavior::new();
     for &d in ds {
         let a = compiled.tick(&Visitor(d));
+        assert_eq!(a, compiled_tick_noop(&mut traced, d), "tick_traced differs at d = {d}");
+        assert_eq!(a, compiled_tick_ring(&mut ringed, d, &mut ring), "recorded tick differs at d = {d}");
         let b = hand.tick(d);
         let c = bonsai.tick(d);
         assert_eq!(a, b, "hand-written differs at d = {d}");
@@ -317,6 +338,27 @@ fn bench(c: &mut Criterion) {
             bench.iter(|| {
                 i = (i + 1) % ds.len();
                 black_box(compiled_tick(&mut b, black_box(ds[i])))
+            })
+        });
+    }
+    {
+        let mut b = listing2::Behavior::new();
+        let mut i = 0usize;
+        g.bench_function("compiled_traced_noop", |bench| {
+            bench.iter(|| {
+                i = (i + 1) % ds.len();
+                black_box(compiled_tick_noop(&mut b, black_box(ds[i])))
+            })
+        });
+    }
+    {
+        let mut b = listing2::Behavior::new();
+        let mut ring = playful_trace::Ring::<4096>::new();
+        let mut i = 0usize;
+        g.bench_function("compiled_traced_ring", |bench| {
+            bench.iter(|| {
+                i = (i + 1) % ds.len();
+                black_box(compiled_tick_ring(&mut b, black_box(ds[i]), &mut ring))
             })
         });
     }

@@ -582,3 +582,64 @@ fn learn_with_the_tree_classifier() {
     assert_status(&o, 2);
     assert!(stderr(&o).contains("interval"), "{}", stderr(&o));
 }
+
+#[test]
+fn btcpp_exports_a_version_4_tree_atomically() {
+    let dir = tmp();
+    let xml = dir.path().join("l2.xml");
+    let o = run(&["btcpp", s(&scripts("listing2.pf")), "-o", s(&xml)]);
+    assert_status(&o, 0);
+    let text = std::fs::read_to_string(&xml).unwrap_or_default();
+    assert!(text.contains("<root BTCPP_format=\"4\""), "{text}");
+    assert!(text.contains("<TreeNodesModel>"), "{text}");
+    // A malformed script: an error at file:line:col, status 1, no file.
+    let bad = dir.path().join("bad.pf");
+    std::fs::write(&bad, "waving, whenever d >\n").unwrap_or_default();
+    let out = dir.path().join("bad.xml");
+    let o = run(&["btcpp", s(&bad), "-o", s(&out)]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("bad.pf:1:"), "{}", stderr(&o));
+    assert!(!out.exists());
+    // A write error: status 1.
+    let o = run(&["btcpp", s(&scripts("listing2.pf")), "-o", "/nonexistent-dir/t.xml"]);
+    assert_status(&o, 1);
+}
+
+#[test]
+fn trace_dumps_replay_as_timelines_and_bad_dumps_point_at_line_and_column() {
+    let dir = tmp();
+    for ext in ["csv", "json"] {
+        let dump = dir.path().join(format!("trace.{ext}"));
+        let o = run(&[
+            "trace",
+            s(&scripts("listing2.pf")),
+            "--sweep",
+            "d=6:0:0.05",
+            "--nan-every",
+            "10",
+            "--dump",
+            s(&dump),
+            "-o",
+            s(&dir.path().join("trace.csv.out")),
+        ]);
+        assert_status(&o, 0);
+        let svg = dir.path().join(format!("t-{ext}.svg"));
+        let o = run(&["replay", s(&dump), "-o", s(&svg)]);
+        assert_status(&o, 0);
+        assert!(std::fs::metadata(&svg).map(|m| m.len() > 1000).unwrap_or(false));
+    }
+    let text = std::fs::read_to_string(dir.path().join("trace.csv")).unwrap_or_default();
+    assert!(text.starts_with("# playful-trace v1\nfeature,0,d\n"), "{text}");
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "# playful-trace v1\nfeature,0,d\nresource,0,arm\ntick,0\nw,0,,2\n")
+        .unwrap_or_default();
+    let o = run(&["replay", s(&bad), "-o", s(&dir.path().join("x.svg"))]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("bad.csv:5:7: error:"), "{}", stderr(&o));
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, "{\"format\": \"playful-trace\",\n \"version\": x}").unwrap_or_default();
+    let o = run(&["replay", s(&bad), "-o", s(&dir.path().join("x.svg"))]);
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("bad.json:2:"), "{}", stderr(&o));
+    assert!(!dir.path().join("x.svg").exists());
+}

@@ -254,15 +254,13 @@ impl<const N: usize> Ring<N> {
 
     /// The events held, oldest first.
     pub fn iter(&self) -> impl Iterator<Item = &Event> + '_ {
-        let start = if self.len < N { 0 } else { self.next };
-        let (tail, head) = self.events.split_at(start.min(N));
-        let (head, tail) = if self.len < N {
-            (&tail[..0], head.get(..self.len).unwrap_or(&[]))
+        // Not full: slots 0..len in order. Full: the oldest is at `next`.
+        let (newer, older): (&[Event], &[Event]) = if self.len < N {
+            (&[], self.events.get(..self.len).unwrap_or(&[]))
         } else {
-            (tail, head)
+            self.events.split_at(self.next.min(N))
         };
-        // Oldest first: from `start` to the end, then from 0 to `start`.
-        tail.iter().chain(head.iter())
+        older.iter().chain(newer.iter())
     }
 
     /// Writes the dump (see the crate documentation): the header from

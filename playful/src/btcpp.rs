@@ -506,7 +506,11 @@ pub fn export(program: &Program, tree_id: &str) -> String {
         .collect();
     x.line(&format!(
         "<!-- blackboard inputs: {} (double each, NaN when unknown) -->",
-        features.join(" ")
+        if features.is_empty() {
+            "none".to_string()
+        } else {
+            features.join(" ")
+        }
     ));
     x.open(&format!(
         "<root BTCPP_format=\"4\" main_tree_to_execute=\"{}\">",

@@ -506,4 +506,244 @@ impl Behavior {
             sensors,
         }
     }
+    /// [`Behavior::tick`], telling `tracer` what happens: the
+    /// features read, every node's activation (indices into
+    /// [`NODES`]), every resource's winning node and whether its
+    /// command changed — the calls the reference interpreter's
+    /// `tick_traced` makes. With `::playful_trace::NoTracer` it
+    /// compiles to `tick`.
+    #[inline]
+    pub fn tick_traced<
+        W: World + ?::core::marker::Sized,
+        T: ::playful_trace::Tracer + ?::core::marker::Sized,
+    >(&mut self, world: &W, tracer: &mut T) -> Step {
+        tracer.begin();
+        let f0: f64 = world.d();
+        tracer.feature(0usize, f0);
+        let n0: bool = (2.1f64 <= f0 && f0 <= 2.5f64);
+        let n1: bool = (0.6f64 <= f0 && f0 <= 2f64);
+        let n2: bool = (f0 > 2.7f64);
+        let n5: bool = (f0 > 2.7f64);
+        let n6: bool = (f0 > 4.7f64);
+        let n7: bool = (2.9f64 <= f0 && f0 <= 4.6f64);
+        let n8: bool = (f0 < 2.7f64);
+        tracer.activation(0usize, n0);
+        tracer.activation(1usize, n1);
+        tracer.activation(2usize, n2);
+        tracer.activation(3usize, n2);
+        tracer.activation(4usize, n2);
+        tracer.activation(5usize, n5);
+        tracer.activation(6usize, n6);
+        tracer.activation(7usize, n7);
+        tracer.activation(8usize, n8);
+        tracer.activation(9usize, n8);
+        tracer.activation(10usize, n8);
+        tracer.activation(11usize, n8);
+        tracer.activation(12usize, n8);
+        let r0: ::core::option::Option<WheelsRotation> = if n2 {
+            ::core::option::Option::Some(WheelsRotation::TurnToward {
+                target: Target::Visitor,
+            })
+        } else if n8 {
+            ::core::option::Option::Some(WheelsRotation::TurnToward {
+                target: Target::Stand,
+            })
+        } else {
+            ::core::option::Option::None
+        };
+        let r1: ::core::option::Option<WheelsTranslation> = if n0 {
+            ::core::option::Option::Some(WheelsTranslation::GoStop)
+        } else if n1 {
+            ::core::option::Option::Some(WheelsTranslation::GoToward {
+                target: Target::Stand,
+            })
+        } else if n5 {
+            ::core::option::Option::Some(WheelsTranslation::GoToward {
+                target: Target::Intercept,
+            })
+        } else {
+            ::core::option::Option::None
+        };
+        let r2: ::core::option::Option<Head> = if n2 {
+            ::core::option::Option::Some(Head::LookAt {
+                target: Target::Visitor,
+            })
+        } else if n8 {
+            ::core::option::Option::Some(Head::LookAt {
+                target: Target::Stand,
+            })
+        } else {
+            ::core::option::Option::None
+        };
+        let r3: ::core::option::Option<Arm> = if n6 {
+            ::core::option::Option::Some(Arm::ArmFreeze)
+        } else if n7 {
+            ::core::option::Option::Some(Arm::Waving)
+        } else if n8 {
+            ::core::option::Option::Some(Arm::PointToward {
+                target: Target::Stand,
+            })
+        } else {
+            ::core::option::Option::None
+        };
+        let commands = Commands {
+            wheels_rotation: r0,
+            wheels_translation: r1,
+            head: r2,
+            arm: r3,
+        };
+        let sensors = Sensors {
+            human_detection: false,
+            odometry_stand: false,
+            odometry_intercept: false,
+        };
+        let old = self.commands;
+        let mut started = Commands::NONE;
+        let mut stopped = Commands::NONE;
+        if commands.wheels_rotation != old.wheels_rotation {
+            started.wheels_rotation = commands.wheels_rotation;
+            stopped.wheels_rotation = old.wheels_rotation;
+        }
+        if commands.wheels_translation != old.wheels_translation {
+            started.wheels_translation = commands.wheels_translation;
+            stopped.wheels_translation = old.wheels_translation;
+        }
+        if commands.head != old.head {
+            started.head = commands.head;
+            stopped.head = old.head;
+        }
+        if commands.arm != old.arm {
+            started.arm = commands.arm;
+            stopped.arm = old.arm;
+        }
+        let w0: ::core::option::Option<usize> = if n2 {
+            ::core::option::Option::Some(3usize)
+        } else if n8 {
+            ::core::option::Option::Some(10usize)
+        } else {
+            ::core::option::Option::None
+        };
+        tracer.winner(0usize, w0, commands.wheels_rotation != old.wheels_rotation);
+        let w1: ::core::option::Option<usize> = if n0 {
+            ::core::option::Option::Some(0usize)
+        } else if n1 {
+            ::core::option::Option::Some(1usize)
+        } else if n5 {
+            ::core::option::Option::Some(5usize)
+        } else {
+            ::core::option::Option::None
+        };
+        tracer.winner(1usize, w1, commands.wheels_translation != old.wheels_translation);
+        let w2: ::core::option::Option<usize> = if n2 {
+            ::core::option::Option::Some(4usize)
+        } else if n8 {
+            ::core::option::Option::Some(11usize)
+        } else {
+            ::core::option::Option::None
+        };
+        tracer.winner(2usize, w2, commands.head != old.head);
+        let w3: ::core::option::Option<usize> = if n6 {
+            ::core::option::Option::Some(6usize)
+        } else if n7 {
+            ::core::option::Option::Some(7usize)
+        } else if n8 {
+            ::core::option::Option::Some(12usize)
+        } else {
+            ::core::option::Option::None
+        };
+        tracer.winner(3usize, w3, commands.arm != old.arm);
+        self.commands = commands;
+        Step {
+            commands,
+            started,
+            stopped,
+            sensors,
+        }
+    }
 }
+/// The names a trace dump needs (`::playful_trace::Ring::write_csv`):
+/// library features and resources, and the expanded tree.
+pub const TRACE_NAMES: ::playful_trace::Names<'static> = ::playful_trace::Names {
+    features: &["d"],
+    resources: &["wheels_rotation", "wheels_translation", "head", "arm"],
+    nodes: &[
+        ::playful_trace::NodeName {
+            name: "go_stop",
+            target: ::core::option::Option::None,
+            resource: ::core::option::Option::Some(1usize),
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "go_toward",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::Some(1usize),
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "A",
+            target: ::core::option::Option::Some("visitor"),
+            resource: ::core::option::Option::None,
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "turn_toward",
+            target: ::core::option::Option::Some("visitor"),
+            resource: ::core::option::Option::Some(0usize),
+            parent: ::core::option::Option::Some(2usize),
+        },
+        ::playful_trace::NodeName {
+            name: "look_at",
+            target: ::core::option::Option::Some("visitor"),
+            resource: ::core::option::Option::Some(2usize),
+            parent: ::core::option::Option::Some(2usize),
+        },
+        ::playful_trace::NodeName {
+            name: "go_toward",
+            target: ::core::option::Option::Some("intercept"),
+            resource: ::core::option::Option::Some(1usize),
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "arm_freeze",
+            target: ::core::option::Option::None,
+            resource: ::core::option::Option::Some(3usize),
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "waving",
+            target: ::core::option::Option::None,
+            resource: ::core::option::Option::Some(3usize),
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "B",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::None,
+            parent: ::core::option::Option::None,
+        },
+        ::playful_trace::NodeName {
+            name: "A",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::None,
+            parent: ::core::option::Option::Some(8usize),
+        },
+        ::playful_trace::NodeName {
+            name: "turn_toward",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::Some(0usize),
+            parent: ::core::option::Option::Some(9usize),
+        },
+        ::playful_trace::NodeName {
+            name: "look_at",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::Some(2usize),
+            parent: ::core::option::Option::Some(9usize),
+        },
+        ::playful_trace::NodeName {
+            name: "point_toward",
+            target: ::core::option::Option::Some("stand"),
+            resource: ::core::option::Option::Some(3usize),
+            parent: ::core::option::Option::Some(8usize),
+        },
+    ],
+};

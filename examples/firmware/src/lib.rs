@@ -4,6 +4,12 @@
 //! feature `d`, ticks the behavior and maps each resource's command to
 //! actuator set-points. `.ci/firmware.sh` builds it for a Cortex-M4F target
 //! when that target is installed.
+//!
+//! Each tick can also be recorded ([`control_recorded`]) into a
+//! fixed-capacity ring buffer ([`Recorder`], `playful_trace::Ring`: no
+//! allocation, overwrites the oldest, no panic), dumped on demand through
+//! any `core::fmt::Write` (a UART) with [`dump`]; `codegen replay DUMP -o
+//! timeline.svg` draws it.
 
 #![cfg_attr(not(test), no_std)]
 
@@ -55,9 +61,37 @@ fn target_code(t: Target) -> u8 {
     t.index() as u8
 }
 
+/// Events the recorder holds: 19 per tick for Listing 2 (1 tick mark,
+/// 1 feature, 13 nodes, 4 resources), so about the last 215 ticks; 16 bytes
+/// each, 64 KiB.
+pub const RECORDER_EVENTS: usize = 4096;
+
+/// The flight recorder: the last [`RECORDER_EVENTS`] trace events.
+pub type Recorder = playful_trace::Ring<RECORDER_EVENTS>;
+
+/// A recorder, ready in a `static` (its constructor is `const`).
+pub const EMPTY_RECORDER: Recorder = Recorder::new();
+
 /// One control period: ticks the behavior and returns the set-points.
 pub fn control(behavior: &mut listing2::Behavior, readings: &Readings) -> SetPoints {
-    let step = behavior.tick(readings);
+    set_points(behavior.tick(readings))
+}
+
+/// [`control`], recording the tick into `recorder`.
+pub fn control_recorded(
+    behavior: &mut listing2::Behavior,
+    readings: &Readings,
+    recorder: &mut Recorder,
+) -> SetPoints {
+    set_points(behavior.tick_traced(readings, recorder))
+}
+
+/// Writes the recorder's dump (`# playful-trace v1` CSV) to `out`.
+pub fn dump<W: core::fmt::Write>(recorder: &Recorder, out: &mut W) -> core::fmt::Result {
+    recorder.write_csv(&listing2::TRACE_NAMES, out)
+}
+
+fn set_points(step: listing2::Step) -> SetPoints {
     let c = step.commands;
     let rotate_toward = match c.wheels_rotation {
         Some(WheelsRotation::TurnToward { target }) => 1 + target_code(target),
@@ -104,6 +138,48 @@ pub static INITIAL: listing2::Behavior = listing2::Behavior::new();
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    struct Buf {
+        bytes: [u8; 8192],
+        len: usize,
+    }
+
+    impl core::fmt::Write for Buf {
+        fn write_str(&mut self, s: &str) -> core::fmt::Result {
+            let end = self.len + s.len();
+            self.bytes
+                .get_mut(self.len..end)
+                .ok_or(core::fmt::Error)?
+                .copy_from_slice(s.as_bytes());
+            self.len = end;
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn the_recorder_keeps_the_last_ticks() {
+        let mut b = INITIAL;
+        let mut rec = EMPTY_RECORDER;
+        for mm in (0..=6000).rev().step_by(10) {
+            let r = Readings {
+                visitor_to_stand_mm: mm,
+            };
+            let plain = control(&mut b.clone(), &r);
+            assert_eq!(control_recorded(&mut b, &r, &mut rec), plain);
+        }
+        assert_eq!(rec.len(), RECORDER_EVENTS);
+        assert_eq!(rec.ticks(), 601);
+        assert!(rec.lost() > 0);
+        let mut out = Buf {
+            bytes: [0; 8192],
+            len: 0,
+        };
+        // The buffer is too small for the whole dump: an error, no panic.
+        assert!(dump(&rec, &mut out).is_err());
+        let text = core::str::from_utf8(&out.bytes[..out.len]).unwrap_or("");
+        assert!(text.starts_with("# playful-trace v1\nfeature,0,d\n"), "{text}");
+        assert!(text.contains("node,12,point_toward,stand,3,8\n"), "{text}");
+    }
 
     #[test]
     fn a_visitor_walking_to_the_stand() {
