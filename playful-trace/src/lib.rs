@@ -19,8 +19,9 @@
 //!    command changed since the previous tick.
 //!
 //! Indices are the library's (features, resources) and the expanded tree's
-//! (nodes). Every method has an empty `#[inline(always)]` default body, so
-//! with [`NoTracer`] the traced tick compiles to the untraced one.
+//! (nodes). Every method has an empty `#[inline(always)]` default body, and
+//! [`NoTracer`] says it is not [`Tracer::enabled`], so with it the traced
+//! tick is the untraced one.
 //!
 //! # Recording on the robot
 //!
@@ -53,6 +54,14 @@ use core::fmt::{self, Write};
 /// Receives what a behavior does on each tick (see the crate documentation
 /// for the order of the calls). Every method defaults to doing nothing.
 pub trait Tracer {
+    /// Whether the tracer records anything. `false` (only [`NoTracer`])
+    /// lets a traced tick run the untraced one: generated modules start
+    /// `tick_traced` with `if !tracer.enabled() { return self.tick(world); }`,
+    /// folded away at compile time.
+    #[inline(always)]
+    fn enabled(&self) -> bool {
+        true
+    }
     /// A tick begins.
     #[inline(always)]
     fn begin(&mut self) {}
@@ -76,6 +85,10 @@ pub trait Tracer {
 
 impl<T: Tracer + ?Sized> Tracer for &mut T {
     #[inline(always)]
+    fn enabled(&self) -> bool {
+        (**self).enabled()
+    }
+    #[inline(always)]
     fn begin(&mut self) {
         (**self).begin();
     }
@@ -95,6 +108,10 @@ impl<T: Tracer + ?Sized> Tracer for &mut T {
 
 /// `None` records nothing; `Some(t)` forwards to `t`.
 impl<T: Tracer> Tracer for Option<T> {
+    #[inline(always)]
+    fn enabled(&self) -> bool {
+        self.as_ref().is_some_and(Tracer::enabled)
+    }
     #[inline(always)]
     fn begin(&mut self) {
         if let Some(t) = self {
@@ -126,7 +143,12 @@ impl<T: Tracer> Tracer for Option<T> {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct NoTracer;
 
-impl Tracer for NoTracer {}
+impl Tracer for NoTracer {
+    #[inline(always)]
+    fn enabled(&self) -> bool {
+        false
+    }
+}
 
 /// One recorded call of a [`Tracer`].
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -636,14 +636,16 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
             /// features read, every node's activation (indices into
             /// [`NODES`]), every resource's winning node and whether its
             /// command changed — the calls the reference interpreter's
-            /// `tick_traced` makes. With `::playful_trace::NoTracer` it
-            /// compiles to `tick`.
-            #[inline]
+            /// `tick_traced` makes. With `::playful_trace::NoTracer` (not
+            /// `enabled`) it is `tick`.
             pub fn tick_traced<W: World + ?::core::marker::Sized, T: ::playful_trace::Tracer + ?::core::marker::Sized>(
                 &mut self,
                 world: &W,
                 tracer: &mut T,
             ) -> Step {
+                if !tracer.enabled() {
+                    return self.tick(world);
+                }
                 tracer.begin();
                 #(#reads)*
                 #(#trace_features)*
