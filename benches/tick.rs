@@ -51,7 +51,11 @@ fn compiled_tick_noop(b: &mut listing2::Behavior, d: f64) -> Step {
 
 /// The traced tick recording into a ring buffer.
 #[inline(never)]
-fn compiled_tick_ring(b: &mut listing2::Behavior, d: f64, ring: &mut playful_trace::Ring<4096>) -> Step {
+fn compiled_tick_ring(
+    b: &mut listing2::Behavior,
+    d: f64,
+    ring: &mut playful_trace::Ring<4096>,
+) -> Step {
     b.tick_traced(&Visitor(d), ring)
 }
 
@@ -311,8 +315,16 @@ fn check_agreement(ds: &[f64]) {
     let mut ringed = listing2::Behavior::new();
     for &d in ds {
         let a = compiled.tick(&Visitor(d));
-        assert_eq!(a, compiled_tick_noop(&mut traced, d), "tick_traced differs at d = {d}");
-        assert_eq!(a, compiled_tick_ring(&mut ringed, d, &mut ring), "recorded tick differs at d = {d}");
+        assert_eq!(
+            a,
+            compiled_tick_noop(&mut traced, d),
+            "tick_traced differs at d = {d}"
+        );
+        assert_eq!(
+            a,
+            compiled_tick_ring(&mut ringed, d, &mut ring),
+            "recorded tick differs at d = {d}"
+        );
         let b = hand.tick(d);
         let c = bonsai.tick(d);
         assert_eq!(a, b, "hand-written differs at d = {d}");

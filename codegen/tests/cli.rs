@@ -54,10 +54,31 @@ fn demo_csv(_dir: &Path) -> PathBuf {
     root().join("codegen/data/demonstrator1.csv")
 }
 
-/// The module compiles on its own as a library crate.
+/// The module compiles on its own as a library crate (with its one
+/// dependency, the `no_std` tracing runtime `playful-trace`).
 fn compiles(module: &Path, dir: &Path) {
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".to_string());
+    let trace = dir.join("libplayful_trace.rmeta");
+    let o = Command::new(&rustc)
+        .args([
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "--crate-name",
+            "playful_trace",
+            "--emit",
+            "metadata",
+            "-o",
+        ])
+        .arg(&trace)
+        .arg(root().join("playful-trace/src/lib.rs"))
+        .output()
+        .expect("run rustc");
+    assert!(o.status.success(), "{}", stderr(&o));
     let o = Command::new(rustc)
+        .arg("--extern")
+        .arg(format!("playful_trace={}", trace.display()))
         .args([
             "--edition",
             "2021",
@@ -601,7 +622,12 @@ fn btcpp_exports_a_version_4_tree_atomically() {
     assert!(stderr(&o).contains("bad.pf:1:"), "{}", stderr(&o));
     assert!(!out.exists());
     // A write error: status 1.
-    let o = run(&["btcpp", s(&scripts("listing2.pf")), "-o", "/nonexistent-dir/t.xml"]);
+    let o = run(&[
+        "btcpp",
+        s(&scripts("listing2.pf")),
+        "-o",
+        "/nonexistent-dir/t.xml",
+    ]);
     assert_status(&o, 1);
 }
 
@@ -626,13 +652,21 @@ fn trace_dumps_replay_as_timelines_and_bad_dumps_point_at_line_and_column() {
         let svg = dir.path().join(format!("t-{ext}.svg"));
         let o = run(&["replay", s(&dump), "-o", s(&svg)]);
         assert_status(&o, 0);
-        assert!(std::fs::metadata(&svg).map(|m| m.len() > 1000).unwrap_or(false));
+        assert!(std::fs::metadata(&svg)
+            .map(|m| m.len() > 1000)
+            .unwrap_or(false));
     }
     let text = std::fs::read_to_string(dir.path().join("trace.csv")).unwrap_or_default();
-    assert!(text.starts_with("# playful-trace v1\nfeature,0,d\n"), "{text}");
+    assert!(
+        text.starts_with("# playful-trace v1\nfeature,0,d\n"),
+        "{text}"
+    );
     let bad = dir.path().join("bad.csv");
-    std::fs::write(&bad, "# playful-trace v1\nfeature,0,d\nresource,0,arm\ntick,0\nw,0,,2\n")
-        .unwrap_or_default();
+    std::fs::write(
+        &bad,
+        "# playful-trace v1\nfeature,0,d\nresource,0,arm\ntick,0\nw,0,,2\n",
+    )
+    .unwrap_or_default();
     let o = run(&["replay", s(&bad), "-o", s(&dir.path().join("x.svg"))]);
     assert_status(&o, 1);
     assert!(stderr(&o).contains("bad.csv:5:7: error:"), "{}", stderr(&o));

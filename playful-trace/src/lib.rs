@@ -407,7 +407,10 @@ mod tests {
     impl Write for Buf {
         fn write_str(&mut self, s: &str) -> fmt::Result {
             let end = self.1 + s.len();
-            self.0.get_mut(self.1..end).ok_or(fmt::Error)?.copy_from_slice(s.as_bytes());
+            self.0
+                .get_mut(self.1..end)
+                .ok_or(fmt::Error)?
+                .copy_from_slice(s.as_bytes());
             self.1 = end;
             Ok(())
         }
@@ -419,16 +422,32 @@ mod tests {
         assert!(r.is_empty());
         r.begin();
         r.feature(0, 1.5);
-        let v: [Event; 2] = [Event::Tick(0), Event::Feature { feature: 0, value: 1.5 }];
+        let v: [Event; 2] = [
+            Event::Tick(0),
+            Event::Feature {
+                feature: 0,
+                value: 1.5,
+            },
+        ];
         assert!(r.iter().copied().eq(v.iter().copied()));
         r.activation(2, true);
         r.winner(1, None, true);
         assert_eq!(r.len(), 3);
         assert_eq!(r.lost(), 1);
         let v = [
-            Event::Feature { feature: 0, value: 1.5 },
-            Event::Activation { node: 2, active: true },
-            Event::Winner { resource: 1, node: None, changed: true },
+            Event::Feature {
+                feature: 0,
+                value: 1.5,
+            },
+            Event::Activation {
+                node: 2,
+                active: true,
+            },
+            Event::Winner {
+                resource: 1,
+                node: None,
+                changed: true,
+            },
         ];
         assert!(r.iter().copied().eq(v.iter().copied()));
         let mut z: Ring<0> = Ring::new();
@@ -446,7 +465,12 @@ mod tests {
         let names = Names {
             features: &["d"],
             resources: &["arm"],
-            nodes: &[NodeName { name: "waving", target: None, resource: Some(0), parent: None }],
+            nodes: &[NodeName {
+                name: "waving",
+                target: None,
+                resource: Some(0),
+                parent: None,
+            }],
         };
         let mut b = Buf([0; 512], 0);
         r.write_csv(&names, &mut b).unwrap();

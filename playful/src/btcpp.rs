@@ -64,7 +64,11 @@ fn literal(l: &Literal) -> String {
         Literal::Number(v) => format!("{v}"),
         Literal::Bool(b) => b.to_string(),
         Literal::Str(s) => s.clone(),
-        Literal::List(v) => v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(";"),
+        Literal::List(v) => v
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(";"),
     }
 }
 
@@ -142,16 +146,28 @@ impl Ex<'_> {
             Cond::In { feature, lo, hi } => {
                 let f = self.feature(*feature);
                 if positive {
-                    format!("({} && {})", ieee(&f, CmpOp::Ge, *lo), ieee(&f, CmpOp::Le, *hi))
+                    format!(
+                        "({} && {})",
+                        ieee(&f, CmpOp::Ge, *lo),
+                        ieee(&f, CmpOp::Le, *hi)
+                    )
                 } else {
-                    format!("({} || {})", ieee(&f, CmpOp::Lt, *lo), ieee(&f, CmpOp::Gt, *hi))
+                    format!(
+                        "({} || {})",
+                        ieee(&f, CmpOp::Lt, *lo),
+                        ieee(&f, CmpOp::Gt, *hi)
+                    )
                 }
             }
             Cond::Not(x) => self.script(x, !positive),
             Cond::And(a, b) | Cond::Or(a, b) => {
                 let and = matches!(c, Cond::And(..)) == positive;
                 let op = if and { "&&" } else { "||" };
-                format!("({} {op} {})", self.script(a, positive), self.script(b, positive))
+                format!(
+                    "({} {op} {})",
+                    self.script(a, positive),
+                    self.script(b, positive)
+                )
             }
             Cond::Eval { .. } => "false".into(),
         }
@@ -264,10 +280,7 @@ impl Ex<'_> {
     fn always_active(&self, n: NodeId) -> bool {
         self.prog.path(n).iter().all(|&k| {
             matches!(self.static_prio(k), Some(v) if v >= 0.0)
-                && matches!(
-                    self.prog.nodes[k].condition,
-                    None | Some(Cond::Const(true))
-                )
+                && matches!(self.prog.nodes[k].condition, None | Some(Cond::Const(true)))
         })
     }
 
@@ -596,9 +609,7 @@ pub fn export(program: &Program, tree_id: &str) -> String {
             None => {
                 for &c in cands {
                     x.candidate(c, |x| {
-                        x.line(&format!(
-                            "<ScriptCondition code=\"pf_w{r} == {c}.0\"/>"
-                        ));
+                        x.line(&format!("<ScriptCondition code=\"pf_w{r} == {c}.0\"/>"));
                     });
                 }
             }
@@ -639,7 +650,10 @@ mod tests {
         let xml = export(&p, "listing2");
         assert!(xml.contains("<root BTCPP_format=\"4\""), "{xml}");
         assert!(xml.contains("code=\"!(d &lt;= 2.7)\""), "{xml}");
-        assert!(xml.contains("code=\"(!(d &lt; 2.1) &amp;&amp; !(d &gt; 2.5))\""), "{xml}");
+        assert!(
+            xml.contains("code=\"(!(d &lt; 2.1) &amp;&amp; !(d &gt; 2.5))\""),
+            "{xml}"
+        );
         assert!(!xml.contains("Precondition"));
         assert!(!xml.contains("WithMemory"));
         assert!(xml.contains("<Action ID=\"go_toward\">"));

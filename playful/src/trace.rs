@@ -168,10 +168,7 @@ impl OwnedNames {
             .iter()
             .map(|n| {
                 let (name, resource) = match n.kind {
-                    NodeKind::Branch(b) => (
-                        program.branches.get(b).map(|x| x.name.clone()),
-                        None,
-                    ),
+                    NodeKind::Branch(b) => (program.branches.get(b).map(|x| x.name.clone()), None),
                     NodeKind::Motor { motor, .. } => {
                         let m = lib.motors.get(motor);
                         (m.map(|m| m.name.clone()), m.map(|m| m.resource))

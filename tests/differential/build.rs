@@ -106,7 +106,10 @@ fn glue(m: &str, lib: &Library, program: &playful::Program) -> String {
     let _ = writeln!(s, "fn step(&mut self, w: &TestWorld, o: &mut Observed) {{");
     let _ = writeln!(s, "let s = self.tick(w);");
     let _ = writeln!(s, "{m}_record(&s, o);\n}}");
-    let _ = writeln!(s, "fn step_traced(&mut self, w: &TestWorld, o: &mut Observed, rec: &mut Recorder) {{");
+    let _ = writeln!(
+        s,
+        "fn step_traced(&mut self, w: &TestWorld, o: &mut Observed, rec: &mut Recorder) {{"
+    );
     let _ = writeln!(s, "let s = self.tick_traced(w, rec);");
     let _ = writeln!(s, "{m}_record(&s, o);\n}}");
     let _ = writeln!(
@@ -154,7 +157,8 @@ fn main() {
     let mut cases = String::new();
     let mut dispatch = String::new();
     let mut fold_modules = 0usize;
-    for (accepted, (which, text, program)) in gen::cases(count, seed, &libs).into_iter().enumerate() {
+    for (accepted, (which, text, program)) in gen::cases(count, seed, &libs).into_iter().enumerate()
+    {
         let lib = &libs[which];
         let m = format!("m{accepted}");
         let tokens = rustgen::generate(

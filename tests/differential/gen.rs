@@ -312,7 +312,11 @@ pub fn libraries() -> [Library; 2] {
 
 /// The first `count` scripts drawn from `seed` that the checker accepts
 /// (the fixed ones first), each with its library (0 or 1) and program.
-pub fn cases(count: usize, seed: u64, libs: &[Library; 2]) -> Vec<(usize, String, playful::Program)> {
+pub fn cases(
+    count: usize,
+    seed: u64,
+    libs: &[Library; 2],
+) -> Vec<(usize, String, playful::Program)> {
     let mut rng = Rng(seed);
     let mut out = Vec::new();
     let mut attempts = 0usize;

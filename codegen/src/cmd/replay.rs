@@ -202,12 +202,15 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
             col += f.chars().count() + 1;
         }
         let end_col = col;
-        let err = |c: usize, msg: String| CliError::input(format!("{name}:{lno}:{c}: error: {msg}"));
+        let err =
+            |c: usize, msg: String| CliError::input(format!("{name}:{lno}:{c}: error: {msg}"));
         let field = |i: usize| -> Result<(usize, &str)> {
-            fields
-                .get(i)
-                .copied()
-                .ok_or_else(|| err(end_col.saturating_sub(1).max(1), format!("missing field {}", i + 1)))
+            fields.get(i).copied().ok_or_else(|| {
+                err(
+                    end_col.saturating_sub(1).max(1),
+                    format!("missing field {}", i + 1),
+                )
+            })
         };
         let index = |i: usize, what: &str, limit: Option<usize>| -> Result<usize> {
             let (c, f) = field(i)?;
@@ -217,7 +220,10 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
                 .map_err(|_| err(c, format!("{what}: `{f}` is not an index")))?;
             if let Some(l) = limit {
                 if v >= l {
-                    return Err(err(c, format!("{what} {v} is out of range (the header declares {l})")));
+                    return Err(err(
+                        c,
+                        format!("{what} {v} is out of range (the header declares {l})"),
+                    ));
                 }
             }
             Ok(v)
@@ -241,7 +247,10 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
         let arity = |n: usize| -> Result<()> {
             if fields.len() != n {
                 let c = fields.get(n).map(|x| x.0).unwrap_or(end_col);
-                return Err(err(c, format!("expected {n} fields, found {}", fields.len())));
+                return Err(err(
+                    c,
+                    format!("expected {n} fields, found {}", fields.len()),
+                ));
             }
             Ok(())
         };
@@ -262,7 +271,10 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
                 };
                 let i = index(1, kind, None)?;
                 if i != expected {
-                    return Err(err(field(1)?.0, format!("{kind} {i} out of order (expected {expected})")));
+                    return Err(err(
+                        field(1)?.0,
+                        format!("{kind} {i} out of order (expected {expected})"),
+                    ));
                 }
                 match kind {
                     "feature" => {
@@ -326,9 +338,12 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
                 });
             }
             other => {
-                return Err(err(1, format!(
-                    "unknown row `{other}` (expected feature, resource, node, tick, f, a or w)"
-                )))
+                return Err(err(
+                    1,
+                    format!(
+                        "unknown row `{other}` (expected feature, resource, node, tick, f, a or w)"
+                    ),
+                ))
             }
         }
     }
@@ -399,9 +414,10 @@ pub fn timeline(dump: &Dump, feature: usize) -> Timeline {
             }
             DumpEvent::Winner { resource, node, .. } => {
                 if let Some(cur) = current.as_mut() {
-                    if let (Some(slot), Some(n)) =
-                        (cur.1.get_mut(*resource), node.and_then(|n| dump.nodes.get(n)))
-                    {
+                    if let (Some(slot), Some(n)) = (
+                        cur.1.get_mut(*resource),
+                        node.and_then(|n| dump.nodes.get(n)),
+                    ) {
                         *slot = Some(match &n.target {
                             Some(t) => format!("{} {t}", n.name),
                             None => n.name.clone(),
@@ -444,7 +460,13 @@ pub fn run(args: &Args) -> Result<()> {
         )));
     }
     let title = format!("replay of {name}");
-    one_figure(&args.output, |svg, png| plot_timeline(&tl, &title, svg, png))?;
-    say!("wrote {} ({} ticks)", args.output.display(), tl.samples.len());
+    one_figure(&args.output, |svg, png| {
+        plot_timeline(&tl, &title, svg, png)
+    })?;
+    say!(
+        "wrote {} ({} ticks)",
+        args.output.display(),
+        tl.samples.len()
+    );
     Ok(())
 }

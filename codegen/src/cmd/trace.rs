@@ -137,7 +137,9 @@ pub fn run(args: &Args) -> Result<()> {
             .evaluations
             .iter()
             .position(|e| e.name == *name)
-            .ok_or_else(|| CliError::input(format!("--true: the library has no evaluation `{name}`")))?;
+            .ok_or_else(|| {
+                CliError::input(format!("--true: the library has no evaluation `{name}`"))
+            })?;
         truths.push(e);
     }
     let recording = sweep_recording(&program, feature, &values, &truths);

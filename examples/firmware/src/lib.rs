@@ -177,7 +177,10 @@ mod tests {
         // The buffer is too small for the whole dump: an error, no panic.
         assert!(dump(&rec, &mut out).is_err());
         let text = core::str::from_utf8(&out.bytes[..out.len]).unwrap_or("");
-        assert!(text.starts_with("# playful-trace v1\nfeature,0,d\n"), "{text}");
+        assert!(
+            text.starts_with("# playful-trace v1\nfeature,0,d\n"),
+            "{text}"
+        );
         assert!(text.contains("node,12,point_toward,stand,3,8\n"), "{text}");
     }
 

@@ -14,8 +14,8 @@ use std::fmt::Write as _;
 
 use playful::interp::Command;
 use playful::library::Literal;
-use playful::{Interpreter, Program};
 pub use playful::trace::{Recorder, TickRecord};
+use playful::{Interpreter, Program};
 
 /// An evaluation argument, as both sides pass it.
 #[derive(Debug, Clone, Copy)]
@@ -410,7 +410,9 @@ pub fn compare(
             if traced {
                 let (w, g) = (want_rec.ticks.first(), got_rec.ticks.first());
                 let same = match (w, g) {
-                    (Some(w), Some(g)) => want_rec.ticks.len() == 1 && got_rec.ticks.len() == 1 && same_record(w, g),
+                    (Some(w), Some(g)) => {
+                        want_rec.ticks.len() == 1 && got_rec.ticks.len() == 1 && same_record(w, g)
+                    }
                     _ => false,
                 };
                 if !same {
