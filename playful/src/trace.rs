@@ -151,12 +151,15 @@ pub fn command_names(program: &Program, node: NodeId) -> Option<(String, String)
     Some((prim, target))
 }
 
+/// One node's names, owned: name, target, resource, parent.
+type NodeRow = (String, Option<String>, Option<usize>, Option<usize>);
+
 /// The names of a program, owned, for [`Names`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct OwnedNames {
     features: Vec<String>,
     resources: Vec<String>,
-    nodes: Vec<(String, Option<String>, Option<usize>, Option<usize>)>,
+    nodes: Vec<NodeRow>,
 }
 
 impl OwnedNames {
