@@ -11,7 +11,12 @@ if [ -f "$cache/install/.complete" ] && [ -f "$cache/install/lib/libtinyxml2.a" 
   echo "$cache/install"
   exit 0
 fi
+if ! command -v cmake >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  echo "btcpp-build: installing cmake" >&2
+  apt-get install -y cmake >/dev/null 2>&1 || { apt-get update >/dev/null 2>&1 && apt-get install -y cmake >/dev/null 2>&1; } || true
+fi
 command -v cmake >/dev/null 2>&1 || { echo "btcpp-build: cmake missing (apt-get install -y cmake)" >&2; exit 1; }
+command -v g++ >/dev/null 2>&1 || { echo "btcpp-build: g++ missing (apt-get install -y g++)" >&2; exit 1; }
 rm -rf "$cache/build" "$cache/install"
 mkdir -p "$cache/build"
 jobs=$(nproc 2>/dev/null || echo 2)

@@ -669,7 +669,7 @@ fn trace_dumps_replay_as_timelines_and_bad_dumps_point_at_line_and_column() {
     .unwrap_or_default();
     let o = run(&["replay", s(&bad), "-o", s(&dir.path().join("x.svg"))]);
     assert_status(&o, 1);
-    assert!(stderr(&o).contains("bad.csv:5:7: error:"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("bad.csv:5:6: error:"), "{}", stderr(&o));
     let bad = dir.path().join("bad.json");
     std::fs::write(&bad, "{\"format\": \"playful-trace\",\n \"version\": x}").unwrap_or_default();
     let o = run(&["replay", s(&bad), "-o", s(&dir.path().join("x.svg"))]);

@@ -617,10 +617,12 @@ pub fn export(program: &Program, tree_id: &str) -> String {
         x.free();
         x.close("</ReactiveFallback>");
     }
+    let mut has_sensor = false;
     for (n, node) in program.nodes.iter().enumerate() {
         if !matches!(node.kind, NodeKind::Sensor { .. }) || x.never_active(n) {
             continue;
         }
+        has_sensor = true;
         x.open(&format!(
             "<ReactiveFallback name=\"sensor:{}\">",
             esc(&x.label(n))
@@ -630,6 +632,10 @@ pub fn export(program: &Program, tree_id: &str) -> String {
         });
         x.free();
         x.close("</ReactiveFallback>");
+    }
+    if lib.resources.is_empty() && !has_sensor {
+        // A `Parallel` needs a child: one that keeps running, commanding nothing.
+        x.free();
     }
     x.close("</Parallel>");
     x.close("</ReactiveSequence>");
