@@ -45,6 +45,10 @@ use report::Origin;
 /// file. Inside `script { ... }`, write comments with `//` (Rust's tokenizer
 /// runs first).
 ///
+/// The expansion's `Behavior::tick_traced` names the `no_std` tracing
+/// runtime as `::playful_trace`: a crate using `playful!` also depends on
+/// `playful-trace`.
+///
 /// # Examples
 ///
 /// The paper's Listing 1, inline, against a library file:
