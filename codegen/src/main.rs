@@ -70,6 +70,8 @@ enum Command {
     Plot(cmd::plot::Args),
     Dot(cmd::dot::Args),
     Trace(cmd::trace::Args),
+    Btcpp(cmd::btcpp::Args),
+    Replay(cmd::replay::Args),
 }
 
 fn main() -> ExitCode {
@@ -88,6 +90,8 @@ fn main() -> ExitCode {
         Some(Command::Plot(a)) => cmd::plot::run(&a),
         Some(Command::Dot(a)) => cmd::dot::run(&a),
         Some(Command::Trace(a)) => cmd::trace::run(&a),
+        Some(Command::Btcpp(a)) => cmd::btcpp::run(&a),
+        Some(Command::Replay(a)) => cmd::replay::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

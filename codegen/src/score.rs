@@ -26,6 +26,17 @@ pub fn sweep(program: &Program, feature: usize, values: &[f64]) -> Vec<Vec<Named
     fidelity::sweep::commands(program, feature, values)
 }
 
+/// Ticks `program` over `values` of feature `feature` (every other feature
+/// NaN, every evaluation false but those in `truths`) with the host recorder.
+pub fn sweep_recording(
+    program: &Program,
+    feature: usize,
+    values: &[f64],
+    truths: &[usize],
+) -> playful::trace::Recorder {
+    fidelity::sweep::recording(program, feature, values, truths)
+}
+
 /// Scores `learned` against `truth` (both checked against libraries the
 /// simulated Pepper supports): open loop over `sweep`, closed loop in each
 /// scenario with the visitor seed `seed`.

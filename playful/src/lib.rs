@@ -8,6 +8,7 @@
 //! ```
 
 pub mod ast;
+pub mod btcpp;
 pub mod check;
 pub mod diag;
 pub mod interp;
@@ -19,6 +20,7 @@ pub mod printer;
 pub mod rustgen;
 pub mod span;
 pub mod suggest;
+pub mod trace;
 
 pub use check::check;
 pub use diag::Diagnostic;

@@ -104,42 +104,40 @@ pub fn resource_names(program: &Program) -> Vec<String> {
 
 /// Ticks `program` over `values` of feature `feature` (every other feature
 /// NaN, every evaluation false); per sample, the command of each resource
-/// (library order) by names.
+/// (library order) by names. The same host tracer as `codegen trace`
+/// ([`playful::trace::Recorder`]).
 pub fn commands(program: &Program, feature: usize, values: &[f64]) -> Vec<Vec<Named>> {
+    recording(program, feature, values, &[]).commands_named(program)
+}
+
+/// Ticks `program` over `values` of feature `feature` (every other feature
+/// NaN, every evaluation false but those in `truths`) with the host
+/// recorder, which keeps every tick's features, activations and winners.
+pub fn recording(
+    program: &Program,
+    feature: usize,
+    values: &[f64],
+    truths: &[usize],
+) -> playful::trace::Recorder {
     let lib = &program.library;
     let mut world = SimpleWorld {
         features: vec![f64::NAN; lib.features.len()],
         evaluations: vec![false; lib.evaluations.len()],
     };
+    for &e in truths {
+        if let Some(slot) = world.evaluations.get_mut(e) {
+            *slot = true;
+        }
+    }
     let mut interp = Interpreter::new(program.clone());
-    let mut out = Vec::with_capacity(values.len());
+    let mut recorder = playful::trace::Recorder::default();
     for &v in values {
         if let Some(slot) = world.features.get_mut(feature) {
             *slot = v;
         }
-        let step = interp.tick(&world);
-        out.push(
-            step.commands
-                .iter()
-                .map(|c| {
-                    c.map(|c| {
-                        let prim = lib
-                            .motors
-                            .get(c.motor)
-                            .map(|m| m.name.clone())
-                            .unwrap_or_default();
-                        let target = c
-                            .target
-                            .and_then(|t| lib.targets.get(t))
-                            .map(|t| t.name.clone())
-                            .unwrap_or_default();
-                        (prim, target)
-                    })
-                })
-                .collect(),
-        );
+        interp.tick_traced(&world, &mut recorder);
     }
-    out
+    recorder
 }
 
 /// [`commands`] over `sweep` on the feature `d`; fails when the library has
