@@ -1,8 +1,20 @@
 //! Reading the inputs every subcommand shares: libraries, scripts,
 //! demonstrations and visitors. Each failure becomes one [`CliError`] that
 //! names the file and, where known, the line/row and column.
+//!
+//! Every input file is read through [`read_bytes`], which
+//! * refuses character and block devices, sockets and directories (they may
+//!   never end: `check /dev/zero`); a FIFO (`<(...)`) is read, bounded;
+//! * refuses files larger than the limit ([`DEFAULT_MAX_INPUT_BYTES`],
+//!   raised with `--max-input-bytes`), before reading them, and stops a
+//!   FIFO at the limit;
+//! * records the file's identity, so that [`crate::output`] refuses to
+//!   write over any input of the command.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
 
 use lrpd_core::demo::{self, Demonstration, LoadOptions};
 use playful::{Library, Program, Source};
@@ -11,9 +23,154 @@ use stand_sim::{Track, TrackVisitor, WorldConfig};
 
 use crate::error::{CliError, Result};
 
-/// Reads a text file.
+/// The default largest input file, bytes (256 MiB: an hour of 100 Hz
+/// demonstration is about 50 MB of CSV).
+pub const DEFAULT_MAX_INPUT_BYTES: u64 = 256 << 20;
+
+static MAX_INPUT_BYTES: AtomicU64 = AtomicU64::new(DEFAULT_MAX_INPUT_BYTES);
+
+/// Sets the largest input file, bytes (`--max-input-bytes`).
+pub fn set_max_input_bytes(limit: u64) {
+    MAX_INPUT_BYTES.store(limit, Ordering::Relaxed);
+}
+
+/// The largest input file, bytes.
+pub fn max_input_bytes() -> u64 {
+    MAX_INPUT_BYTES.load(Ordering::Relaxed)
+}
+
+/// A file's identity, to tell whether two paths are the same file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FileId {
+    /// Device and inode (Unix).
+    Inode(u64, u64),
+    /// A canonical path (elsewhere, or for a file that does not exist yet).
+    Path(PathBuf),
+}
+
+/// The identity of an existing file (following symbolic links).
+pub fn file_id(path: &Path) -> Option<FileId> {
+    let meta = std::fs::metadata(path).ok()?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        let _ = &meta;
+        Some(FileId::Inode(meta.dev(), meta.ino()))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = meta;
+        std::fs::canonicalize(path).ok().map(FileId::Path)
+    }
+}
+
+/// The inputs the running command has read.
+static INPUTS: Mutex<Vec<(FileId, PathBuf)>> = Mutex::new(Vec::new());
+
+/// Records `path` as an input of the running command.
+pub fn register_input(path: &Path) {
+    let Some(id) = file_id(path) else {
+        return;
+    };
+    let mut inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
+    if !inputs.iter().any(|(i, _)| *i == id) {
+        inputs.push((id, path.to_path_buf()));
+    }
+}
+
+/// The input that `path` is (as a file, not by name), if any. Device files
+/// (`/dev/null`) never count.
+pub fn is_input(path: &Path) -> Option<PathBuf> {
+    let meta = std::fs::metadata(path).ok()?;
+    if !meta.is_file() {
+        return None;
+    }
+    let id = file_id(path)?;
+    let inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
+    inputs
+        .iter()
+        .find(|(i, _)| *i == id)
+        .map(|(_, p)| p.clone())
+}
+
+/// Reads an input file, bounded by [`max_input_bytes`] (see the module
+/// documentation), and records it as an input.
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
+    let limit = max_input_bytes();
+    let meta =
+        std::fs::metadata(path).map_err(|e| CliError::io(path, format!("cannot read: {e}")))?;
+    let ft = meta.file_type();
+    let fifo = {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            ft.is_fifo()
+        }
+        #[cfg(not(unix))]
+        {
+            false
+        }
+    };
+    if ft.is_dir() {
+        return Err(CliError::io(path, "cannot read: a directory, not a file"));
+    }
+    if !ft.is_file() && !fifo {
+        return Err(CliError::io(
+            path,
+            "cannot read: not a regular file (devices and sockets are refused: they may never end)",
+        ));
+    }
+    let too_big = || {
+        CliError::io(
+            path,
+            format!(
+                "cannot read: larger than the input limit of {limit} bytes (raise it with --max-input-bytes)"
+            ),
+        )
+    };
+    if ft.is_file() && meta.len() > limit {
+        return Err(too_big());
+    }
+    register_input(path);
+    let file =
+        std::fs::File::open(path).map_err(|e| CliError::io(path, format!("cannot read: {e}")))?;
+    let mut bytes = Vec::with_capacity(if ft.is_file() { meta.len() as usize } else { 0 });
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| CliError::io(path, format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_big());
+    }
+    Ok(bytes)
+}
+
+/// Reads a text file (UTF-8; a byte-order mark is dropped), bounded like
+/// [`read_bytes`].
 pub fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| CliError::io(path, format!("cannot read: {e}")))
+    let bytes = read_bytes(path)?;
+    match String::from_utf8(bytes) {
+        Ok(mut s) => {
+            if s.starts_with('\u{feff}') {
+                s.drain(..'\u{feff}'.len_utf8());
+            }
+            Ok(s)
+        }
+        Err(e) => {
+            let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+            let line = 1 + valid.iter().filter(|&&b| b == b'\n').count();
+            let col = 1 + valid
+                .iter()
+                .rev()
+                .take_while(|&&b| b != b'\n')
+                .filter(|&&b| (b & 0xC0) != 0x80)
+                .count();
+            Err(CliError::input(format!(
+                "{}:{line}:{col}: error: invalid UTF-8 (byte {})",
+                path.display(),
+                valid.len()
+            )))
+        }
+    }
 }
 
 /// The Pepper library, or the library declared in `file`.
@@ -41,7 +198,10 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
 
 /// Loads a demonstration (CSV, JSON or C3D by extension).
 pub fn demonstration(path: &Path) -> Result<Demonstration> {
-    demo::load(path, &LoadOptions::default()).map_err(|e| CliError::input(e.to_string()))
+    let format = demo::Format::from_path(path).map_err(|e| CliError::input(e.to_string()))?;
+    let bytes = read_bytes(path)?;
+    demo::load_bytes(path, format, &bytes, &LoadOptions::default())
+        .map_err(|e| CliError::input(e.to_string()))
 }
 
 /// The visitor of a scenario: one of the paper's three behaviors, or a
@@ -117,7 +277,9 @@ pub fn behavior_name(b: Behavior) -> &'static str {
 
 /// A recorded track replayed as a visitor (placed automatically).
 pub fn track_visitor(path: &Path, world: &WorldConfig) -> Result<TrackVisitor> {
-    let track = Track::from_csv_path(path).map_err(|e| CliError::input(e.to_string()))?;
+    let text = read_text(path)?;
+    let track = Track::from_csv_str(&path.display().to_string(), &text)
+        .map_err(|e| CliError::input(e.to_string()))?;
     Ok(TrackVisitor::auto(&track, world))
 }
 

@@ -7,8 +7,11 @@
 //!
 //! Exit status: 0 on success, 1 for bad input (every message names the
 //! file and the line/row and column where it applies), 2 for bad usage.
-//! Every output is written atomically: a failing step leaves no
-//! half-written file and does not touch earlier outputs.
+//! A command's output files are committed together once it has succeeded
+//! (see [`output`]): a failing command leaves every earlier file as it was,
+//! and no output ever replaces an input. A write error (on a file, standard
+//! output or standard error) never panics; on a file or standard output it
+//! makes the status 1.
 
 #![warn(missing_docs)]
 
@@ -26,6 +29,14 @@ macro_rules! say {
 macro_rules! say_raw {
     ($($t:tt)*) => {
         $crate::output::print(&format!($($t)*))
+    };
+}
+
+/// `eprintln!` through [`output::eprint`] (no panic on a closed or full
+/// standard error).
+macro_rules! note {
+    ($($t:tt)*) => {
+        $crate::output::eprint(&format!("{}\n", format_args!($($t)*)))
     };
 }
 
@@ -57,6 +68,28 @@ struct Cli {
     command: Option<Command>,
     #[command(flatten)]
     main: cmd::main_job::Args,
+    /// The largest input file read, bytes (scripts, libraries,
+    /// demonstrations, tracks, reports); suffixes K, M, G (powers of 1024).
+    #[arg(long, global = true, value_name = "BYTES", value_parser = parse_bytes, default_value = "256M")]
+    max_input_bytes: u64,
+}
+
+/// clap value parser for `--max-input-bytes`: a number with an optional
+/// K, M or G suffix.
+fn parse_bytes(s: &str) -> std::result::Result<u64, String> {
+    let t = s.trim();
+    let (digits, scale) = match t.chars().last().map(|c| c.to_ascii_uppercase()) {
+        Some('K') => (&t[..t.len() - 1], 1u64 << 10),
+        Some('M') => (&t[..t.len() - 1], 1 << 20),
+        Some('G') => (&t[..t.len() - 1], 1 << 30),
+        _ => (t, 1),
+    };
+    digits
+        .trim()
+        .parse::<u64>()
+        .ok()
+        .and_then(|n| n.checked_mul(scale))
+        .ok_or_else(|| format!("`{s}` is not a byte count (e.g. 1000000, 512K, 256M, 2G)"))
 }
 
 #[derive(Debug, Subcommand)]
@@ -74,9 +107,22 @@ enum Command {
 
 fn main() -> ExitCode {
     std::panic::set_hook(Box::new(|info| {
-        eprintln!("error: internal error: {info}");
+        output::eprint(&format!("error: internal error: {info}\n"));
     }));
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version go to standard output (status 0), usage
+            // errors to standard error (status 2); a failed write is status 1.
+            let printed = e.print();
+            let code = e.exit_code();
+            return match printed {
+                Err(_) if code == 0 => ExitCode::from(1),
+                _ => ExitCode::from(code.clamp(0, 255) as u8),
+            };
+        }
+    };
+    input::set_max_input_bytes(cli.max_input_bytes);
     let result = match cli.command {
         None => cmd::main_job::run(&cli.main),
         Some(Command::Learn(a)) => cmd::learn::run(&a),
@@ -89,13 +135,20 @@ fn main() -> ExitCode {
         Some(Command::Dot(a)) => cmd::dot::run(&a),
         Some(Command::Trace(a)) => cmd::trace::run(&a),
     };
+    let result = result.and_then(|()| match output::stdout_error() {
+        Some(e) => Err(error::CliError::input(format!(
+            "cannot write standard output: {e}"
+        ))),
+        None => output::commit_all(),
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            output::discard_all();
             if e.message.contains(": error: ") || e.message.starts_with("error") {
-                eprintln!("{}", e.message);
+                note!("{}", e.message);
             } else {
-                eprintln!("error: {}", e.message);
+                note!("error: {}", e.message);
             }
             ExitCode::from(e.code.clamp(1, 255) as u8)
         }

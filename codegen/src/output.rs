@@ -1,12 +1,32 @@
-//! Atomic outputs: every file is written to a temporary file in the same
-//! directory and renamed over the destination only once it is complete, so
-//! a failing step leaves no half-written file and never touches an earlier
-//! output.
+//! Every output the binary makes: files, standard output and standard error.
+//!
+//! Files are transactional. [`write_atomic`] and [`Staged::commit`] write the
+//! bytes to a temporary file beside the destination at once (so a full disk
+//! is seen by the step that filled it) but only *queue* the rename. `main`
+//! calls [`commit_all`] once the command has succeeded; a failing command
+//! calls nothing, and dropping the queue removes the temporary files. So a
+//! command either replaces all of its outputs or none of them.
+//!
+//! Before anything is renamed, every destination is checked:
+//! * it is not one of the command's inputs (compared as files: device and
+//!   inode, so `./d.csv`, `d.csv` and a symbolic link to it are the same);
+//! * no two outputs of one command are the same file;
+//! * an existing destination is a regular file (replaced), a symbolic link
+//!   (the file it points to is replaced), or a character device or FIFO
+//!   (`/dev/null`, a pipe: written through, never replaced). Directories,
+//!   block devices and sockets are refused.
+//!
+//! Standard output goes through [`print`]: a closed pipe (`codegen trace ...
+//! | head`) ends the output quietly, any other write error (a full disk)
+//! is remembered and turns the exit status into 1 ([`stdout_error`]).
+//! Standard error goes through [`eprint`], which never panics.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
 
 use crate::error::{CliError, Result};
+use crate::input;
 
 /// The directory a file goes into (`.` for a bare file name).
 fn parent_of(path: &Path) -> PathBuf {
@@ -20,6 +40,56 @@ fn parent_of(path: &Path) -> PathBuf {
 pub fn ensure_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError::io(dir, format!("cannot create directory: {e}")))
+}
+
+/// What an existing destination is, and so how it is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum DestKind {
+    /// Nothing there yet, or a regular file: replaced by a rename.
+    Replace,
+    /// A character device or a FIFO: opened and written through.
+    WriteThrough,
+}
+
+/// Where `path` really is (a symbolic link's target) and how to write it.
+fn classify(path: &Path) -> Result<(PathBuf, DestKind)> {
+    let resolved = match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+        }
+        _ => path.to_path_buf(),
+    };
+    let meta = match std::fs::metadata(&resolved) {
+        Ok(m) => m,
+        Err(_) => return Ok((resolved, DestKind::Replace)),
+    };
+    let ft = meta.file_type();
+    if ft.is_file() {
+        return Ok((resolved, DestKind::Replace));
+    }
+    if ft.is_dir() {
+        return Err(CliError::io(
+            path,
+            "cannot write: a directory, not a file",
+        ));
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if ft.is_char_device() || ft.is_fifo() {
+            return Ok((resolved, DestKind::WriteThrough));
+        }
+        if ft.is_block_device() {
+            return Err(CliError::io(
+                path,
+                "cannot write: a block device (refused: it would overwrite a disk)",
+            ));
+        }
+    }
+    Err(CliError::io(
+        path,
+        "cannot write: not a regular file, character device or FIFO",
+    ))
 }
 
 /// A temporary file beside `path`, with the same extension (some writers,
@@ -56,22 +126,78 @@ fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
     })
 }
 
-/// Writes `bytes` to `path` atomically.
+/// One queued output.
+#[derive(Debug)]
+enum Pending {
+    /// A complete temporary file, renamed over `dest` on commit.
+    Rename {
+        tmp: tempfile::TempPath,
+        dest: PathBuf,
+        shown: PathBuf,
+    },
+    /// Bytes written through to a device or FIFO on commit.
+    Through { bytes: Vec<u8>, dest: PathBuf },
+}
+
+impl Pending {
+    fn dest(&self) -> &Path {
+        match self {
+            Pending::Rename { shown, .. } => shown,
+            Pending::Through { dest, .. } => dest,
+        }
+    }
+}
+
+/// The outputs queued by the running command.
+static QUEUE: Mutex<Vec<Pending>> = Mutex::new(Vec::new());
+
+fn queue() -> MutexGuard<'static, Vec<Pending>> {
+    QUEUE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Refuses `dest` when it is one of the command's inputs.
+fn check_not_input(dest: &Path) -> Result<()> {
+    if let Some(input) = input::is_input(dest) {
+        return Err(CliError::input(format!(
+            "{}: refusing to write: this file is an input of the command ({}); choose another output",
+            dest.display(),
+            input.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Writes `bytes` for `path`: now into a temporary file beside it, renamed
+/// over it by [`commit_all`] once the command has succeeded.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let mut tmp = temp_beside(path)?;
+    check_not_input(path)?;
+    let (resolved, kind) = classify(path)?;
+    if kind == DestKind::WriteThrough {
+        queue().push(Pending::Through {
+            bytes: bytes.to_vec(),
+            dest: path.to_path_buf(),
+        });
+        return Ok(());
+    }
+    let mut tmp = temp_beside(&resolved)?;
     tmp.write_all(bytes)
         .and_then(|_| tmp.flush())
-        .map_err(|e| CliError::io(path, e))?;
-    tmp.persist(path).map_err(|e| CliError::io(path, e.error))?;
+        .map_err(|e| CliError::io(path, format!("cannot write: {e}")))?;
+    queue().push(Pending::Rename {
+        tmp: tmp.into_temp_path(),
+        dest: resolved,
+        shown: path.to_path_buf(),
+    });
     Ok(())
 }
 
 /// Several files produced by one writer call (e.g. a figure's SVG and PNG),
-/// written to temporary paths and renamed together by [`Staged::commit`].
-/// Dropping it without committing removes the temporary files.
+/// written to temporary paths and queued together by [`Staged::commit`]
+/// (renamed by [`commit_all`]). Dropping it without committing removes the
+/// temporary files.
 #[derive(Debug, Default)]
 pub struct Staged {
-    files: Vec<(tempfile::TempPath, PathBuf)>,
+    files: Vec<(tempfile::TempPath, PathBuf, PathBuf)>,
 }
 
 impl Staged {
@@ -83,9 +209,17 @@ impl Staged {
     /// Reserves a temporary path for `dest` (same directory and extension)
     /// and returns it, for a writer that takes a path.
     pub fn path_for(&mut self, dest: &Path) -> Result<PathBuf> {
-        let tmp = temp_beside(dest)?.into_temp_path();
+        check_not_input(dest)?;
+        let (resolved, kind) = classify(dest)?;
+        if kind == DestKind::WriteThrough {
+            return Err(CliError::io(
+                dest,
+                "cannot write a figure to a device or FIFO; give a file name",
+            ));
+        }
+        let tmp = temp_beside(&resolved)?.into_temp_path();
         let p = tmp.to_path_buf();
-        self.files.push((tmp, dest.to_path_buf()));
+        self.files.push((tmp, resolved, dest.to_path_buf()));
         Ok(p)
     }
 
@@ -100,19 +234,119 @@ impl Staged {
         Ok((tmp.to_path_buf(), tmp))
     }
 
-    /// Renames every staged file over its destination.
+    /// Queues every staged file for [`commit_all`].
     pub fn commit(self) -> Result<()> {
-        for (tmp, dest) in self.files {
-            tmp.persist(&dest)
-                .map_err(|e| CliError::io(&dest, e.error))?;
+        let mut q = queue();
+        for (tmp, dest, shown) in self.files {
+            q.push(Pending::Rename { tmp, dest, shown });
         }
         Ok(())
     }
 }
 
+/// An identity for a destination that may not exist yet: its device and
+/// inode when it exists, else its canonical directory plus its name.
+fn dest_identity(path: &Path) -> Option<input::FileId> {
+    if let Some(id) = input::file_id(path) {
+        return Some(id);
+    }
+    let dir = std::fs::canonicalize(parent_of(path)).ok()?;
+    Some(input::FileId::Path(dir.join(path.file_name()?)))
+}
+
+/// Checks the queued outputs (none is an input, no two are the same file)
+/// and commits them: every rename, then every write-through. Called by
+/// `main` once the command has succeeded.
+pub fn commit_all() -> Result<()> {
+    let pending = std::mem::take(&mut *queue());
+    let mut seen: Vec<(input::FileId, PathBuf)> = Vec::new();
+    for p in &pending {
+        check_not_input(p.dest())?;
+        let id = match p {
+            Pending::Rename { dest, .. } => dest_identity(dest),
+            Pending::Through { dest, .. } => dest_identity(dest),
+        };
+        if let Some(id) = id {
+            if let Some((_, first)) = seen.iter().find(|(i, _)| *i == id) {
+                if !matches!(p, Pending::Through { .. }) {
+                    return Err(CliError::input(format!(
+                        "{}: refusing to write: the command also writes this file as {}; give each output its own file",
+                        p.dest().display(),
+                        first.display()
+                    )));
+                }
+            }
+            seen.push((id, p.dest().to_path_buf()));
+        }
+    }
+    let mut throughs = Vec::new();
+    for p in pending {
+        match p {
+            Pending::Rename { tmp, dest, shown } => {
+                tmp.persist(&dest)
+                    .map_err(|e| CliError::io(&shown, format!("cannot write: {}", e.error)))?;
+            }
+            Pending::Through { bytes, dest } => throughs.push((bytes, dest)),
+        }
+    }
+    for (bytes, dest) in throughs {
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .open(&dest)
+            .map_err(|e| CliError::io(&dest, format!("cannot write: {e}")))?;
+        f.write_all(&bytes)
+            .and_then(|_| f.flush())
+            .map_err(|e| CliError::io(&dest, format!("cannot write: {e}")))?;
+    }
+    Ok(())
+}
+
+/// Throws the queued outputs away (their temporary files are removed).
+pub fn discard_all() {
+    queue().clear();
+}
+
+/// The state of standard output.
+#[derive(Debug, Default)]
+struct StdoutState {
+    /// The reader went away (a closed pipe): further output is dropped.
+    closed: bool,
+    /// The first write error other than a closed pipe.
+    error: Option<String>,
+}
+
+static STDOUT: Mutex<StdoutState> = Mutex::new(StdoutState {
+    closed: false,
+    error: None,
+});
+
 /// Writes `text` to standard output. A closed pipe (`codegen trace ... |
-/// head`) ends the output quietly instead of panicking like `print!`.
+/// head`) ends the output quietly; any other error is remembered for
+/// [`stdout_error`] and further output is dropped.
 pub fn print(text: &str) {
+    let mut state = STDOUT.lock().unwrap_or_else(|e| e.into_inner());
+    if state.closed {
+        return;
+    }
     let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        state.closed = true;
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            state.error = Some(e.to_string());
+        }
+    }
+}
+
+/// The first error writing standard output (other than a closed pipe), if
+/// any: the command then fails with status 1.
+pub fn stdout_error() -> Option<String> {
+    let state = STDOUT.lock().unwrap_or_else(|e| e.into_inner());
+    state.error.clone()
+}
+
+/// Writes `text` to standard error, ignoring errors (a closed or full
+/// standard error must not abort the process).
+pub fn eprint(text: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = err.write_all(text.as_bytes()).and_then(|_| err.flush());
 }

@@ -34,7 +34,7 @@ impl Progress {
     pub fn start(&mut self, what: &str) {
         match &self.bar {
             Some(bar) => bar.set_message(what.to_string()),
-            None => eprintln!("[{}/{}] {what}", self.done + 1, self.total),
+            None => note!("[{}/{}] {what}", self.done + 1, self.total),
         }
     }
 
@@ -50,7 +50,7 @@ impl Progress {
     pub fn println(&self, line: &str) {
         match &self.bar {
             Some(bar) => bar.println(line),
-            None => eprintln!("{line}"),
+            None => note!("{line}"),
         }
     }
 

@@ -128,7 +128,7 @@ pub fn run(args: &Args) -> Result<()> {
     if !args.demo.is_dir() {
         let learned = learn_file(&args.demo, &args.output, args.report.as_deref(), args)?;
         say_raw!("{}", learned.text);
-        eprintln!(
+        note!(
             "wrote {} (fit {:.1}%)",
             args.output.display(),
             100.0 * learned.report.fit
@@ -144,7 +144,7 @@ pub fn run(args: &Args) -> Result<()> {
     files.retain(|f| {
         let labels = is_label_file(f);
         if labels {
-            eprintln!(
+            note!(
                 "skipping {}: a label file, not a demonstration",
                 f.display()
             );
@@ -160,6 +160,21 @@ pub fn run(args: &Args) -> Result<()> {
     output::ensure_dir(&args.output)?;
     if let Some(r) = &args.report {
         output::ensure_dir(r)?;
+    }
+    // Two inputs with one stem (`a.csv`, `a.c3d`) would write one `a.pf`.
+    let mut by_stem: std::collections::HashMap<String, &PathBuf> = Default::default();
+    for f in &files {
+        let stem = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if let Some(first) = by_stem.insert(stem.clone(), f) {
+            return Err(CliError::input(format!(
+                "{} and {} would both be learned into {stem}.pf; rename one of them",
+                first.display(),
+                f.display()
+            )));
+        }
     }
     let mut progress = Progress::new(files.len());
     let mut failures = Vec::new();
@@ -195,7 +210,7 @@ pub fn run(args: &Args) -> Result<()> {
         Ok(())
     } else {
         Err(CliError::input(format!(
-            "{} of {} demonstrations failed",
+            "{} of {} demonstrations failed; nothing was written",
             failures.len(),
             files.len()
         )))

@@ -68,14 +68,43 @@ impl Format {
 /// Loads a demonstration, choosing the reader from the extension (`.csv`,
 /// `.json`, `.c3d`, case-insensitive). Errors carry the path. When the file
 /// names no source, the demonstration's `source` is the path.
+///
+/// Only regular files are read (a device such as `/dev/zero` never ends),
+/// and at most [`MAX_FILE_BYTES`]; [`load_bytes`] takes bytes read by the
+/// caller under its own limit.
 pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Demonstration, DemoError> {
     let path = path.as_ref();
     let format = Format::from_path(path)?;
-    let bytes = std::fs::read(path).map_err(|e| DemoError::io(e).with_path(path))?;
+    let io = |e: std::io::Error| DemoError::io(e).with_path(path);
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(io(std::io::Error::other("not a regular file")));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(io(std::io::Error::other(format!(
+            "larger than {MAX_FILE_BYTES} bytes"
+        ))));
+    }
+    let bytes = std::fs::read(path).map_err(io)?;
+    load_bytes(path, format, &bytes, options)
+}
+
+/// The largest file [`load`] reads, bytes (256 MiB).
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
+/// Reads a demonstration from the bytes of the file `path` in `format`.
+/// Errors carry the path; when the file names no source, the
+/// demonstration's `source` is the path.
+pub fn load_bytes(
+    path: &Path,
+    format: Format,
+    bytes: &[u8],
+    options: &LoadOptions,
+) -> Result<Demonstration, DemoError> {
     let demo = match format {
-        Format::Csv => read_csv(bytes.as_slice(), options),
-        Format::Json => read_json(bytes.as_slice(), options),
-        Format::C3d => read_c3d(&bytes, options),
+        Format::Csv => read_csv(bytes, options),
+        Format::Json => read_json(bytes, options),
+        Format::C3d => read_c3d(bytes, options),
     };
     let mut demo = demo.map_err(|e| e.with_path(path))?;
     if demo.source.is_empty() {

@@ -16,4 +16,6 @@ pub use gaps::{
     is_angle_column, validate, wrap_angle, RawRow, RawTable, COLUMNS, DEFAULT_MAX_GAP, NUM_COLUMNS,
 };
 pub use json::{read_json, save_json, SCHEMA_NAME};
-pub use load::{check_writable, flat_values, load, Format, LoadOptions};
+pub use load::{
+    check_writable, flat_values, load, load_bytes, Format, LoadOptions, MAX_FILE_BYTES,
+};
