@@ -68,10 +68,7 @@ fn classify(path: &Path) -> Result<(PathBuf, DestKind)> {
         return Ok((resolved, DestKind::Replace));
     }
     if ft.is_dir() {
-        return Err(CliError::io(
-            path,
-            "cannot write: a directory, not a file",
-        ));
+        return Err(CliError::io(path, "cannot write: a directory, not a file"));
     }
     #[cfg(unix)]
     {

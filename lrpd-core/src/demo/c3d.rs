@@ -251,57 +251,272 @@ fn word(bytes: &[u8], at: usize, endian: Endian) -> Option<u16> {
     })
 }
 
+/// One record of the C3D parameter section, as c3dio walks it.
+struct Record {
+    /// The group id byte: negative for a group, positive for a parameter.
+    id: i8,
+    /// The name, trimmed and upper-case.
+    label: String,
+    /// Byte offset of the parameter's type byte (parameters only).
+    content: usize,
+}
+
+/// Walks the parameter section exactly as c3dio does: from byte 512 + 4
+/// to the start of the data section (`end`), each record's offset being
+/// relative to the byte after its name, until a group id of 0 or the end.
+/// Every byte c3dio would read must lie inside the section; a record that
+/// reaches past it (c3dio would index out of bounds), a name length or
+/// group id of -128 (it takes their absolute value) or dimensions whose
+/// product overflows are errors.
+fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Record>, DemoError> {
+    let section = bytes.get(512..end).unwrap_or_default();
+    let len = section.len();
+    let mut out = Vec::new();
+    let mut index = 4usize;
+    let past = |at: usize, what: &str| {
+        c3d_error(format!(
+            "parameter record at byte {}: its {what} runs past the parameter section (which ends at byte {end})",
+            512 + at
+        ))
+    };
+    // `index` strictly increases (each record is at least 4 bytes): the walk ends.
+    while index + 1 < len {
+        let id = i8::from_ne_bytes([section[index + 1]]);
+        if id == 0 {
+            break;
+        }
+        let name_len = i8::from_ne_bytes([section[index]]);
+        if id == i8::MIN || name_len == i8::MIN {
+            return Err(c3d_error(format!(
+                "parameter record at byte {}: {} -128 is out of range (C3D allows -127 to 127)",
+                512 + index,
+                if id == i8::MIN {
+                    "group id"
+                } else {
+                    "name length"
+                }
+            )));
+        }
+        let mut i = index + 2;
+        let n = usize::from(name_len.unsigned_abs());
+        let name = section.get(i..i + n).ok_or_else(|| past(index, "name"))?;
+        let label = String::from_utf8_lossy(name).trim().to_ascii_uppercase();
+        i += n;
+        let offset = word(section, i, endian).ok_or_else(|| past(index, "offset"))?;
+        let next = usize::from(offset) + i;
+        i += 2;
+        let content = i;
+        if id > 0 {
+            let kind = i8::from_ne_bytes([*section.get(i).ok_or_else(|| past(index, "type"))?]);
+            let size = match kind {
+                -1 | 1 => 1usize,
+                2 => 2,
+                4 => 4,
+                // c3dio refuses the type with an error: nothing more to check.
+                _ => {
+                    out.push(Record {
+                        id,
+                        label,
+                        content: 512 + content,
+                    });
+                    break;
+                }
+            };
+            let ndims = usize::from(
+                *section
+                    .get(i + 1)
+                    .ok_or_else(|| past(index, "dimensions"))?,
+            );
+            i += 2;
+            let dims = section
+                .get(i..i + ndims)
+                .ok_or_else(|| past(index, "dimensions"))?;
+            i += ndims;
+            let product = dims
+                .iter()
+                .filter(|&&d| d != 0 && (kind == -1 || d != 1))
+                .try_fold(1usize, |a, &d| a.checked_mul(usize::from(d)))
+                .and_then(|p| p.checked_mul(size))
+                .ok_or_else(|| {
+                    c3d_error(format!(
+                        "parameter '{label}' (byte {}): dimensions {dims:?} overflow",
+                        512 + index
+                    ))
+                })?;
+            if i + product > len {
+                // c3dio refuses this with an error.
+                out.push(Record {
+                    id,
+                    label,
+                    content: 512 + content,
+                });
+                break;
+            }
+            i += product;
+        }
+        let dlen = usize::from(*section.get(i).ok_or_else(|| past(index, "description"))?);
+        section
+            .get(i + 1..i + 1 + dlen)
+            .ok_or_else(|| past(index, "description"))?;
+        out.push(Record {
+            id,
+            label,
+            content: 512 + content,
+        });
+        index = next;
+    }
+    Ok(out)
+}
+
+/// A parameter's type, dimensions and the offset of its data.
+fn parameter_shape(bytes: &[u8], r: &Record) -> Option<(i8, Vec<usize>, usize)> {
+    let kind = i8::from_ne_bytes([*bytes.get(r.content)?]);
+    let n = usize::from(*bytes.get(r.content + 1)?);
+    let dims = bytes
+        .get(r.content + 2..r.content + 2 + n)?
+        .iter()
+        .map(|&d| usize::from(d))
+        .collect();
+    Some((kind, dims, r.content + 2 + n))
+}
+
+/// The parameter `group:name` of the walked `records`.
+fn find_record<'a>(records: &'a [Record], group: &str, name: &str) -> Option<&'a Record> {
+    let group_id = records
+        .iter()
+        .find(|r| r.id < 0 && r.label == group)?
+        .id
+        .checked_neg()?;
+    records.iter().find(|r| r.id == group_id && r.label == name)
+}
+
+/// The integer values (type 1 or 2) of a parameter.
+fn integer_values(bytes: &[u8], endian: Endian, r: &Record) -> Option<Vec<i64>> {
+    let (kind, dims, data) = parameter_shape(bytes, r)?;
+    let count = dims
+        .iter()
+        .try_fold(1usize, |a, &d| a.checked_mul(d))?
+        .min(16);
+    (0..count)
+        .map(|k| match kind {
+            1 => bytes
+                .get(data + k)
+                .map(|&b| i64::from(i8::from_ne_bytes([b]))),
+            2 => word(bytes, data + 2 * k, endian)
+                .map(|w| i64::from(i16::from_ne_bytes(w.to_ne_bytes()))),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The first float value (type 4) of a parameter.
+fn float_value(bytes: &[u8], endian: Endian, r: &Record) -> Option<f32> {
+    let (kind, _, data) = parameter_shape(bytes, r)?;
+    if kind != 4 {
+        return None;
+    }
+    let b: [u8; 4] = bytes.get(data..data + 4)?.try_into().ok()?;
+    Some(match endian {
+        Endian::Little => f32::from_le_bytes(b),
+        Endian::Big => f32::from_be_bytes(b),
+    })
+}
+
 /// Finds the integer value of parameter `group:name` by walking the C3D
 /// parameter section (only what the sanity checks need).
 fn find_integer_parameter(
+    records: &[Record],
     bytes: &[u8],
-    start: usize,
     endian: Endian,
     group: &str,
     name: &str,
 ) -> Option<i64> {
-    let mut groups: Vec<(i8, String)> = Vec::new();
-    let mut candidates: Vec<(i8, i64)> = Vec::new();
-    let mut pos = start.checked_add(4)?;
-    // Each record advances by at least 4 bytes: the walk terminates.
-    for _ in 0..bytes.len() / 4 {
-        let length = usize::from(i8::from_ne_bytes([*bytes.get(pos)?]).unsigned_abs());
-        if length == 0 {
-            break;
+    let r = find_record(records, group, name)?;
+    integer_values(bytes, endian, r)?.first().copied()
+}
+
+/// The groups c3dio adds when a file lacks them, numbering them after the
+/// largest group id (an `i8`).
+const C3DIO_REQUIRED_GROUPS: [&str; 8] = [
+    "POINT",
+    "ANALOG",
+    "FORCE_PLATFORM",
+    "EVENT",
+    "EVENT_CONTEXT",
+    "TRIAL",
+    "MANUFACTURER",
+    "SEG",
+];
+
+/// Rejects parameter sections whose values c3dio would overflow on: a
+/// group id or name length of -128 (it takes their absolute value), group
+/// ids too large to number the groups it adds, parameter dimensions whose
+/// product overflows, a `TRIAL:ACTUAL_START_FIELD`/`ACTUAL_END_FIELD` pair
+/// that is inverted or beyond its 16-bit arithmetic, and a non-finite or
+/// out-of-range `POINT:FRAMES` / `POINT:LONG_FRAMES`.
+fn precheck_parameters(records: &[Record], bytes: &[u8], endian: Endian) -> Result<(), DemoError> {
+    let mut max_group = 0i8;
+    for r in records {
+        if r.id < 0 {
+            max_group = max_group.max(-r.id);
         }
-        let id = i8::from_ne_bytes([*bytes.get(pos + 1)?]);
-        let label = String::from_utf8_lossy(bytes.get(pos + 2..pos + 2 + length)?)
-            .trim()
-            .to_ascii_uppercase();
-        let offset_at = pos + 2 + length;
-        let offset = usize::from(word(bytes, offset_at, endian)?);
-        let content = offset_at + 2;
-        if id < 0 {
-            groups.push((-id, label));
-        } else if label == name {
-            let kind = i8::from_ne_bytes([*bytes.get(content)?]);
-            let dims = usize::from(*bytes.get(content + 1)?);
-            let data = content + 2 + dims;
-            let value = match kind {
-                1 => Some(i64::from(*bytes.get(data)?)),
-                2 => word(bytes, data, endian)
-                    .map(|w| i64::from(i16::from_ne_bytes(w.to_ne_bytes()))),
-                _ => None,
-            };
-            if let Some(v) = value {
-                candidates.push((id, v));
+    }
+    let missing = C3DIO_REQUIRED_GROUPS
+        .iter()
+        .filter(|g| !records.iter().any(|r| r.id < 0 && r.label == **g))
+        .count();
+    if usize::from(max_group.unsigned_abs()) + missing > 127 {
+        let limit = 127 - missing;
+        return Err(c3d_error(format!(
+            "parameter group id {max_group} is too large to read: the file lacks {missing} of the standard groups,              which are numbered after the largest id (ids up to {limit} can be read)"
+        )));
+    }
+    let field = |name: &str| -> Result<Option<usize>, DemoError> {
+        let Some(r) = find_record(records, "TRIAL", name) else {
+            return Ok(None);
+        };
+        let Some(v) = integer_values(bytes, endian, r) else {
+            return Ok(None);
+        };
+        if v.len() != 2 {
+            return Ok(None);
+        }
+        // c3dio: low as u16 + high as u16 * 65535, in 16-bit arithmetic.
+        let (low, high) = (v[0] as i16 as u16, v[1] as i16 as u16);
+        if high > 1 {
+            return Err(c3d_error(format!(
+                "TRIAL:{name} = [{}, {}]: the high word {high} is out of range (at most 1)",
+                v[0], v[1]
+            )));
+        }
+        Ok(Some(usize::from(low) + usize::from(high) * 65535))
+    };
+    let (first, last) = (field("ACTUAL_START_FIELD")?, field("ACTUAL_END_FIELD")?);
+    if let (Some(first), Some(last)) = (first, last) {
+        if last < first {
+            return Err(c3d_error(format!(
+                "TRIAL:ACTUAL_START_FIELD {first} is after TRIAL:ACTUAL_END_FIELD {last} (an inverted frame range)"
+            )));
+        }
+    }
+    for name in ["FRAMES", "LONG_FRAMES"] {
+        let Some(r) = find_record(records, "POINT", name) else {
+            continue;
+        };
+        if let Some(v) = float_value(bytes, endian, r) {
+            if !v.is_finite() || v < 0.0 {
+                return Err(c3d_error(format!(
+                    "POINT:{name} is {v}, not a finite frame count"
+                )));
+            }
+            if f64::from(v) > f64::from(u32::MAX) {
+                return Err(c3d_error(format!(
+                    "POINT:{name} is {v}, more frames than a C3D file can hold"
+                )));
             }
         }
-        if offset == 0 {
-            break;
-        }
-        pos = offset_at.checked_add(offset)?;
     }
-    let group_id = groups.iter().find(|(_, g)| g == group)?.0;
-    candidates
-        .iter()
-        .find(|(id, _)| *id == group_id)
-        .map(|(_, v)| *v)
+    Ok(())
 }
 
 /// Rejects files whose header would make c3dio misbehave: out-of-range
@@ -359,8 +574,40 @@ fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
             bytes.len()
         )));
     }
-    let used =
-        find_integer_parameter(bytes, parameter_start, endian, "ANALOG", "USED").unwrap_or(0);
+    let section_end = 512 * (data_block.max(1) - 1);
+    if section_end < 1024 || section_end > bytes.len() {
+        return Err(c3d_error(format!(
+            "data section (block {data_block}) is outside the file or leaves no parameter block"
+        )));
+    }
+    let records = walk_parameters(bytes, section_end, endian)?;
+    // c3dio indexes a frame's points with 16-bit byte offsets.
+    let used_points = find_integer_parameter(&records, bytes, endian, "POINT", "USED").unwrap_or(0);
+    if markers > 4095 || used_points > 4095 {
+        return Err(c3d_error(format!(
+            "{} markers: more than the 4095 a C3D frame can index",
+            markers.max(usize::try_from(used_points).unwrap_or(0))
+        )));
+    }
+    precheck_parameters(&records, bytes, endian)?;
+    // Time events: c3dio indexes the header's 18 event slots by their count.
+    let labelled_events = word(bytes, 298, endian) == Some(0x3039);
+    let header_events = word(bytes, 300, endian).map_or(0, |w| i16::from_ne_bytes(w.to_ne_bytes()));
+    let param_events = find_integer_parameter(&records, bytes, endian, "EVENT", "USED");
+    for (what, n) in [
+        (
+            "header event count",
+            labelled_events.then_some(i64::from(header_events)),
+        ),
+        ("EVENT:USED", param_events),
+    ] {
+        if let Some(n) = n {
+            if !(0..=18).contains(&n) {
+                return Err(c3d_error(format!("{what} {n} is out of range (0 to 18)")));
+            }
+        }
+    }
+    let used = find_integer_parameter(&records, bytes, endian, "ANALOG", "USED").unwrap_or(0);
     let used = usize::try_from(used).unwrap_or(0);
     let analog_product = used.saturating_mul(analog_per_channel);
     if analog_product != 0 && analog_product != analog_per_frame {
