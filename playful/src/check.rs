@@ -115,17 +115,11 @@ pub fn check(script: &Script, library: &Library) -> Result<Program, Vec<Diagnost
     }
 }
 
+/// Drops repeated diagnostics (same place, same message), keeping the
+/// first; a hash set keeps this linear in the number of errors.
 fn dedup(errors: &mut Vec<Diagnostic>) {
-    let mut seen: Vec<(usize, String)> = Vec::new();
-    errors.retain(|d| {
-        let key = (d.span.start, d.message.clone());
-        if seen.contains(&key) {
-            false
-        } else {
-            seen.push(key);
-            true
-        }
-    });
+    let mut seen: std::collections::HashSet<(usize, String)> = std::collections::HashSet::new();
+    errors.retain(|d| seen.insert((d.span.start, d.message.clone())));
 }
 
 struct Checker<'a> {

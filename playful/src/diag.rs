@@ -97,27 +97,56 @@ impl Diagnostic {
     }
 }
 
+/// Lines longer than this many characters are quoted as a window around
+/// the caret (so that many errors on one huge line cost linear time).
+const MAX_QUOTED_CHARS: usize = 160;
+
 fn render_snippet(out: &mut String, source: &Source, span: Span) {
-    let line = source.line_text(span.line);
+    let full = source.line_text(span.line);
     let number = span.line.to_string();
     let pad = " ".repeat(number.len());
     let col = span.col.max(1);
+    // The quoted part of the line: all of it, or a window around the caret.
+    let (line, col, prefix, suffix) = if full.len() <= MAX_QUOTED_CHARS {
+        (full, col, "", "")
+    } else {
+        let first = col.saturating_sub(MAX_QUOTED_CHARS / 2).max(1);
+        let mut idx = full.char_indices().map(|(i, _)| i).skip(first - 1);
+        let start = idx.next().unwrap_or(full.len());
+        let end = idx.nth(MAX_QUOTED_CHARS - 1).unwrap_or(full.len());
+        (
+            &full[start..end],
+            col - first + 1,
+            if start > 0 { "..." } else { "" },
+            if end < full.len() { "..." } else { "" },
+        )
+    };
     // Width in characters of the span, clipped to the line.
     let line_chars: Vec<char> = line.chars().collect();
     let available = line_chars.len().saturating_sub(col - 1).max(1);
     let width = source
         .text
         .get(span.start..span.end.max(span.start))
-        .map(|s| s.chars().take_while(|c| *c != '\n').count())
+        .map(|s| {
+            s.chars()
+                .take(available)
+                .take_while(|c| *c != '\n')
+                .count()
+        })
         .unwrap_or(1)
         .clamp(1, available);
-    let lead: String = line_chars
-        .iter()
-        .take(col - 1)
-        .map(|c| if *c == '\t' { '\t' } else { ' ' })
+    let lead: String = prefix
+        .chars()
+        .map(|_| ' ')
+        .chain(
+            line_chars
+                .iter()
+                .take(col - 1)
+                .map(|c| if *c == '\t' { '\t' } else { ' ' }),
+        )
         .collect();
     let _ = writeln!(out, "{pad} |");
-    let _ = writeln!(out, "{number} | {line}");
+    let _ = writeln!(out, "{number} | {prefix}{line}{suffix}");
     let _ = writeln!(out, "{pad} | {lead}{}", "^".repeat(width));
 }
 

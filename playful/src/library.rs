@@ -17,6 +17,8 @@
 //! default value, whose type (number, boolean, string, list of numbers) is the
 //! parameter's type. The built-in [`Library::pepper`] is `libraries/pepper.pfl`.
 
+use std::collections::{HashMap, HashSet};
+
 use crate::diag::Diagnostic;
 use crate::lexer::{lex, TokenKind};
 use crate::parser::{Failed, PResult, Parser};
@@ -288,10 +290,28 @@ impl Library {
     }
 }
 
+/// Reads a library file. Every name lookup while reading goes through a
+/// hash map, so reading costs time linear in the file's size.
 struct LibraryReader {
     p: Parser,
     lib: Library,
-    names: Vec<(String, Span)>,
+    /// Every declared name, with where it was declared first.
+    names: HashMap<String, Span>,
+    /// Resource and target indices by name.
+    resource_ix: HashMap<String, usize>,
+    target_ix: HashMap<String, usize>,
+}
+
+/// Candidate lists longer than this get no "did you mean" (an adversarial
+/// library with many misspellings would otherwise cost quadratic time).
+const MAX_SUGGESTION_CANDIDATES: usize = 512;
+
+/// `did_you_mean` over `candidates`, unless there are too many of them.
+fn suggest_among<'a>(name: &str, candidates: &'a [Decl]) -> Option<String> {
+    if candidates.len() > MAX_SUGGESTION_CANDIDATES {
+        return None;
+    }
+    suggest::did_you_mean(name, candidates.iter().map(|d| d.name.as_str()))
 }
 
 impl LibraryReader {
@@ -300,7 +320,9 @@ impl LibraryReader {
         let mut r = LibraryReader {
             p: Parser::new(tokens),
             lib: Library::default(),
-            names: Vec::new(),
+            names: HashMap::new(),
+            resource_ix: HashMap::new(),
+            target_ix: HashMap::new(),
         };
         let mut pending_aliases = Vec::new();
         loop {
@@ -364,15 +386,38 @@ impl LibraryReader {
                 }
             }
         }
+        // What every declared name is, by name (first declaration wins, as
+        // in `lookup_canonical`).
+        let mut kinds: HashMap<&str, NameKind> = HashMap::new();
+        {
+            let lib = &r.lib;
+            let groups: [(&mut dyn Iterator<Item = &str>, fn(usize) -> NameKind); 6] = [
+                (&mut lib.resources.iter().map(|d| d.name.as_str()), NameKind::Resource),
+                (&mut lib.targets.iter().map(|d| d.name.as_str()), NameKind::Target),
+                (&mut lib.motors.iter().map(|d| d.name.as_str()), NameKind::Motor),
+                (&mut lib.sensors.iter().map(|d| d.name.as_str()), NameKind::Sensor),
+                (&mut lib.evaluations.iter().map(|d| d.name.as_str()), NameKind::Evaluation),
+                (&mut lib.features.iter().map(|d| d.name.as_str()), NameKind::Feature),
+            ];
+            for (names, kind) in groups {
+                for (i, n) in names.enumerate() {
+                    kinds.entry(n).or_insert(kind(i));
+                }
+            }
+        }
+        let kinds: HashMap<String, NameKind> =
+            kinds.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+        let mut alias_of: HashMap<String, String> = HashMap::new();
         for (name, of, span, of_span) in pending_aliases {
             // An alias of an earlier alias stands for the same primitive.
-            let of = match r.lib.aliases.iter().find(|a| a.name == of) {
-                Some(a) => a.of.clone(),
+            let of = match alias_of.get(&of) {
+                Some(a) => a.clone(),
                 None => of,
             };
-            match r.lib.lookup_canonical(&of) {
+            match kinds.get(&of).copied() {
                 Some(NameKind::Motor(_)) | Some(NameKind::Sensor(_)) => {
                     if r.declare(&name, span).is_ok() {
+                        alias_of.entry(name.clone()).or_insert_with(|| of.clone());
                         r.lib.aliases.push(AliasDecl { name, of, span });
                     }
                 }
@@ -385,7 +430,11 @@ impl LibraryReader {
                 )),
                 None => {
                     let cands = r.lib.primitive_names();
-                    let help = suggest::did_you_mean(&of, cands);
+                    let help = if cands.len() > MAX_SUGGESTION_CANDIDATES {
+                        None
+                    } else {
+                        suggest::did_you_mean(&of, cands)
+                    };
                     r.p.errors.push(
                         Diagnostic::error(of_span, format!("unknown primitive `{of}`"))
                             .maybe_help(help),
@@ -403,7 +452,7 @@ impl LibraryReader {
     }
 
     fn declare(&mut self, name: &str, span: Span) -> PResult<()> {
-        if let Some((_, first)) = self.names.iter().find(|(n, _)| n == name) {
+        if let Some(first) = self.names.get(name) {
             let first = *first;
             self.p.errors.push(
                 Diagnostic::error(span, format!("`{name}` is declared twice"))
@@ -411,7 +460,7 @@ impl LibraryReader {
             );
             return Err(Failed);
         }
-        self.names.push((name.to_string(), span));
+        self.names.insert(name.to_string(), span);
         Ok(())
     }
 
@@ -430,8 +479,9 @@ impl LibraryReader {
         }
         let args = self.p.args_until(&[TokenKind::Newline, TokenKind::Eof])?;
         let mut out: Vec<ParamDecl> = Vec::new();
+        let mut seen: HashSet<String> = HashSet::new();
         for a in args {
-            if out.iter().any(|p| p.name == a.name.name) {
+            if !seen.insert(a.name.name.clone()) {
                 self.p.errors.push(Diagnostic::error(
                     a.name.span,
                     format!("parameter `{}` is declared twice", a.name.name),
@@ -473,8 +523,15 @@ impl LibraryReader {
                 span: name.span,
             };
             match kind {
-                Kind::Resource => self.lib.resources.push(d),
-                Kind::Target => self.lib.targets.push(d),
+                Kind::Resource => {
+                    self.resource_ix
+                        .insert(d.name.clone(), self.lib.resources.len());
+                    self.lib.resources.push(d)
+                }
+                Kind::Target => {
+                    self.target_ix.insert(d.name.clone(), self.lib.targets.len());
+                    self.lib.targets.push(d)
+                }
                 Kind::Feature => self.lib.features.push(d),
             }
             if !self.p.eat(&TokenKind::Comma) {
@@ -499,13 +556,10 @@ impl LibraryReader {
             return self.p.error_here("`on RESOURCE`");
         }
         let res = self.p.ident("a resource name")?;
-        let resource = match self.lib.resource(&res.name) {
+        let resource = match self.resource_ix.get(&res.name).copied() {
             Some(r) => r,
             None => {
-                let help = suggest::did_you_mean(
-                    &res.name,
-                    self.lib.resources.iter().map(|r| r.name.as_str()),
-                );
+                let help = suggest_among(&res.name, &self.lib.resources);
                 self.p.errors.push(
                     Diagnostic::error(res.span, format!("unknown resource `{}`", res.name))
                         .maybe_help(help)
@@ -540,13 +594,10 @@ impl LibraryReader {
         let mut feeds = Vec::new();
         loop {
             let t = self.p.ident("a target name")?;
-            match self.lib.target(&t.name) {
+            match self.target_ix.get(&t.name).copied() {
                 Some(i) => feeds.push(i),
                 None => {
-                    let help = suggest::did_you_mean(
-                        &t.name,
-                        self.lib.targets.iter().map(|r| r.name.as_str()),
-                    );
+                    let help = suggest_among(&t.name, &self.lib.targets);
                     self.p.errors.push(
                         Diagnostic::error(t.span, format!("unknown target `{}`", t.name))
                             .maybe_help(help)

@@ -1,6 +1,7 @@
 //! Source positions: byte spans with line and column, and the source files they point into.
 
 use std::fmt;
+use std::sync::OnceLock;
 
 /// A region of source text: byte offsets plus the 1-based line and column of its start.
 ///
@@ -63,6 +64,9 @@ pub struct Source {
     pub name: String,
     /// The whole text.
     pub text: String,
+    /// Byte offset of the start of every line, computed on first use (so
+    /// that quoting a line costs a binary search, not a scan).
+    line_starts: OnceLock<Vec<usize>>,
 }
 
 impl Source {
@@ -71,15 +75,35 @@ impl Source {
         Source {
             name: name.into(),
             text: text.into(),
+            line_starts: OnceLock::new(),
         }
     }
 
-    /// The full text of 1-based line `line`, without its line break.
+    fn line_starts(&self) -> &[usize] {
+        self.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(
+                    self.text
+                        .bytes()
+                        .enumerate()
+                        .filter(|(_, b)| *b == b'\n')
+                        .map(|(i, _)| i + 1),
+                )
+                .collect()
+        })
+    }
+
+    /// The full text of 1-based line `line`, without its line break (empty
+    /// past the end). Constant time after the first call.
     pub fn line_text(&self, line: usize) -> &str {
-        self.text
-            .split('\n')
-            .nth(line.saturating_sub(1))
-            .map(|l| l.strip_suffix('\r').unwrap_or(l))
-            .unwrap_or("")
+        let starts = self.line_starts();
+        let Some(&start) = starts.get(line.saturating_sub(1)) else {
+            return "";
+        };
+        let end = starts
+            .get(line)
+            .map_or(self.text.len(), |&next| next - 1);
+        let l = self.text.get(start..end).unwrap_or("");
+        l.strip_suffix('\r').unwrap_or(l)
     }
 }

@@ -38,6 +38,15 @@ pub fn read_csv<R: Read>(mut reader: R, options: &LoadOptions) -> Result<Demonst
     reader.read_to_end(&mut bytes).map_err(DemoError::io)?;
     let text = decode_utf8(&bytes)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    // CRLF (Windows, many mocap exporters) and CR-only line ends become LF,
+    // so that every line number below counts lines as an editor does.
+    let normalized;
+    let text = if text.contains('\r') {
+        normalized = text.replace("\r\n", "\n").replace('\r', "\n");
+        normalized.as_str()
+    } else {
+        text
+    };
     if text.trim().is_empty() {
         return Err(DemoError::Empty {
             loc: Box::new(Location::none()),
@@ -85,7 +94,7 @@ fn read_leading_comments(text: &str) -> Result<String, DemoError> {
                 }
                 return Err(DemoError::UnsupportedVersion {
                     loc: Box::new(Location::at(Row::Line(i + 1))),
-                    found: found.to_string(),
+                    found: clip(found),
                     supported: SCHEMA_VERSION,
                 });
             }
@@ -98,6 +107,14 @@ fn read_leading_comments(text: &str) -> Result<String, DemoError> {
         }
     }
     Ok(source)
+}
+
+/// At most 40 characters of `s`, for echoing file contents in messages.
+fn clip(s: &str) -> String {
+    match s.char_indices().nth(40) {
+        Some((at, _)) => format!("{}...", &s[..at]),
+        None => s.to_string(),
+    }
 }
 
 /// Parses header and data rows into a raw table.

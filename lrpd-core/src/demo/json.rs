@@ -123,6 +123,45 @@ fn json_error(e: &serde_json::Error) -> DemoError {
     }
 }
 
+/// The line and column of the top-level key `"key"` (its first occurrence
+/// one object level deep), or no row when it cannot be found.
+fn key_location(bytes: &[u8], key: &str) -> Location {
+    let needle = format!("\"{key}\"");
+    let needle = needle.as_bytes();
+    let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
+    let (mut line, mut col) = (1usize, 1usize);
+    for (i, &b) in bytes.iter().enumerate() {
+        if in_string {
+            if escaped {
+                escaped = false;
+            } else if b == b'\\' {
+                escaped = true;
+            } else if b == b'"' {
+                in_string = false;
+            }
+        } else {
+            match b {
+                b'"' => {
+                    if depth == 1 && bytes[i..].starts_with(needle) {
+                        return Location::at(Row::Text { line, column: col });
+                    }
+                    in_string = true;
+                }
+                b'{' | b'[' => depth += 1,
+                b'}' | b']' => depth = depth.saturating_sub(1),
+                _ => {}
+            }
+        }
+        if b == b'\n' {
+            line += 1;
+            col = 1;
+        } else if (b & 0xC0) != 0x80 {
+            col += 1;
+        }
+    }
+    Location::none()
+}
+
 /// Reads a JSON demonstration.
 ///
 /// Errors carry frame indices (or line/column for syntax errors) but no path;
@@ -133,26 +172,30 @@ pub fn read_json<R: Read>(
 ) -> Result<Demonstration, DemoError> {
     let mut bytes = Vec::new();
     reader.read_to_end(&mut bytes).map_err(DemoError::io)?;
+    // A UTF-8 byte-order mark (as CSV and scripts accept) is not JSON: drop it.
+    let bytes = bytes
+        .strip_prefix(b"\xEF\xBB\xBF".as_slice())
+        .unwrap_or(&bytes);
     if bytes.iter().all(u8::is_ascii_whitespace) {
         return Err(DemoError::Empty {
             loc: Box::new(Location::none()),
         });
     }
-    let header: Header = serde_json::from_slice(&bytes).map_err(|e| json_error(&e))?;
+    let header: Header = serde_json::from_slice(bytes).map_err(|e| json_error(&e))?;
     if header.schema != SCHEMA_NAME {
         return Err(DemoError::WrongSchema {
-            loc: Box::new(Location::none()),
-            found: header.schema,
+            loc: Box::new(key_location(bytes, "schema")),
+            found: header.schema.chars().take(40).collect(),
         });
     }
     if header.version.as_u64() != Some(u64::from(SCHEMA_VERSION)) {
         return Err(DemoError::UnsupportedVersion {
-            loc: Box::new(Location::none()),
-            found: header.version.to_string(),
+            loc: Box::new(key_location(bytes, "version")),
+            found: header.version.to_string().chars().take(40).collect(),
             supported: SCHEMA_VERSION,
         });
     }
-    let doc: Document = serde_json::from_slice(&bytes).map_err(|e| json_error(&e))?;
+    let doc: Document = serde_json::from_slice(bytes).map_err(|e| json_error(&e))?;
     let mut table = RawTable::new(doc.source.unwrap_or_default());
     for (i, frame) in doc.frames.iter().enumerate() {
         table.push(Row::Frame(i), frame.raw());
