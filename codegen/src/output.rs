@@ -164,10 +164,41 @@ fn check_not_input(dest: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Refuses CSV text holding a non-finite number (`inf`, `NaN`): the last
+/// guard behind every writer, so that no output ever holds one.
+fn check_finite_csv(path: &Path, bytes: &[u8]) -> Result<()> {
+    let text = String::from_utf8_lossy(bytes);
+    for (row, line) in text.lines().enumerate() {
+        for (col, cell) in line.split(',').enumerate() {
+            let c = cell.trim().trim_start_matches(['-', '+']);
+            if c.eq_ignore_ascii_case("inf")
+                || c.eq_ignore_ascii_case("infinity")
+                || c.eq_ignore_ascii_case("nan")
+            {
+                return Err(CliError::input(format!(
+                    "{}: refusing to write a non-finite number (`{}`) at line {}, column {}: an input drove the computation out of range",
+                    path.display(),
+                    cell.trim(),
+                    row + 1,
+                    col + 1
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Writes `bytes` for `path`: now into a temporary file beside it, renamed
-/// over it by [`commit_all`] once the command has succeeded.
+/// over it by [`commit_all`] once the command has succeeded. CSV output
+/// (by extension) holding a non-finite number is refused.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     check_not_input(path)?;
+    let csv = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    if csv {
+        check_finite_csv(path, bytes)?;
+    }
     let (resolved, kind) = classify(path)?;
     if kind == DestKind::WriteThrough {
         queue().push(Pending::Through {
@@ -346,4 +377,78 @@ pub fn stdout_error() -> Option<String> {
 pub fn eprint(text: &str) {
     let mut err = std::io::stderr().lock();
     let _ = err.write_all(text.as_bytes()).and_then(|_| err.flush());
+}
+
+/// The file format of a written demonstration, from its extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DemoFormat {
+    /// `.csv`: the mocap CSV, empty cells for dropouts.
+    Csv,
+    /// `.json`: the JSON demonstration, `null` for dropouts.
+    Json,
+}
+
+/// The format `path` asks for; any other extension is refused (usage).
+pub fn demo_format(path: &Path) -> Result<DemoFormat> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "csv" => Ok(DemoFormat::Csv),
+        "json" => Ok(DemoFormat::Json),
+        _ => Err(CliError::usage(format!(
+            "-o {}: a demonstration is written as .csv or .json (the extension picks the format), not `.{ext}`",
+            path.display()
+        ))),
+    }
+}
+
+/// A mocap table (with its dropouts) as the bytes of a demonstration file
+/// in `format`. Non-finite values are refused.
+pub fn demonstration_bytes(
+    path: &Path,
+    format: DemoFormat,
+    mocap: &stand_sim::MocapTable,
+) -> Result<Vec<u8>> {
+    for (i, row) in mocap.rows.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            if let Some(v) = v.filter(|v| !v.is_finite()) {
+                return Err(CliError::input(format!(
+                    "{}: refusing to write the non-finite value {v} in frame {i}, column '{}': an input drove the simulation out of range",
+                    path.display(),
+                    lrpd_core::demo::COLUMNS[c]
+                )));
+            }
+        }
+    }
+    match format {
+        DemoFormat::Csv => Ok(mocap.to_csv_string().into_bytes()),
+        DemoFormat::Json => {
+            use serde_json::{json, Value};
+            let num = |v: Option<f64>| v.map_or(Value::Null, |v| json!(v));
+            let pair = |a: Option<f64>, b: Option<f64>| json!([num(a), num(b)]);
+            let mut out = format!(
+                "{{\"schema\":\"{}\",\"version\":{},\"source\":{},\"frames\":[\n",
+                lrpd_core::demo::SCHEMA_NAME,
+                lrpd_core::demo::SCHEMA_VERSION,
+                json!(mocap.source)
+            );
+            for (i, r) in mocap.rows.iter().enumerate() {
+                let frame = json!({
+                    "t": num(r[0]),
+                    "body": pair(r[1], r[2]),
+                    "body_yaw": num(r[3]),
+                    "head_yaw": num(r[4]),
+                    "hand": json!([num(r[5]), num(r[6]), num(r[7])]),
+                    "visitor": pair(r[8], r[9]),
+                    "stand": pair(r[10], r[11]),
+                });
+                out.push_str(&frame.to_string());
+                out.push_str(if i + 1 < mocap.rows.len() { ",\n" } else { "\n" });
+            }
+            out.push_str("]}\n");
+            Ok(out.into_bytes())
+        }
+    }
 }

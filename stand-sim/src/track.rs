@@ -16,6 +16,13 @@ use crate::error::TrackError;
 use crate::visitor::VisitorMotion;
 use crate::world::WorldConfig;
 
+/// The largest coordinate a track may hold, metres (a scene is well within
+/// a kilometre).
+pub const MAX_TRACK_COORDINATE: f64 = 1000.0;
+
+/// The largest time a track may hold, seconds (about 11.6 days).
+pub const MAX_TRACK_TIME: f64 = 1.0e6;
+
 /// One sample of a track.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TrackSample {
@@ -109,7 +116,21 @@ impl Track {
     }
 
     /// Parses `t,x,y` CSV text; `file` names it in errors.
+    ///
+    /// CRLF and CR-only line ends count as one line each (the csv crate
+    /// alone would number CRLF rows one short). Coordinates beyond
+    /// [`MAX_TRACK_COORDINATE`] metres and times beyond [`MAX_TRACK_TIME`]
+    /// seconds are refused: no scene is that large, and such values would
+    /// overflow the simulation to infinity.
     pub fn from_csv_str(file: &str, text: &str) -> Result<Self, TrackError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let normalized;
+        let text = if text.contains('\r') {
+            normalized = text.replace("\r\n", "\n").replace('\r', "\n");
+            normalized.as_str()
+        } else {
+            text
+        };
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .flexible(true)
@@ -161,6 +182,23 @@ impl Track {
                         column: index + 1,
                         name: name.to_string(),
                         reason: format!("{value} is not finite"),
+                    });
+                }
+                let limit = if name == "t" {
+                    MAX_TRACK_TIME
+                } else {
+                    MAX_TRACK_COORDINATE
+                };
+                if value.abs() > limit {
+                    return Err(TrackError::BadValue {
+                        file: file.to_string(),
+                        row,
+                        column: index + 1,
+                        name: name.to_string(),
+                        reason: format!(
+                            "`{cell}` is beyond ±{limit} {} (not a plausible walk)",
+                            if name == "t" { "s" } else { "m" }
+                        ),
                     });
                 }
                 *slot = value;

@@ -29,8 +29,8 @@ pub struct Args {
     /// Seed of the visitor, the demonstrator and the capture noise.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Where to write the demonstration CSV.
-    #[arg(short, long, value_name = "DEMO.csv")]
+    /// Where to write the demonstration: `.csv` or `.json` (by extension).
+    #[arg(short, long, value_name = "DEMO.csv|DEMO.json")]
     pub output: PathBuf,
     /// Also write the ground-truth labels (CSV `t,resource,primitive,target`).
     #[arg(long, value_name = "LABELS.csv")]
@@ -95,6 +95,7 @@ pub fn record(
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<()> {
+    let format = output::demo_format(&args.output)?;
     let library = input::library(args.library.as_deref())?;
     let program = input::script(&args.script, &library)?;
     let mut setup = DemonstratorSetup::beside_stand(&WorldConfig::default());
@@ -105,7 +106,8 @@ pub fn run(args: &Args) -> Result<()> {
         setup.pace = pace;
     }
     let rec = record(&program, &args.visitor, &setup, args.seed)?;
-    output::write_atomic(&args.output, rec.mocap.to_csv_string().as_bytes())?;
+    let bytes = output::demonstration_bytes(&args.output, format, &rec.mocap)?;
+    output::write_atomic(&args.output, &bytes)?;
     if let Some(labels) = &args.labels {
         output::write_atomic(labels, rec.labels_csv_string().as_bytes())?;
     }
