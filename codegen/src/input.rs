@@ -196,12 +196,15 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
     compile(&path.display().to_string(), &text, library)
 }
 
-/// Loads a demonstration (CSV, JSON or C3D by extension).
+/// Loads a demonstration (CSV, JSON or C3D by extension) and checks that it
+/// is plausible for the stand scenario ([`demo::check_plausible`]).
 pub fn demonstration(path: &Path) -> Result<Demonstration> {
     let format = demo::Format::from_path(path).map_err(|e| CliError::input(e.to_string()))?;
     let bytes = read_bytes(path)?;
-    demo::load_bytes(path, format, &bytes, &LoadOptions::default())
-        .map_err(|e| CliError::input(e.to_string()))
+    let d = demo::load_bytes(path, format, &bytes, &LoadOptions::default())
+        .map_err(|e| CliError::input(e.to_string()))?;
+    demo::check_plausible(&d).map_err(|e| CliError::input(e.with_path(path).to_string()))?;
+    Ok(d)
 }
 
 /// The visitor of a scenario: one of the paper's three behaviors, or a

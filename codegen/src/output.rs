@@ -445,7 +445,11 @@ pub fn demonstration_bytes(
                     "stand": pair(r[10], r[11]),
                 });
                 out.push_str(&frame.to_string());
-                out.push_str(if i + 1 < mocap.rows.len() { ",\n" } else { "\n" });
+                out.push_str(if i + 1 < mocap.rows.len() {
+                    ",\n"
+                } else {
+                    "\n"
+                });
             }
             out.push_str("]}\n");
             Ok(out.into_bytes())

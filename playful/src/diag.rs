@@ -127,12 +127,7 @@ fn render_snippet(out: &mut String, source: &Source, span: Span) {
     let width = source
         .text
         .get(span.start..span.end.max(span.start))
-        .map(|s| {
-            s.chars()
-                .take(available)
-                .take_while(|c| *c != '\n')
-                .count()
-        })
+        .map(|s| s.chars().take(available).take_while(|c| *c != '\n').count())
         .unwrap_or(1)
         .clamp(1, available);
     let lead: String = prefix

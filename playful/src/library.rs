@@ -392,12 +392,30 @@ impl LibraryReader {
         {
             let lib = &r.lib;
             let groups: [(&mut dyn Iterator<Item = &str>, fn(usize) -> NameKind); 6] = [
-                (&mut lib.resources.iter().map(|d| d.name.as_str()), NameKind::Resource),
-                (&mut lib.targets.iter().map(|d| d.name.as_str()), NameKind::Target),
-                (&mut lib.motors.iter().map(|d| d.name.as_str()), NameKind::Motor),
-                (&mut lib.sensors.iter().map(|d| d.name.as_str()), NameKind::Sensor),
-                (&mut lib.evaluations.iter().map(|d| d.name.as_str()), NameKind::Evaluation),
-                (&mut lib.features.iter().map(|d| d.name.as_str()), NameKind::Feature),
+                (
+                    &mut lib.resources.iter().map(|d| d.name.as_str()),
+                    NameKind::Resource,
+                ),
+                (
+                    &mut lib.targets.iter().map(|d| d.name.as_str()),
+                    NameKind::Target,
+                ),
+                (
+                    &mut lib.motors.iter().map(|d| d.name.as_str()),
+                    NameKind::Motor,
+                ),
+                (
+                    &mut lib.sensors.iter().map(|d| d.name.as_str()),
+                    NameKind::Sensor,
+                ),
+                (
+                    &mut lib.evaluations.iter().map(|d| d.name.as_str()),
+                    NameKind::Evaluation,
+                ),
+                (
+                    &mut lib.features.iter().map(|d| d.name.as_str()),
+                    NameKind::Feature,
+                ),
             ];
             for (names, kind) in groups {
                 for (i, n) in names.enumerate() {
@@ -529,7 +547,8 @@ impl LibraryReader {
                     self.lib.resources.push(d)
                 }
                 Kind::Target => {
-                    self.target_ix.insert(d.name.clone(), self.lib.targets.len());
+                    self.target_ix
+                        .insert(d.name.clone(), self.lib.targets.len());
                     self.lib.targets.push(d)
                 }
                 Kind::Feature => self.lib.features.push(d),

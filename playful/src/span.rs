@@ -100,9 +100,7 @@ impl Source {
         let Some(&start) = starts.get(line.saturating_sub(1)) else {
             return "";
         };
-        let end = starts
-            .get(line)
-            .map_or(self.text.len(), |&next| next - 1);
+        let end = starts.get(line).map_or(self.text.len(), |&next| next - 1);
         let l = self.text.get(start..end).unwrap_or("");
         l.strip_suffix('\r').unwrap_or(l)
     }

@@ -16,7 +16,9 @@ fn bad_script(n: usize) -> String {
 fn big_library(n: usize) -> String {
     let mut s = String::from("robot big\n");
     for i in 0..n / 3 {
-        s.push_str(&format!("resource r{i}\ntarget t{i}\nmotor m{i} on r{i} targeted\n"));
+        s.push_str(&format!(
+            "resource r{i}\ntarget t{i}\nmotor m{i} on r{i} targeted\n"
+        ));
     }
     s
 }
@@ -57,7 +59,10 @@ fn read_library(text: &str, errors: usize) -> Duration {
 fn assert_linear(what: &str, small: Duration, large: Duration) {
     eprintln!("{what}: small in {small:?}, 10x in {large:?}");
     let ratio = large.as_secs_f64() / small.as_secs_f64().max(1e-4);
-    assert!(ratio < 40.0, "{what}: 10x the input took {ratio:.1}x the time");
+    assert!(
+        ratio < 40.0,
+        "{what}: 10x the input took {ratio:.1}x the time"
+    );
 }
 
 #[test]

@@ -69,11 +69,38 @@ pub fn learn(
         .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
 }
 
-/// The report as pretty JSON.
-pub fn report_json(learned: &Learned) -> Result<String> {
-    serde_json::to_string_pretty(&learned.report)
+/// The report as pretty JSON, with a `warnings` list.
+pub fn report_json_with(learned: &Learned, warnings: &[String]) -> Result<String> {
+    let err = |e: serde_json::Error| CliError::input(format!("cannot serialize the report: {e}"));
+    let mut value = serde_json::to_value(&learned.report).map_err(err)?;
+    if let Some(map) = value.as_object_mut() {
+        map.insert("warnings".to_string(), serde_json::json!(warnings));
+    }
+    serde_json::to_string_pretty(&value)
         .map(|s| s + "\n")
-        .map_err(|e| CliError::input(format!("cannot serialize the report: {e}")))
+        .map_err(err)
+}
+
+/// A fit below this is reported as a warning.
+pub const LOW_FIT: f64 = 0.5;
+
+/// Warnings about a learned script that is probably not what the user
+/// wants: nothing learned, or a low fit.
+pub fn warnings(learned: &Learned) -> Vec<String> {
+    let mut out = Vec::new();
+    if learned.report.associations.is_empty() {
+        out.push(
+            "nothing was learned: no association was detected in the demonstration (the script is empty)"
+                .to_string(),
+        );
+    } else if !(learned.report.fit >= LOW_FIT) {
+        out.push(format!(
+            "low fit: the script commands what was detected on only {:.1}% of the frames (below {:.0}%)",
+            100.0 * learned.report.fit,
+            100.0 * LOW_FIT
+        ));
+    }
+    out
 }
 
 fn learn_file(
@@ -85,7 +112,13 @@ fn learn_file(
     let demo = input::demonstration(demo_path)?;
     let name = demo_path.display().to_string();
     let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
-    let json = report.map(|_| report_json(&learned)).transpose()?;
+    let warnings = warnings(&learned);
+    for w in &warnings {
+        note!("{name}: warning: {w}");
+    }
+    let json = report
+        .map(|_| report_json_with(&learned, &warnings))
+        .transpose()?;
     output::write_atomic(script, learned.text.as_bytes())?;
     if let (Some(path), Some(json)) = (report, json) {
         output::write_atomic(path, json.as_bytes())?;

@@ -334,6 +334,16 @@ pub enum DemoError {
         message: String,
     },
 
+    /// The demonstration parses but is not plausible for the stand
+    /// scenario (see [`check_plausible`](super::check_plausible)).
+    #[error("{loc}implausible demonstration: {message}")]
+    Implausible {
+        /// Where.
+        loc: Box<Location>,
+        /// What is implausible, and the limit.
+        message: String,
+    },
+
     /// The C3D file is malformed or unusable.
     #[error("{loc}invalid C3D: {message}")]
     C3d {
@@ -375,6 +385,7 @@ impl DemoError {
             | DemoError::Json { loc, .. }
             | DemoError::Csv { loc, .. }
             | DemoError::C3d { loc, .. }
+            | DemoError::Implausible { loc, .. }
             | DemoError::UnsupportedFormat { loc, .. } => loc,
         }
     }
@@ -399,6 +410,7 @@ impl DemoError {
             | DemoError::Json { loc, .. }
             | DemoError::Csv { loc, .. }
             | DemoError::C3d { loc, .. }
+            | DemoError::Implausible { loc, .. }
             | DemoError::UnsupportedFormat { loc, .. } => loc,
         }
     }

@@ -7,6 +7,7 @@ mod frame;
 mod gaps;
 mod json;
 mod load;
+mod plausible;
 
 pub use self::c3d::{edit_distance, read_c3d, MarkerMap, YawMarkers};
 pub use self::csv::{read_csv, save_csv, VERSION_TAG};
@@ -19,3 +20,4 @@ pub use json::{read_json, save_json, SCHEMA_NAME};
 pub use load::{
     check_writable, flat_values, load, load_bytes, Format, LoadOptions, MAX_FILE_BYTES,
 };
+pub use plausible::{check_plausible, check_plausible_with, Plausibility};
