@@ -183,7 +183,7 @@ fn read_table(text: &str, source: String) -> Result<RawTable, DemoError> {
                     format!(
                         "{counts}: field {} (`{}`) has no header column",
                         header.len() + 1,
-                        record.get(header.len()).unwrap_or("")
+                        clip(record.get(header.len()).unwrap_or(""))
                     ),
                 ),
             };
@@ -232,11 +232,11 @@ fn parse_cell(cell: &str, row: Row, column: &str) -> Result<Option<f64>, DemoErr
         Ok(v) if v.is_finite() => Ok(Some(v)),
         Ok(_) => Err(DemoError::NonFinite {
             loc: Box::new(Location::cell(row, column)),
-            value: cell.to_string(),
+            value: clip(cell),
         }),
         Err(_) => Err(DemoError::NotANumber {
             loc: Box::new(Location::cell(row, column)),
-            value: cell.to_string(),
+            value: clip(cell),
         }),
     }
 }
