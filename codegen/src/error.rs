@@ -12,7 +12,9 @@ use std::path::Path;
 /// The exit-status paragraph of every `--help`.
 pub const EXIT_HELP: &str = "Exit status: 0 on success, 1 for bad input (scripts, libraries, \
 demonstrations, tracks, reports: the message names the file and line/row and column) or a failed \
-output, 2 for bad usage. Outputs are written atomically: a failing step leaves earlier files untouched.";
+output, 2 for bad usage. A command's outputs are committed together once it has succeeded (a failing command \
+leaves every earlier file as it was), and never over one of its inputs. Input files larger than 256 MiB are \
+refused; --max-input-bytes BYTES (suffixes K, M, G; anywhere on the command line) raises the limit.";
 
 /// Exit status for bad input or a failed step.
 pub const EXIT_INPUT: i32 = 1;

@@ -68,10 +68,39 @@ struct Cli {
     command: Option<Command>,
     #[command(flatten)]
     main: cmd::main_job::Args,
-    /// The largest input file read, bytes (scripts, libraries,
-    /// demonstrations, tracks, reports); suffixes K, M, G (powers of 1024).
-    #[arg(long, global = true, value_name = "BYTES", value_parser = parse_bytes, default_value = "256M")]
-    max_input_bytes: u64,
+}
+
+/// Takes `--max-input-bytes BYTES` (or `=BYTES`) out of the arguments,
+/// wherever it stands before a `--`, so that every subcommand accepts it
+/// without declaring it. Returns the other arguments and the limit.
+fn take_max_input(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> std::result::Result<(Vec<std::ffi::OsString>, Option<u64>), String> {
+    const FLAG: &str = "--max-input-bytes";
+    let mut rest = Vec::new();
+    let mut limit = None;
+    let mut args = args.peekable();
+    while let Some(a) = args.next() {
+        let text = a.to_string_lossy();
+        if text == "--" {
+            rest.push(a);
+            rest.extend(args);
+            break;
+        }
+        let value = if text == FLAG {
+            match args.next() {
+                Some(v) => v.to_string_lossy().into_owned(),
+                None => return Err(format!("{FLAG} needs a value (e.g. {FLAG} 1G)")),
+            }
+        } else if let Some(v) = text.strip_prefix("--max-input-bytes=") {
+            v.to_string()
+        } else {
+            rest.push(a);
+            continue;
+        };
+        limit = Some(parse_bytes(&value).map_err(|e| format!("invalid value for {FLAG}: {e}"))?);
+    }
+    Ok((rest, limit))
 }
 
 /// clap value parser for `--max-input-bytes`: a number with an optional
@@ -109,7 +138,15 @@ fn main() -> ExitCode {
     std::panic::set_hook(Box::new(|info| {
         output::eprint(&format!("error: internal error: {info}\n"));
     }));
-    let cli = match Cli::try_parse() {
+    let (args, limit) = match take_max_input(std::env::args_os()) {
+        Ok(x) => x,
+        Err(e) => {
+            note!("error: {e}");
+            return ExitCode::from(error::EXIT_USAGE as u8);
+        }
+    };
+    input::set_max_input_bytes(limit.unwrap_or(input::DEFAULT_MAX_INPUT_BYTES));
+    let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) => {
             // --help and --version go to standard output (status 0), usage
@@ -122,7 +159,6 @@ fn main() -> ExitCode {
             };
         }
     };
-    input::set_max_input_bytes(cli.max_input_bytes);
     let result = match cli.command {
         None => cmd::main_job::run(&cli.main),
         Some(Command::Learn(a)) => cmd::learn::run(&a),

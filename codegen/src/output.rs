@@ -152,8 +152,9 @@ fn queue() -> MutexGuard<'static, Vec<Pending>> {
     QUEUE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Refuses `dest` when it is one of the command's inputs.
-fn check_not_input(dest: &Path) -> Result<()> {
+/// Refuses `dest` when it is one of the command's inputs (read so far);
+/// [`commit_all`] checks again against every input.
+pub fn check_not_input(dest: &Path) -> Result<()> {
     if let Some(input) = input::is_input(dest) {
         return Err(CliError::input(format!(
             "{}: refusing to write: this file is an input of the command ({}); choose another output",
@@ -388,7 +389,8 @@ pub enum DemoFormat {
     Json,
 }
 
-/// The format `path` asks for; any other extension is refused (usage).
+/// The format `path` asks for; any other extension is refused (usage). A
+/// device or FIFO without an extension gets CSV.
 pub fn demo_format(path: &Path) -> Result<DemoFormat> {
     let ext = path
         .extension()
@@ -397,6 +399,8 @@ pub fn demo_format(path: &Path) -> Result<DemoFormat> {
     match ext.as_str() {
         "csv" => Ok(DemoFormat::Csv),
         "json" => Ok(DemoFormat::Json),
+        // A device or FIFO (`/dev/null`, `/dev/stdout`) gets CSV.
+        "" if matches!(classify(path), Ok((_, DestKind::WriteThrough))) => Ok(DemoFormat::Csv),
         _ => Err(CliError::usage(format!(
             "-o {}: a demonstration is written as .csv or .json (the extension picks the format), not `.{ext}`",
             path.display()

@@ -114,12 +114,12 @@ fn schema_and_version_are_checked() {
     let text = doc(&[frame_json("0.0", "null")]).replace("\"version\":1", "\"version\":2");
     assert_eq!(
         err(&text),
-        "demo.json: unsupported schema version '2' (this build reads version 1)"
+        "demo.json:1:32: unsupported schema version '2' (this build reads version 1)"
     );
     let text = doc(&[]).replace("lrpd-demonstration", "something-else");
     assert_eq!(
         err(&text),
-        "demo.json: not an LRPD demonstration: schema is 'something-else', expected \
+        "demo.json:1:2: not an LRPD demonstration: schema is 'something-else', expected \
          'lrpd-demonstration'"
     );
     let message = err("{\"frames\":[]}");

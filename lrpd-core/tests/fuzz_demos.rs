@@ -114,13 +114,11 @@ fn mutate_csv(rng: &mut ChaCha8Rng, text: &str) -> String {
             return String::from_utf8_lossy(&b).into_owned();
         }
         // A byte-order mark, a version line, comments.
-        _ => {
-            match rng.gen_range(0..3) {
-                0 => lines[0] = format!("\u{feff}{}", lines[0]),
-                1 => lines[0] = "# lrpd-demonstration v7".to_string(),
-                _ => lines.insert(rng.gen_range(0..n), "# a comment".to_string()),
-            }
-        }
+        _ => match rng.gen_range(0..3) {
+            0 => lines[0] = format!("\u{feff}{}", lines[0]),
+            1 => lines[0] = "# lrpd-demonstration v7".to_string(),
+            _ => lines.insert(rng.gen_range(0..n), "# a comment".to_string()),
+        },
     }
     lines.join("\n") + "\n"
 }
@@ -140,14 +138,21 @@ fn exercise(result: Result<lrpd_core::demo::Demonstration, DemoError>, case: &st
     match result {
         Ok(d) => {
             assert!(d.frames.len() >= 2);
-            assert!(d.frames.iter().all(|f| f.t.is_finite() && f.d().is_finite()));
+            assert!(d
+                .frames
+                .iter()
+                .all(|f| f.t.is_finite() && f.d().is_finite()));
             true
         }
         Err(e) => {
             let m = e.to_string();
             assert!(located(&e), "unlocated error for {case:?}: {m}");
             assert!(!m.contains("panicked"), "{m}");
-            assert!(m.len() < 2000, "an error echoes too much: {}", &m[..m.len().min(600)]);
+            assert!(
+                m.len() < 2000,
+                "an error echoes too much: {}",
+                &m[..m.len().min(600)]
+            );
             false
         }
     }
@@ -156,7 +161,10 @@ fn exercise(result: Result<lrpd_core::demo::Demonstration, DemoError>, case: &st
 #[test]
 fn ten_thousand_mutated_csv_files() {
     let base = base_csv();
-    assert!(exercise(read_csv(base.as_bytes(), &LoadOptions::default()), "base"));
+    assert!(exercise(
+        read_csv(base.as_bytes(), &LoadOptions::default()),
+        "base"
+    ));
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     let (mut accepted, mut refused) = (0, 0);
     for _ in 0..10_500 {
@@ -187,15 +195,16 @@ fn mutate_json(rng: &mut ChaCha8Rng, text: &str) -> String {
     match rng.gen_range(0..7) {
         0 => {
             let l = rng.gen_range(1..n - 1);
-            let values = ["null", "\"x\"", "1e999", "[]", "{}", "[1]", "-1e308", "true"];
+            let values = [
+                "null", "\"x\"", "1e999", "[]", "{}", "[1]", "-1e308", "true",
+            ];
             let v = values[rng.gen_range(0..values.len())];
             // Replace one number in the line.
             let line = &lines[l];
             let starts: Vec<usize> = line
                 .char_indices()
                 .filter(|(i, c)| {
-                    (c.is_ascii_digit() || *c == '-')
-                        && line[..*i].ends_with([':', '[', ','])
+                    (c.is_ascii_digit() || *c == '-') && line[..*i].ends_with([':', '[', ','])
                 })
                 .map(|(i, _)| i)
                 .collect();
@@ -207,7 +216,14 @@ fn mutate_json(rng: &mut ChaCha8Rng, text: &str) -> String {
             }
         }
         1 => {
-            let keys = ["\"t\"", "\"body\"", "\"hand\"", "\"visitor\"", "\"stand\"", "\"head_yaw\""];
+            let keys = [
+                "\"t\"",
+                "\"body\"",
+                "\"hand\"",
+                "\"visitor\"",
+                "\"stand\"",
+                "\"head_yaw\"",
+            ];
             let k = keys[rng.gen_range(0..keys.len())];
             let l = rng.gen_range(1..n - 1);
             lines[l] = lines[l].replacen(k, "\"zz\"", 1);
@@ -252,7 +268,10 @@ fn mutate_json(rng: &mut ChaCha8Rng, text: &str) -> String {
 #[test]
 fn a_thousand_mutated_json_files() {
     let base = base_json();
-    assert!(exercise(read_json(base.as_bytes(), &LoadOptions::default()), "base"));
+    assert!(exercise(
+        read_json(base.as_bytes(), &LoadOptions::default()),
+        "base"
+    ));
     let mut rng = ChaCha8Rng::seed_from_u64(12);
     let (mut accepted, mut refused) = (0, 0);
     for _ in 0..1_500 {
@@ -300,7 +319,10 @@ fn json_accepts_a_byte_order_mark_and_locates_header_errors() {
     assert!(read_json(bom.as_bytes(), &LoadOptions::default()).is_ok());
     let v2 = base.replacen("\"version\":1", "\"version\":2", 1);
     let e = read_json(v2.as_bytes(), &LoadOptions::default()).expect_err("version");
-    assert!(matches!(e.location().row, Some(Row::Text { line: 1, .. })), "{e}");
+    assert!(
+        matches!(e.location().row, Some(Row::Text { line: 1, .. })),
+        "{e}"
+    );
     let pretty = base.replacen("{\"schema\"", "{\n  \"schema\"", 1).replacen(
         "\"lrpd-demonstration\"",
         "\"other\"",
@@ -332,22 +354,37 @@ fn implausible_demonstrations_are_refused_with_a_reason() {
         let e = check_plausible(&d).expect_err(expect);
         assert!(e.to_string().contains(expect), "{e}");
     };
-    check(&edit(&|_, c| {
-        c[8] = "3".into();
-        c[9] = "1".into();
-    }), "the visitor does not move");
-    check(&edit(&|_, c| c.iter_mut().skip(1).for_each(|v| *v = "0".into())), "does not move");
-    check(&edit(&|i, c| {
-        if i == 40 {
-            c[8] = "0".into();
-            c[9] = "0".into();
-        }
-    }), "dropout written as 0");
-    check(&edit(&|_, c| c[10] = "123456789012".into()), "outside the scene");
+    check(
+        &edit(&|_, c| {
+            c[8] = "3".into();
+            c[9] = "1".into();
+        }),
+        "the visitor does not move",
+    );
+    check(
+        &edit(&|_, c| c.iter_mut().skip(1).for_each(|v| *v = "0".into())),
+        "does not move",
+    );
+    check(
+        &edit(&|i, c| {
+            if i == 40 {
+                c[8] = "0".into();
+                c[9] = "0".into();
+            }
+        }),
+        "dropout written as 0",
+    );
+    check(
+        &edit(&|_, c| c[10] = "123456789012".into()),
+        "outside the scene",
+    );
     // The visitor circles the stand: it moves, but d does not change.
-    check(&edit(&|i, c| {
-        let a = i as f64 * 0.05;
-        c[8] = format!("{}", 4.0 + 2.0 * a.cos());
-        c[9] = format!("{}", 3.0 + 2.0 * a.sin());
-    }), "only spans");
+    check(
+        &edit(&|i, c| {
+            let a = i as f64 * 0.05;
+            c[8] = format!("{}", 4.0 + 2.0 * a.cos());
+            c[9] = format!("{}", 3.0 + 2.0 * a.sin());
+        }),
+        "only spans",
+    );
 }

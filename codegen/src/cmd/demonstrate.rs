@@ -95,9 +95,10 @@ pub fn record(
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<()> {
-    let format = output::demo_format(&args.output)?;
     let library = input::library(args.library.as_deref())?;
     let program = input::script(&args.script, &library)?;
+    output::check_not_input(&args.output)?;
+    let format = output::demo_format(&args.output)?;
     let mut setup = DemonstratorSetup::beside_stand(&WorldConfig::default());
     if let Some(start) = args.start {
         setup.start = start;

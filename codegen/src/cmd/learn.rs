@@ -82,7 +82,7 @@ pub fn report_json_with(learned: &Learned, warnings: &[String]) -> Result<String
 }
 
 /// A fit below this is reported as a warning.
-pub const LOW_FIT: f64 = 0.5;
+pub const LOW_FIT: f64 = 0.7;
 
 /// Warnings about a learned script that is probably not what the user
 /// wants: nothing learned, or a low fit.
