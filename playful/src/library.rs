@@ -306,8 +306,19 @@ struct LibraryReader {
 /// library with many misspellings would otherwise cost quadratic time).
 const MAX_SUGGESTION_CANDIDATES: usize = 512;
 
+/// Records `names` as `kind(index)` in `kinds`, keeping an earlier entry.
+fn index_names<'a>(
+    kinds: &mut HashMap<&'a str, NameKind>,
+    names: impl Iterator<Item = &'a str>,
+    kind: fn(usize) -> NameKind,
+) {
+    for (i, n) in names.enumerate() {
+        kinds.entry(n).or_insert(kind(i));
+    }
+}
+
 /// `did_you_mean` over `candidates`, unless there are too many of them.
-fn suggest_among<'a>(name: &str, candidates: &'a [Decl]) -> Option<String> {
+fn suggest_among(name: &str, candidates: &[Decl]) -> Option<String> {
     if candidates.len() > MAX_SUGGESTION_CANDIDATES {
         return None;
     }
@@ -391,37 +402,37 @@ impl LibraryReader {
         let mut kinds: HashMap<&str, NameKind> = HashMap::new();
         {
             let lib = &r.lib;
-            let groups: [(&mut dyn Iterator<Item = &str>, fn(usize) -> NameKind); 6] = [
-                (
-                    &mut lib.resources.iter().map(|d| d.name.as_str()),
-                    NameKind::Resource,
-                ),
-                (
-                    &mut lib.targets.iter().map(|d| d.name.as_str()),
-                    NameKind::Target,
-                ),
-                (
-                    &mut lib.motors.iter().map(|d| d.name.as_str()),
-                    NameKind::Motor,
-                ),
-                (
-                    &mut lib.sensors.iter().map(|d| d.name.as_str()),
-                    NameKind::Sensor,
-                ),
-                (
-                    &mut lib.evaluations.iter().map(|d| d.name.as_str()),
-                    NameKind::Evaluation,
-                ),
-                (
-                    &mut lib.features.iter().map(|d| d.name.as_str()),
-                    NameKind::Feature,
-                ),
-            ];
-            for (names, kind) in groups {
-                for (i, n) in names.enumerate() {
-                    kinds.entry(n).or_insert(kind(i));
-                }
-            }
+            let k = &mut kinds;
+            index_names(
+                k,
+                lib.resources.iter().map(|d| d.name.as_str()),
+                NameKind::Resource,
+            );
+            index_names(
+                k,
+                lib.targets.iter().map(|d| d.name.as_str()),
+                NameKind::Target,
+            );
+            index_names(
+                k,
+                lib.motors.iter().map(|d| d.name.as_str()),
+                NameKind::Motor,
+            );
+            index_names(
+                k,
+                lib.sensors.iter().map(|d| d.name.as_str()),
+                NameKind::Sensor,
+            );
+            index_names(
+                k,
+                lib.evaluations.iter().map(|d| d.name.as_str()),
+                NameKind::Evaluation,
+            );
+            index_names(
+                k,
+                lib.features.iter().map(|d| d.name.as_str()),
+                NameKind::Feature,
+            );
         }
         let kinds: HashMap<String, NameKind> =
             kinds.into_iter().map(|(k, v)| (k.to_string(), v)).collect();

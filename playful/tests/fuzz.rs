@@ -269,8 +269,7 @@ fn exercise(text: &str, libs: &[Library], stats: &mut [usize; 3]) {
     match parse(text) {
         Err(diags) => {
             assert!(!diags.is_empty());
-            let rendered = playful::diag::render_all(&diags, &source);
-            assert!(rendered.starts_with("fuzz.pf:"), "{rendered}");
+            assert_located(&diags, &source);
             stats[0] += 1;
         }
         Ok(ast) => {
@@ -288,7 +287,7 @@ fn exercise(text: &str, libs: &[Library], stats: &mut [usize; 3]) {
                             (w[0].span.line, w[0].span.col) <= (w[1].span.line, w[1].span.col)
                         });
                         assert!(sorted, "{diags:#?}");
-                        let _ = playful::diag::render_all(&diags, &source);
+                        assert_located(&diags, &source);
                         stats[1] += 1;
                     }
                     Ok(program) => {
@@ -312,7 +311,20 @@ fn exercise_library(text: &str) {
     let source = Source::new("fuzz.pfl", text);
     if let Err(d) = Library::parse(text) {
         assert!(!d.is_empty());
-        let _ = playful::diag::render_all(&d, &source);
+        assert_located(&d, &source);
+    }
+}
+
+/// Every diagnostic renders as `FILE:LINE:COL: error: ...` with a line and
+/// column inside the file (a line past the end is the end-of-file line).
+fn assert_located(diags: &[playful::Diagnostic], source: &Source) {
+    let lines = source.text.split('\n').count().max(1);
+    for d in diags {
+        let r = d.render(source);
+        let head = format!("{}:{}:{}: error: ", source.name, d.span.line, d.span.col);
+        assert!(r.starts_with(&head), "{r}");
+        assert!(d.span.line >= 1 && d.span.line <= lines + 1, "{r}");
+        assert!(d.span.col >= 1, "{r}");
     }
 }
 

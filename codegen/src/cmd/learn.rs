@@ -93,7 +93,7 @@ pub fn warnings(learned: &Learned) -> Vec<String> {
             "nothing was learned: no association was detected in the demonstration (the script is empty)"
                 .to_string(),
         );
-    } else if !(learned.report.fit >= LOW_FIT) {
+    } else if learned.report.fit.is_nan() || learned.report.fit < LOW_FIT {
         out.push(format!(
             "low fit: the script commands what was detected on only {:.1}% of the frames (below {:.0}%)",
             100.0 * learned.report.fit,

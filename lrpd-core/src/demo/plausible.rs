@@ -79,7 +79,7 @@ pub fn check_plausible_with(demo: &Demonstration, limits: &Plausibility) -> Resu
             ("stand_y", f.stand.y),
         ];
         for (name, v) in cells {
-            if !(v.abs() <= limits.max_coordinate) {
+            if v.is_nan() || v.abs() > limits.max_coordinate {
                 return Err(implausible(
                     Some(Row::Frame(i)),
                     Some(name),
@@ -95,7 +95,7 @@ pub fn check_plausible_with(demo: &Demonstration, limits: &Plausibility) -> Resu
         .windows(2)
         .map(|w| nalgebra::distance(&w[0].visitor, &w[1].visitor))
         .sum();
-    if !(travel >= limits.min_visitor_travel) {
+    if travel.is_nan() || travel < limits.min_visitor_travel {
         return Err(implausible(
             None,
             Some("visitor_x"),
@@ -112,7 +112,7 @@ pub fn check_plausible_with(demo: &Demonstration, limits: &Plausibility) -> Resu
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), d| {
             (lo.min(d), hi.max(d))
         });
-    if !(hi - lo >= limits.min_d_range) {
+    if (hi - lo).is_nan() || hi - lo < limits.min_d_range {
         return Err(implausible(
             None,
             None,
