@@ -11,6 +11,7 @@
 //! * records the file's identity, so that [`crate::output`] refuses to
 //!   write over any input of the command.
 
+use std::collections::HashMap;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -40,7 +41,7 @@ pub fn max_input_bytes() -> u64 {
 }
 
 /// A file's identity, to tell whether two paths are the same file.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum FileId {
     /// Device and inode (Unix).
     Inode(u64, u64),
@@ -64,8 +65,9 @@ pub fn file_id(path: &Path) -> Option<FileId> {
     }
 }
 
-/// The inputs the running command has read.
-static INPUTS: Mutex<Vec<(FileId, PathBuf)>> = Mutex::new(Vec::new());
+/// The inputs the running command has read, by identity (a hash map, so
+/// that a directory of many demonstrations costs linear time).
+static INPUTS: Mutex<Option<HashMap<FileId, PathBuf>>> = Mutex::new(None);
 
 /// Records `path` as an input of the running command.
 pub fn register_input(path: &Path) {
@@ -73,9 +75,10 @@ pub fn register_input(path: &Path) {
         return;
     };
     let mut inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
-    if !inputs.iter().any(|(i, _)| *i == id) {
-        inputs.push((id, path.to_path_buf()));
-    }
+    inputs
+        .get_or_insert_with(HashMap::new)
+        .entry(id)
+        .or_insert_with(|| path.to_path_buf());
 }
 
 /// The input that `path` is (as a file, not by name), if any. Device files
@@ -87,10 +90,7 @@ pub fn is_input(path: &Path) -> Option<PathBuf> {
     }
     let id = file_id(path)?;
     let inputs = INPUTS.lock().unwrap_or_else(|e| e.into_inner());
-    inputs
-        .iter()
-        .find(|(i, _)| *i == id)
-        .map(|(_, p)| p.clone())
+    inputs.as_ref()?.get(&id).cloned()
 }
 
 /// Reads an input file, bounded by [`max_input_bytes`] (see the module

@@ -288,7 +288,7 @@ fn dest_identity(path: &Path) -> Option<input::FileId> {
 /// `main` once the command has succeeded.
 pub fn commit_all() -> Result<()> {
     let pending = std::mem::take(&mut *queue());
-    let mut seen: Vec<(input::FileId, PathBuf)> = Vec::new();
+    let mut seen: std::collections::HashMap<input::FileId, PathBuf> = Default::default();
     for p in &pending {
         check_not_input(p.dest())?;
         let id = match p {
@@ -296,7 +296,7 @@ pub fn commit_all() -> Result<()> {
             Pending::Through { dest, .. } => dest_identity(dest),
         };
         if let Some(id) = id {
-            if let Some((_, first)) = seen.iter().find(|(i, _)| *i == id) {
+            if let Some(first) = seen.get(&id) {
                 if !matches!(p, Pending::Through { .. }) {
                     return Err(CliError::input(format!(
                         "{}: refusing to write: the command also writes this file as {}; give each output its own file",
@@ -305,7 +305,7 @@ pub fn commit_all() -> Result<()> {
                     )));
                 }
             }
-            seen.push((id, p.dest().to_path_buf()));
+            seen.entry(id).or_insert_with(|| p.dest().to_path_buf());
         }
     }
     let mut throughs = Vec::new();

@@ -190,6 +190,15 @@ pub fn run(args: &Args) -> Result<()> {
             args.demo.display()
         )));
     }
+    if let Some(r) = &args.report {
+        // Reports in the input folder would be read as demonstrations next time.
+        if r.is_dir() && input::file_id(r) == input::file_id(&args.demo) {
+            return Err(CliError::input(format!(
+                "--report {}: refusing to write reports into the folder of demonstrations, which is an input of the command (they would be read as demonstrations next time); choose another directory",
+                r.display()
+            )));
+        }
+    }
     output::ensure_dir(&args.output)?;
     if let Some(r) = &args.report {
         output::ensure_dir(r)?;
