@@ -75,6 +75,7 @@ pub fn check(script: &Script, library: &Library) -> Result<Program, Vec<Diagnost
         lib: library,
         script,
         errors: Vec::new(),
+        callee_suggestions: HashMap::new(),
         branch_index: HashMap::new(),
         arg_sets: vec![Vec::new()],
         nodes: Vec::new(),
@@ -133,6 +134,9 @@ struct Checker<'a> {
     too_deep: bool,
     /// The branches whose bodies are being expanded (innermost last).
     expanding: Vec<usize>,
+    /// "Did you mean" for each unknown callee name seen so far (a script
+    /// repeating one misspelling costs one search).
+    callee_suggestions: HashMap<String, Option<String>>,
 }
 
 /// What a statement's name resolves to.
@@ -360,9 +364,16 @@ impl<'a> Checker<'a> {
                 Err(())
             }
             None => {
-                let mut cands = lib.primitive_names();
-                cands.extend(self.script.branches.iter().map(|b| b.name.name.as_str()));
-                let help = suggest::did_you_mean(name, cands);
+                let script = self.script;
+                let help = self
+                    .callee_suggestions
+                    .entry(name.clone())
+                    .or_insert_with(|| {
+                        let mut cands = lib.primitive_names();
+                        cands.extend(script.branches.iter().map(|b| b.name.name.as_str()));
+                        suggest::did_you_mean(name, cands)
+                    })
+                    .clone();
                 self.err(
                     Diagnostic::error(s.name.span, format!("unknown primitive or branch `{name}`"))
                         .maybe_help(help),
