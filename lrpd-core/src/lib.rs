@@ -6,7 +6,6 @@
 //! ```
 
 pub mod activation;
-pub mod compare;
 pub mod demo;
 pub mod evaluate;
 pub mod factor;
@@ -16,4 +15,4 @@ pub mod inverse;
 pub mod learn;
 pub mod report;
 
-pub use learn::{learn, learn_with, LearnError, LearnOptions, Learned};
+pub use learn::{learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned};

@@ -8,11 +8,15 @@
 //! * [`track`], [`eth_ucy`]: recorded visitor tracks (CSV, ETH/UCY files).
 //! * [`body`]: holonomic base, head and left arm with their limits.
 //! * [`control`]: typed motor commands and one controller per primitive.
-//! * [`human`]: a human demonstrator's reaction delay and imperfect control.
+//! * [`human`]: the ideal human demonstrator's reaction delay and imperfect control.
+//! * [`person`]: the realistic human demonstrator (perception, per-switch
+//!   reactions, human walking, turning, gaze, arm and gait).
+//! * [`pedestrian`]: a realistic pedestrian visitor.
 //! * [`sim`]: the loop, [`sim::Policy`], [`sim::Trajectory`].
 //! * [`drive`]: Playful scripts (reference interpreter) as policies.
 //! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts.
-//! * [`metrics`]: open- and closed-loop agreement of a learned script with the truth.
+//! * [`fidelity`]: how well a learned script reproduces the truth: structure,
+//!   boundaries, open-loop agreement, closed-loop behavior and command agreement.
 //! * [`nodes`]: the paper's added safety and default nodes around any policy.
 //! * [`strategy`]: the paper's two demonstrators as hand-written policies.
 //! * [`record`](mod@record): motion capture (noise, dropouts), mocap and label CSVs.
@@ -39,9 +43,12 @@ pub mod control;
 pub mod drive;
 pub mod error;
 pub mod eth_ucy;
+pub mod fidelity;
+pub mod harness;
 pub mod human;
-pub mod metrics;
 pub mod nodes;
+pub mod pedestrian;
+pub mod person;
 pub mod plot;
 pub mod record;
 pub mod scenario;
@@ -57,10 +64,13 @@ pub use control::{
 };
 pub use error::{ConfigError, OutputError, PlotError, TrackError};
 pub use human::{HumanModel, Imperfection};
+pub use pedestrian::{Pedestrian, PedestrianParams};
+pub use person::{PersonRun, PersonTraits};
 pub use plot::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown};
 pub use record::{
     record, LabelRow, MocapNoise, MocapTable, Recording, LABEL_COLUMNS, MOCAP_COLUMNS,
 };
+pub use scenario::HumanKind;
 pub use sim::{simulate, AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory};
 pub use strategy::{Demonstrator1, Demonstrator2};
 pub use track::{Placement, Track, TrackSample, TrackVisitor};
