@@ -331,7 +331,9 @@ fn parsimonious(
     };
     let (mut best, mut labelling, mut used) = full(&allowed);
     loop {
-        let mut improved: Option<(f64, Vec<usize>, Vec<bool>, Vec<bool>)> = None;
+        // The best improvement found in this pass, as built below.
+        type Candidate = (f64, Vec<usize>, Vec<bool>, Vec<bool>);
+        let mut improved: Option<Candidate> = None;
         for l in 0..labels {
             if l == idle || !used[l] {
                 continue;
@@ -363,7 +365,7 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     let finite = d.iter().filter(|x| x.is_finite());
     let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
     let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-    if !(lo.is_finite() && hi.is_finite()) || ev.path.is_empty() || !(dt > 0.0) {
+    if !(lo.is_finite() && hi.is_finite()) || ev.path.is_empty() || dt.is_nan() || dt <= 0.0 {
         return Segmentation {
             delay_s: 0.0,
             domains: vec![None; ev.k],
