@@ -33,8 +33,8 @@ pub struct Args {
     /// Seed of the visitor, the demonstrator and the capture noise.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Where to write the demonstration CSV.
-    #[arg(short, long, value_name = "DEMO.csv")]
+    /// Where to write the demonstration: `.csv` or `.json` (by extension).
+    #[arg(short, long, value_name = "DEMO.csv|DEMO.json")]
     pub output: PathBuf,
     /// Also write the ground-truth labels (CSV `t,resource,primitive,target`).
     #[arg(long, value_name = "LABELS.csv")]
@@ -112,6 +112,8 @@ pub fn record(
 pub fn run(args: &Args) -> Result<()> {
     let library = input::library(args.library.as_deref())?;
     let program = input::script(&args.script, &library)?;
+    output::check_not_input(&args.output)?;
+    let format = output::demo_format(&args.output)?;
     let mut setup = default_setup(args.human, &program, &WorldConfig::default(), args.seed)
         .map_err(|e| CliError::input(e.to_string()))?;
     if let Some(start) = args.start {
@@ -121,7 +123,8 @@ pub fn run(args: &Args) -> Result<()> {
         setup.pace = pace;
     }
     let rec = record(args.human, &program, &args.visitor, &setup, args.seed)?;
-    output::write_atomic(&args.output, rec.mocap.to_csv_string().as_bytes())?;
+    let bytes = output::demonstration_bytes(&args.output, format, &rec.mocap)?;
+    output::write_atomic(&args.output, &bytes)?;
     if let Some(labels) = &args.labels {
         output::write_atomic(labels, rec.labels_csv_string().as_bytes())?;
     }

@@ -78,11 +78,38 @@ pub fn learn(
     learned.map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
 }
 
-/// The report as pretty JSON.
-pub fn report_json(learned: &Learned) -> Result<String> {
-    serde_json::to_string_pretty(&learned.report)
+/// The report as pretty JSON, with a `warnings` list.
+pub fn report_json_with(learned: &Learned, warnings: &[String]) -> Result<String> {
+    let err = |e: serde_json::Error| CliError::input(format!("cannot serialize the report: {e}"));
+    let mut value = serde_json::to_value(&learned.report).map_err(err)?;
+    if let Some(map) = value.as_object_mut() {
+        map.insert("warnings".to_string(), serde_json::json!(warnings));
+    }
+    serde_json::to_string_pretty(&value)
         .map(|s| s + "\n")
-        .map_err(|e| CliError::input(format!("cannot serialize the report: {e}")))
+        .map_err(err)
+}
+
+/// A fit below this is reported as a warning.
+pub const LOW_FIT: f64 = 0.7;
+
+/// Warnings about a learned script that is probably not what the user
+/// wants: nothing learned, or a low fit.
+pub fn warnings(learned: &Learned) -> Vec<String> {
+    let mut out = Vec::new();
+    if learned.report.associations.is_empty() {
+        out.push(
+            "nothing was learned: no association was detected in the demonstration (the script is empty)"
+                .to_string(),
+        );
+    } else if learned.report.fit.is_nan() || learned.report.fit < LOW_FIT {
+        out.push(format!(
+            "low fit: the script commands what was detected on only {:.1}% of the frames (below {:.0}%)",
+            100.0 * learned.report.fit,
+            100.0 * LOW_FIT
+        ));
+    }
+    out
 }
 
 fn learn_file(
@@ -94,7 +121,13 @@ fn learn_file(
     let demo = input::demonstration(demo_path)?;
     let name = demo_path.display().to_string();
     let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
-    let json = report.map(|_| report_json(&learned)).transpose()?;
+    let warnings = warnings(&learned);
+    for w in &warnings {
+        note!("{name}: warning: {w}");
+    }
+    let json = report
+        .map(|_| report_json_with(&learned, &warnings))
+        .transpose()?;
     output::write_atomic(script, learned.text.as_bytes())?;
     if let (Some(path), Some(json)) = (report, json) {
         output::write_atomic(path, json.as_bytes())?;
@@ -137,7 +170,7 @@ pub fn run(args: &Args) -> Result<()> {
     if !args.demo.is_dir() {
         let learned = learn_file(&args.demo, &args.output, args.report.as_deref(), args)?;
         say_raw!("{}", learned.text);
-        eprintln!(
+        note!(
             "wrote {} (fit {:.1}%)",
             args.output.display(),
             100.0 * learned.report.fit
@@ -153,7 +186,7 @@ pub fn run(args: &Args) -> Result<()> {
     files.retain(|f| {
         let labels = is_label_file(f);
         if labels {
-            eprintln!(
+            note!(
                 "skipping {}: a label file, not a demonstration",
                 f.display()
             );
@@ -166,9 +199,33 @@ pub fn run(args: &Args) -> Result<()> {
             args.demo.display()
         )));
     }
+    if let Some(r) = &args.report {
+        // Reports in the input folder would be read as demonstrations next time.
+        if r.is_dir() && input::file_id(r) == input::file_id(&args.demo) {
+            return Err(CliError::input(format!(
+                "--report {}: refusing to write reports into the folder of demonstrations, which is an input of the command (they would be read as demonstrations next time); choose another directory",
+                r.display()
+            )));
+        }
+    }
     output::ensure_dir(&args.output)?;
     if let Some(r) = &args.report {
         output::ensure_dir(r)?;
+    }
+    // Two inputs with one stem (`a.csv`, `a.c3d`) would write one `a.pf`.
+    let mut by_stem: std::collections::HashMap<String, &PathBuf> = Default::default();
+    for f in &files {
+        let stem = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if let Some(first) = by_stem.insert(stem.clone(), f) {
+            return Err(CliError::input(format!(
+                "{} and {} would both be learned into {stem}.pf; rename one of them",
+                first.display(),
+                f.display()
+            )));
+        }
     }
     let mut progress = Progress::new(files.len());
     let mut failures = Vec::new();
@@ -204,7 +261,7 @@ pub fn run(args: &Args) -> Result<()> {
         Ok(())
     } else {
         Err(CliError::input(format!(
-            "{} of {} demonstrations failed",
+            "{} of {} demonstrations failed; nothing was written",
             failures.len(),
             files.len()
         )))
