@@ -38,7 +38,8 @@ run() {
   [ -n "$extra" ] && trace_args+=($extra)
   [ -n "$truths" ] && trace_args+=(--true "$truths")
   "$codegen" trace "$script" --sweep "$sweep" -o "$out.want.csv" "${trace_args[@]}" "$@"
-  awk -F, 'NR > 1 && !seen[$1]++ { print $2 }' "$out.want.csv" >"$out.values"
+  # An empty value cell is a NaN (unknown) feature.
+  awk -F, 'NR > 1 && !seen[$1]++ { print ($2 == "" ? "NaN" : $2) }' "$out.want.csv" >"$out.values"
   if "$work/harness" "$out.xml" "$feature" ${truths:+"$truths"} <"$out.values" >"$out.got.csv" &&
     cmp -s "$out.want.csv" "$out.got.csv"; then
     ticks=$((ticks + $(wc -l <"$out.values")))

@@ -245,8 +245,9 @@ int main(int argc, char** argv)
       for(size_t r = 0; r < resources.size(); r++)
       {
         const std::string& c = g_commands[r];
-        std::cout << tick << "," << line << "," << resources[r] << ","
-                  << (c.empty() ? std::string(",") : c) << "\n";
+        // A NaN feature is an empty cell, as `codegen trace` writes it.
+        std::cout << tick << "," << (std::isnan(v) ? std::string() : line) << ","
+                  << resources[r] << "," << (c.empty() ? std::string(",") : c) << "\n";
       }
       tick++;
     }

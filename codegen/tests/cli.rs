@@ -728,3 +728,112 @@ fn trace_dumps_replay_as_timelines_and_bad_dumps_point_at_line_and_column() {
     assert!(stderr(&o).contains("bad.json:2:"), "{}", stderr(&o));
     assert!(!dir.path().join("x.svg").exists());
 }
+
+/// `learn A B -o S.pf`: one script from pooled demonstrations. From beside
+/// the stand demonstrator 1's freeze is invisible (and the learner says it
+/// cannot tell it apart); pooled with one from the entrance it is learned.
+/// A directory pools with --pool; a demonstration of another strategy is
+/// reported as a conflict.
+#[test]
+fn learn_pools_demonstrations_and_reports_conflicts() {
+    let dir = tmp();
+    let pool = dir.path().join("pool");
+    std::fs::create_dir_all(&pool).expect("dir");
+    let beside = pool.join("beside.csv");
+    let entrance = pool.join("entrance.csv");
+    let d1 = scripts("demonstrator1.pf");
+    for (out, extra) in [
+        (&beside, vec![]),
+        (&entrance, vec!["--start", "0.5,2.5,0", "--pace", "0.15"]),
+    ] {
+        let mut a = vec![
+            "demonstrate",
+            s(&d1),
+            "--human",
+            "ideal",
+            "--visitor",
+            "approach",
+            "-o",
+            s(out),
+        ];
+        a.extend(extra);
+        assert_status(&run(&a), 0);
+    }
+    let alone = dir.path().join("alone.pf");
+    let o = run(&["learn", s(&beside), "-o", s(&alone)]);
+    assert_status(&o, 0);
+    assert!(!stdout(&o).contains("go_stop"), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains("cannot tell apart: wheels_translation"),
+        "{}",
+        stderr(&o)
+    );
+    let pooled = dir.path().join("pooled.pf");
+    let report = dir.path().join("pooled.json");
+    let o = run(&[
+        "learn",
+        s(&beside),
+        s(&entrance),
+        "-o",
+        s(&pooled),
+        "--report",
+        s(&report),
+    ]);
+    assert_status(&o, 0);
+    let text = std::fs::read_to_string(&pooled).unwrap_or_default();
+    assert!(text.contains("go_stop, whenever d in"), "{text}");
+    assert!(
+        stderr(&o).contains("2 pooled demonstrations"),
+        "{}",
+        stderr(&o)
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap_or_default()).expect("JSON");
+    assert_eq!(r["demonstrations"], 2);
+    assert_eq!(r["delays"].as_array().map(Vec::len), Some(4));
+    // The directory with --pool gives the same script.
+    let from_dir = dir.path().join("dir.pf");
+    let o = run(&["learn", s(&pool), "--pool", "-o", s(&from_dir)]);
+    assert_status(&o, 0);
+    assert_eq!(std::fs::read_to_string(&from_dir).unwrap_or_default(), text);
+    // Another strategy pooled in: reported.
+    let other = dir.path().join("greeter.csv");
+    assert_status(
+        &run(&[
+            "demonstrate",
+            s(&scripts("greeter.pf")),
+            "--human",
+            "ideal",
+            "--visitor",
+            "approach",
+            "-o",
+            s(&other),
+        ]),
+        0,
+    );
+    let o = run(&[
+        "learn",
+        s(&beside),
+        s(&entrance),
+        s(&other),
+        "-o",
+        s(&dir.path().join("mixed.pf")),
+    ]);
+    assert_status(&o, 0);
+    assert!(
+        stderr(&o).contains("conflicts with the pooled script"),
+        "{}",
+        stderr(&o)
+    );
+    // Pooling needs the segmentation.
+    let o = run(&[
+        "learn",
+        s(&beside),
+        s(&entrance),
+        "--classifier",
+        "tree",
+        "-o",
+        s(&dir.path().join("t.pf")),
+    ]);
+    assert_status(&o, 2);
+}

@@ -38,7 +38,7 @@
 //! resource,0,wheels_rotation        resource,INDEX,NAME          (one per library resource)
 //! node,3,turn_toward,visitor,0,2    node,INDEX,NAME,TARGET,RESOURCE,PARENT (empty when none)
 //! tick,0                            tick,N                       (a tick begins; N counts from 0)
-//! f,0,5.5                           f,FEATURE,VALUE              (NaN, inf, -inf allowed)
+//! f,0,5.5                           f,FEATURE,VALUE              (empty: not finite, unknown)
 //! a,3,1                             a,NODE,0|1                   (activation)
 //! w,0,3,1                           w,RESOURCE,NODE,0|1          (winner, empty NODE: free; changed)
 //! ```
@@ -383,6 +383,9 @@ pub fn write_header<W: Write>(names: &Names<'_>, out: &mut W) -> fmt::Result {
 pub fn write_event<W: Write>(e: &Event, out: &mut W) -> fmt::Result {
     match *e {
         Event::Tick(t) => writeln!(out, "tick,{t}"),
+        // A value that is not finite (a NaN feature: unknown) is an empty
+        // cell: a dump never holds a non-finite number.
+        Event::Feature { feature, value } if !value.is_finite() => writeln!(out, "f,{feature},"),
         Event::Feature { feature, value } => writeln!(out, "f,{feature},{value}"),
         Event::Activation { node, active } => writeln!(out, "a,{node},{}", u8::from(active)),
         Event::Winner {
@@ -477,7 +480,7 @@ mod tests {
         let s = core::str::from_utf8(&b.0[..b.1]).unwrap();
         assert_eq!(
             s,
-            "# playful-trace v1\nfeature,0,d\nresource,0,arm\nnode,0,waving,,0,\ntick,0\nf,0,NaN\na,0,0\nw,0,0,0\n"
+            "# playful-trace v1\nfeature,0,d\nresource,0,arm\nnode,0,waving,,0,\ntick,0\nf,0,\na,0,0\nw,0,0,0\n"
         );
     }
 }

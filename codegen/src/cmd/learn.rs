@@ -13,16 +13,25 @@ use crate::error::{CliError, Result};
 use crate::progress::Progress;
 use crate::{input, output};
 
-/// Learns a Playful script from a demonstration.
+/// Learns a Playful script from a demonstration, or one script from
+/// several pooled demonstrations of the same strategy.
 ///
-/// DEMO is a CSV, JSON or C3D file (by extension). When DEMO is a
-/// directory, every demonstration file in it is learned, and -o (and
-/// --report) name directories: `NAME.pf` (and `NAME.json`) per input.
+/// DEMO is a CSV, JSON or C3D file (by extension). Several DEMOs are
+/// pooled: one script is learned from all of them (different visitors,
+/// start poses, people), and demonstrations that disagree with the pooled
+/// script are reported. When DEMO is a directory, every demonstration file
+/// in it is learned on its own, and -o (and --report) name directories:
+/// `NAME.pf` (and `NAME.json`) per input; with --pool the directory's files
+/// are pooled into one script instead.
 #[derive(Debug, Parser)]
 #[command(after_help = crate::error::EXIT_HELP)]
 pub struct Args {
-    /// The demonstration file, or a directory of them.
-    pub demo: PathBuf,
+    /// The demonstration file(s), or a directory of them.
+    #[arg(required = true, num_args = 1..)]
+    pub demo: Vec<PathBuf>,
+    /// Pool the files of a directory into one script.
+    #[arg(long)]
+    pub pool: bool,
     /// Where to write the script (a directory when DEMO is one).
     #[arg(short, long, value_name = "SCRIPT.pf")]
     pub output: PathBuf,
@@ -135,6 +144,118 @@ fn learn_file(
     Ok(learned)
 }
 
+/// What the learner could not identify, and the reaction delays, on stderr.
+fn summary_notes(learned: &Learned) {
+    let delays: Vec<String> = learned
+        .report
+        .delays
+        .iter()
+        .map(|d| format!("{} {:.2} s", d.resource, d.delay_s))
+        .collect();
+    if !delays.is_empty() {
+        note!("reaction delays: {}", delays.join(", "));
+    }
+    for a in &learned.report.ambiguities {
+        note!("cannot tell apart: {}", a.line());
+    }
+}
+
+/// The files of the pooled inputs: the given files, or a directory's
+/// demonstration files (label files skipped), sorted.
+fn pooled_files(args: &Args) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for d in &args.demo {
+        if d.is_dir() {
+            let entries = std::fs::read_dir(d).map_err(|e| CliError::io(d, e))?;
+            let mut found: Vec<PathBuf> = entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| is_demo_file(p) && !is_label_file(p))
+                .collect();
+            found.sort();
+            files.extend(found);
+        } else {
+            files.push(d.clone());
+        }
+    }
+    if files.is_empty() {
+        return Err(CliError::input(
+            "no demonstration files (.csv, .json, .c3d) to pool".to_string(),
+        ));
+    }
+    Ok(files)
+}
+
+/// A pooled demonstration disagrees with the pooled script when the script
+/// it gives alone commands something else on a resource for more than this
+/// share of the pooled range of `d`.
+pub const CONFLICT_BELOW: f64 = 0.8;
+
+/// `learn A B C -o S.pf` (or `learn DIR --pool`): one script from all.
+fn run_pooled(args: &Args) -> Result<()> {
+    if args.classifier != ClassifierKind::Segment {
+        return Err(CliError::usage(
+            "pooling learns with the segmentation (--classifier segment)".to_string(),
+        ));
+    }
+    let files = pooled_files(args)?;
+    let demos = files
+        .iter()
+        .map(|f| input::demonstration(f))
+        .collect::<Result<Vec<_>>>()?;
+    let options = LearnOptions {
+        tolerance: args.tolerance,
+        ..LearnOptions::default()
+    };
+    let library = Library::pepper();
+    let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    let learned = lrpd_core::learn_pooled(&demos, &library, &options)
+        .map_err(|e| CliError::input(format!("{}: cannot learn: {e}", names.join(" + "))))?;
+    let mut warnings = warnings(&learned);
+    // Conflicts: each demonstration alone against the pooled script.
+    let [lo, hi] = learned.report.d_range;
+    let sweep = stand_sim::fidelity::Sweep::over(lo, hi);
+    for (demo, name) in demos.iter().zip(&names) {
+        let Ok(alone) = lrpd_core::learn(demo, &library, &options) else {
+            warnings.push(format!("{name}: cannot be learned on its own"));
+            continue;
+        };
+        if let Ok(open) = stand_sim::fidelity::open_loop(&alone.program, &learned.program, &sweep) {
+            for r in open
+                .open_loop
+                .iter()
+                .filter(|r| r.agreement < CONFLICT_BELOW)
+            {
+                warnings.push(format!(
+                    "{name} conflicts with the pooled script on {}: alone it commands the same on only {:.0}% of d in [{lo:.1}, {hi:.1}]",
+                    r.resource,
+                    100.0 * r.agreement
+                ));
+            }
+        }
+    }
+    for w in &warnings {
+        note!("warning: {w}");
+    }
+    let json = args
+        .report
+        .as_ref()
+        .map(|_| report_json_with(&learned, &warnings))
+        .transpose()?;
+    output::write_atomic(&args.output, learned.text.as_bytes())?;
+    if let (Some(path), Some(json)) = (&args.report, json) {
+        output::write_atomic(path, json.as_bytes())?;
+    }
+    say_raw!("{}", learned.text);
+    note!(
+        "wrote {} from {} pooled demonstrations (fit {:.1}%)",
+        args.output.display(),
+        demos.len(),
+        100.0 * learned.report.fit
+    );
+    summary_notes(&learned);
+    Ok(())
+}
+
 /// Whether `p` is a ground-truth label CSV (`codegen demonstrate --labels`),
 /// which a directory of demonstrations may hold beside them.
 fn is_label_file(p: &Path) -> bool {
@@ -167,17 +288,24 @@ pub fn run(args: &Args) -> Result<()> {
             args.tolerance
         )));
     }
-    if !args.demo.is_dir() {
-        let learned = learn_file(&args.demo, &args.output, args.report.as_deref(), args)?;
+    let single_dir = args.demo.len() == 1 && args.demo[0].is_dir();
+    if args.demo.len() > 1 || (single_dir && args.pool) {
+        return run_pooled(args);
+    }
+    let demo_dir = &args.demo[0];
+    if !single_dir {
+        let learned = learn_file(demo_dir, &args.output, args.report.as_deref(), args)?;
         say_raw!("{}", learned.text);
         note!(
             "wrote {} (fit {:.1}%)",
             args.output.display(),
             100.0 * learned.report.fit
         );
+        summary_notes(&learned);
         return Ok(());
     }
-    let entries = std::fs::read_dir(&args.demo).map_err(|e| CliError::io(&args.demo, e))?;
+    let args_demo = demo_dir;
+    let entries = std::fs::read_dir(args_demo).map_err(|e| CliError::io(args_demo, e))?;
     let mut files: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| is_demo_file(p))
@@ -196,12 +324,12 @@ pub fn run(args: &Args) -> Result<()> {
     if files.is_empty() {
         return Err(CliError::input(format!(
             "{}: no demonstration files (.csv, .json, .c3d) in this directory",
-            args.demo.display()
+            args_demo.display()
         )));
     }
     if let Some(r) = &args.report {
         // Reports in the input folder would be read as demonstrations next time.
-        if r.is_dir() && input::file_id(r) == input::file_id(&args.demo) {
+        if r.is_dir() && input::file_id(r) == input::file_id(args_demo) {
             return Err(CliError::input(format!(
                 "--report {}: refusing to write reports into the folder of demonstrations, which is an input of the command (they would be read as demonstrations next time); choose another directory",
                 r.display()

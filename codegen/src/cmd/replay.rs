@@ -310,14 +310,17 @@ pub fn parse_csv(name: &str, text: &str) -> Result<Dump> {
                 arity(3)?;
                 let feature = index(1, "feature", Some(dump.features.len()))?;
                 let (c, f) = field(2)?;
-                let v: f64 = f
-                    .trim()
-                    .parse()
-                    .map_err(|_| err(c, format!("`{f}` is not a number")))?;
-                dump.events.push(DumpEvent::Feature {
-                    feature,
-                    value: v.is_finite().then_some(v),
-                });
+                // Empty: a value that was not finite (unknown).
+                let value = if f.trim().is_empty() {
+                    None
+                } else {
+                    let v: f64 = f
+                        .trim()
+                        .parse()
+                        .map_err(|_| err(c, format!("`{f}` is not a number")))?;
+                    v.is_finite().then_some(v)
+                };
+                dump.events.push(DumpEvent::Feature { feature, value });
             }
             "a" => {
                 arity(3)?;

@@ -91,8 +91,13 @@ pub fn parse_sweep(s: &str) -> Result<Sweep> {
     })
 }
 
-/// Formats a number: rounded to 1e-6, shortest form.
+/// Formats a number: rounded to 1e-6, shortest form; a value that is not
+/// finite (a NaN feature: unknown) is an empty cell, never written as a
+/// number.
 pub fn num(v: f64) -> String {
+    if !v.is_finite() {
+        return String::new();
+    }
     let r = (v * 1e6).round() / 1e6;
     if r == 0.0 {
         "0".to_string()

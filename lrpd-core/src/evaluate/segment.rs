@@ -157,17 +157,51 @@ pub struct Ambiguity {
     pub seconds: f64,
 }
 
-/// Per-bin label costs (seconds) over frames `0, stride, 2·stride, …` with
-/// `d` delayed by `shift` frames.
+/// Which frames are read and how they fall into bins: frames `0, stride,
+/// 2·stride, …`, each with `d` delayed by `shift` frames (never reaching
+/// back into an earlier pooled recording), in bins of `bin` from `lo`.
+#[derive(Debug, Clone, Copy)]
+struct Binning {
+    shift: usize,
+    stride: usize,
+    lo: f64,
+    bins: usize,
+    bin: f64,
+}
+
+impl Binning {
+    /// `(frame, bin)` of every read frame with a finite delayed `d`.
+    fn frames<'a>(
+        &self,
+        ev: &'a Evidence<'_>,
+        d: &'a [f64],
+    ) -> impl Iterator<Item = (usize, usize)> + 'a {
+        let b = *self;
+        let mut next_start = 0;
+        let mut start = 0;
+        (0..ev.path.len())
+            .step_by(b.stride.max(1))
+            .filter_map(move |t| {
+                while next_start < ev.starts.len() && ev.starts[next_start] <= t {
+                    start = ev.starts[next_start];
+                    next_start += 1;
+                }
+                let x = d[t.saturating_sub(b.shift).max(start)];
+                x.is_finite()
+                    .then(|| (t, (((x - b.lo) / b.bin) as usize).min(b.bins - 1)))
+            })
+    }
+}
+
+/// Per-bin label costs (seconds) over the frames of `binning`.
 fn bin_costs(
     ev: &Evidence<'_>,
     d: &[f64],
-    shift: usize,
-    stride: usize,
+    binning: Binning,
     dt: f64,
-    (lo, bins): (f64, usize),
     p: &SegmentParams,
 ) -> Vec<f64> {
+    let Binning { stride, bins, .. } = binning;
     let labels = ev.k + 1;
     let mut cost = vec![0.0; bins * labels];
     let mut total = vec![0.0; bins];
@@ -190,43 +224,31 @@ fn bin_costs(
         .collect();
     let alias_gain = (1.0 - p.alias_cost) * w;
     let branch = p.branch_cost * w;
-    let mut t = 0;
-    let mut next_start = 0;
-    let mut start = 0;
-    while t < ev.path.len() {
-        while next_start < ev.starts.len() && ev.starts[next_start] <= t {
-            start = ev.starts[next_start];
-            next_start += 1;
+    for (t, b) in binning.frames(ev, d) {
+        // Every label costs w, less what the frame's evidence forgives.
+        total[b] += w;
+        let row = &mut cost[b * labels..(b + 1) * labels];
+        let s = ev.path[t];
+        if let Some(c) = row.get_mut(s) {
+            *c -= w;
         }
-        let x = d[t.saturating_sub(shift).max(start)];
-        if x.is_finite() {
-            // Every label costs w, less what the frame's evidence forgives.
-            let b = (((x - lo) / p.bin) as usize).min(bins - 1);
-            total[b] += w;
-            let row = &mut cost[b * labels..(b + 1) * labels];
-            let s = ev.path[t];
-            if let Some(c) = row.get_mut(s) {
-                *c -= w;
+        let mut mask =
+            ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
+        while mask != 0 {
+            let l = mask.trailing_zeros() as usize;
+            if let Some(c) = row.get_mut(l) {
+                *c -= alias_gain;
             }
-            let mut mask =
-                ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
-            while mask != 0 {
-                let l = mask.trailing_zeros() as usize;
-                if let Some(c) = row.get_mut(l) {
-                    *c -= alias_gain;
-                }
-                mask &= mask - 1;
-            }
-            let mut pen = penalised[usize::from(ev.others.get(t).copied().unwrap_or(0))];
-            while pen != 0 {
-                let l = pen.trailing_zeros() as usize;
-                if let Some(c) = row.get_mut(l) {
-                    *c += branch;
-                }
-                pen &= pen - 1;
-            }
+            mask &= mask - 1;
         }
-        t += stride;
+        let mut pen = penalised[usize::from(ev.others.get(t).copied().unwrap_or(0))];
+        while pen != 0 {
+            let l = pen.trailing_zeros() as usize;
+            if let Some(c) = row.get_mut(l) {
+                *c += branch;
+            }
+            pen &= pen - 1;
+        }
     }
     for (b, &tot) in total.iter().enumerate() {
         for c in &mut cost[b * labels..(b + 1) * labels] {
@@ -445,7 +467,14 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
         if tried[i].is_nan() {
             let lag = i as f64 * p.delay_step_s;
             let shift = (lag / dt).round() as usize;
-            let cost = bin_costs(ev, d, shift, stride, dt, (lo, bins), p);
+            let binning = Binning {
+                shift,
+                stride,
+                lo,
+                bins,
+                bin,
+            };
+            let cost = bin_costs(ev, d, binning, dt, p);
             let (c, _) = best_labelling(&cost, labels, bins, width, p.switch_cost_s, &allowed);
             tried[i] = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
         }
@@ -468,7 +497,14 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     // The labelling itself on frames every ~0.02 s (50 Hz is finer than
     // the bins: a visitor crosses a 2 cm bin in 0.02–0.07 s).
     let fine = ((0.02 / dt).round() as usize).max(1);
-    let cost = bin_costs(ev, d, shift, fine, dt, (lo, bins), p);
+    let binning = Binning {
+        shift,
+        stride: fine,
+        lo,
+        bins,
+        bin,
+    };
+    let cost = bin_costs(ev, d, binning, dt, p);
     let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
     let mut domains: Vec<Option<Domain>> = vec![None; ev.k];
     let mut b = 0;
@@ -498,7 +534,7 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
             .intervals
             .push((a, z));
     }
-    let ambiguities = ambiguities(ev, d, shift, fine, dt, (lo, bins), &labelling, p);
+    let ambiguities = ambiguities(ev, d, binning, dt, &labelling);
     Segmentation {
         delay_s,
         domains,
@@ -508,33 +544,21 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
 }
 
 /// The segments of `labelling` another state explains as well.
-#[allow(clippy::too_many_arguments)]
 fn ambiguities(
     ev: &Evidence<'_>,
     d: &[f64],
-    shift: usize,
-    stride: usize,
+    binning: Binning,
     dt: f64,
-    (lo, bins): (f64, usize),
     labelling: &[usize],
-    p: &SegmentParams,
 ) -> Vec<Ambiguity> {
+    let Binning {
+        stride, lo, bins, ..
+    } = binning;
     let k = ev.k.min(32);
     // Per bin: frames, and frames on which state j is as good as the label.
     let mut total = vec![0u32; bins];
     let mut alias = vec![0u32; bins * k];
-    let mut next_start = 0;
-    let mut start = 0;
-    for t in (0..ev.path.len()).step_by(stride.max(1)) {
-        while next_start < ev.starts.len() && ev.starts[next_start] <= t {
-            start = ev.starts[next_start];
-            next_start += 1;
-        }
-        let x = d[t.saturating_sub(shift).max(start)];
-        if !x.is_finite() {
-            continue;
-        }
-        let b = (((x - lo) / p.bin) as usize).min(bins - 1);
+    for (t, b) in binning.frames(ev, d) {
         let l = labelling[b];
         let mask = ev.masks.get(t).copied().unwrap_or(0);
         if l >= k || (mask & (1 << l) == 0 && ev.path[t] != l) {
@@ -569,7 +593,7 @@ fn ambiguities(
             .collect();
         if !alternatives.is_empty() {
             out.push(Ambiguity {
-                d: (lo + first as f64 * p.bin, lo + b as f64 * p.bin),
+                d: (lo + first as f64 * binning.bin, lo + b as f64 * binning.bin),
                 chosen: l,
                 alternatives,
                 seconds: f64::from(frames) * dt * stride.max(1) as f64,
