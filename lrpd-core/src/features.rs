@@ -18,9 +18,8 @@ pub const DERIVATIVE_WINDOW_S: f64 = 0.2;
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
 pub const WAVING_WINDOW_S: f64 = 0.6;
 
-/// Length of the window over which the hand's steady drift (the slope of a
-/// least-squares line through its body-frame positions) is measured,
-/// seconds: long enough to hold two waving periods, whose slope averages out.
+/// Length of the window over which the hand's sideways reversals are
+/// counted, seconds: long enough to hold two periods of a slow (1.2 Hz) wave.
 pub const DRIFT_WINDOW_S: f64 = 1.4;
 
 /// The sideways hand speed a reversal must cross in both directions, m/s
@@ -73,10 +72,6 @@ pub struct FrameFeatures {
     pub targets: [Point2<f64>; 3],
     /// Shoulder-to-hand vector, world frame.
     pub arm: Vector3<f64>,
-    /// Speed of the body-relative hand's steady drift: the slope of a
-    /// least-squares line through its positions over [`DRIFT_WINDOW_S`], m/s.
-    /// Separates raising or lowering the arm from oscillating it.
-    pub hand_drift_speed: f64,
     /// Reversals of the hand's sideways (body-frame) velocity over the
     /// drift window ([`DRIFT_WINDOW_S`], centred), with a hysteresis of
     /// [`REVERSAL_HYSTERESIS`]: a wave at `f` Hz gives about `2·f·1.4`
@@ -154,8 +149,9 @@ pub struct FeatureScratch {
     rel: Vec<Vector3<f64>>,
     pos: Vec<Vector3<f64>>,
     pos_sq: Vec<f64>,
-    kpos: Vec<Vector3<f64>>,
     reversals: Vec<u32>,
+    alternations: Vec<u32>,
+    next_event: Vec<usize>,
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -182,7 +178,8 @@ pub fn compute_range_into(
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     // Frames lo..hi feed the sliding windows of start..end.
-    let halo = w.max(dw) / 2 + 1;
+    // The reversal count of a frame reads velocities `half` further out.
+    let halo = w.max(dw) / 2 + half + 2;
     let lo = start.saturating_sub(halo);
     let hi = (end + halo).min(n);
     let FeatureScratch {
@@ -190,8 +187,9 @@ pub fn compute_range_into(
         rel,
         pos,
         pos_sq,
-        kpos,
         reversals,
+        alternations,
+        next_event,
     } = scratch;
     yaw_sc.clear();
     yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
@@ -242,7 +240,6 @@ pub fn compute_range_into(
             head_yaw: f.head_yaw,
             targets,
             arm,
-            hand_drift_speed: 0.0,
             hand_reversals: 0.0,
             hand_spread: 0.0,
             bearings,
@@ -259,37 +256,58 @@ pub fn compute_range_into(
     pos.resize(m + 1, Vector3::zeros());
     pos_sq.clear();
     pos_sq.resize(m + 1, 0.0);
-    kpos.clear();
-    kpos.resize(m + 1, Vector3::zeros());
     for (i, r) in rel.iter().enumerate() {
         pos[i + 1] = pos[i] + r;
         pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
-        kpos[i + 1] = kpos[i] + r * (i as f64);
     }
-    // Reversals of the sideways hand velocity (hysteretic sign), as a
-    // prefix count over lo..hi.
-    reversals.clear();
-    reversals.resize(m + 1, 0);
-    let mut sign = 0i8;
-    for j in 0..m {
-        let (a, b) = (j.saturating_sub(half), (j + half).min(m - 1));
-        let v = if b > a {
-            (rel[b].y - rel[a].y) / ((b - a) as f64 * dt.max(1e-9))
+    // Reversals of the sideways hand velocity: crossings of +h (from below)
+    // and of −h (from above) are events; an event of the other sign than
+    // the previous one is a reversal. A window counts the reversals among
+    // its own events (the first event's predecessor lies outside), so the
+    // count depends on the window's frames alone, whatever the block.
+    let velocity_at = |j: usize| -> f64 {
+        let g = lo + j;
+        let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
+        if b > a && a >= lo && b < hi {
+            (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
         } else {
             0.0
-        };
-        let now = if v > REVERSAL_HYSTERESIS {
+        }
+    };
+    reversals.clear();
+    reversals.resize(m + 1, 0);
+    alternations.clear();
+    alternations.resize(m, 0);
+    let h = REVERSAL_HYSTERESIS;
+    let mut previous = velocity_at(0);
+    let mut last = 0i8;
+    for j in 0..m {
+        let v = velocity_at(j);
+        let event = if j > 0 && v > h && previous <= h {
             1
-        } else if v < -REVERSAL_HYSTERESIS {
+        } else if j > 0 && v < -h && previous >= -h {
             -1
         } else {
-            sign
+            0
         };
-        let flip = u32::from(sign != 0 && now != sign);
-        if now != 0 {
-            sign = now;
+        previous = v;
+        let alt = u32::from(event != 0 && last != 0 && event != last);
+        if event != 0 {
+            last = event;
+            // Marks an event (2) and whether it alternates (bit 0).
+            alternations[j] = 2 | alt;
         }
-        reversals[j + 1] = reversals[j] + flip;
+        reversals[j + 1] = reversals[j] + alt;
+    }
+    // The first event at or after each frame.
+    next_event.clear();
+    next_event.resize(m + 1, usize::MAX);
+    for j in (0..m).rev() {
+        next_event[j] = if alternations[j] != 0 {
+            j
+        } else {
+            next_event[j + 1]
+        };
     }
     for (o, i) in out.iter_mut().zip(start..end) {
         let a = i.saturating_sub(w / 2) - lo;
@@ -299,17 +317,13 @@ pub fn compute_range_into(
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
         let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
-        o.hand_reversals = f64::from(reversals[b + 1] - reversals[a]);
-        let m = (b - a + 1) as f64;
-        // Slope over frame indices (uniform sampling), per axis: the
-        // indices a..=b have mean (a + b) / 2 and variance (m² − 1) / 12.
-        let sk = (a + b) as f64 / 2.0;
-        let var_k = (m * m - 1.0) / 12.0;
-        if var_k > 0.0 {
-            let mean = (pos[b + 1] - pos[a]) / m;
-            let cov = (kpos[b + 1] - kpos[a]) / m - mean * sk;
-            o.hand_drift_speed = (cov / var_k).norm() / dt.max(1e-9);
+        let mut count = reversals[b + 1] - reversals[a];
+        if let Some(&f) = next_event.get(a) {
+            if f <= b {
+                count -= alternations[f] & 1;
+            }
         }
+        o.hand_reversals = f64::from(count);
     }
 }
 
@@ -385,7 +399,7 @@ mod tests {
                 (b.t, b.d, b.velocity, b.yaw_rate)
             );
             assert!((a.hand_spread - b.hand_spread).abs() < 1e-9);
-            assert!((a.hand_drift_speed - b.hand_drift_speed).abs() < 1e-9);
+            assert!((a.hand_reversals - b.hand_reversals).abs() < 1e-9);
         }
     }
 

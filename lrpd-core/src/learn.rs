@@ -297,11 +297,6 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         .collect();
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
-        let primitives: Vec<u8> = ra
-            .states
-            .iter()
-            .map(|(motor, _)| (*motor).min(255) as u8)
-            .collect();
         let others: Vec<u8> = (0..n)
             .map(|t| {
                 clear
@@ -315,7 +310,6 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             path: &ra.path,
             masks: &ra.masks,
             target_bits: &bits,
-            primitives: &primitives,
             others: &others,
             k: ra.states.len(),
             starts: &p.starts,

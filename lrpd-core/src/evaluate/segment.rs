@@ -113,9 +113,6 @@ pub struct Evidence<'a> {
     pub masks: &'a [u32],
     /// Per state, its target bit (`1 << target`), 0 when untargeted.
     pub target_bits: &'a [u8],
-    /// Per state, an id of its primitive: only states of one primitive
-    /// (the same motion toward different targets) alias each other.
-    pub primitives: &'a [u8],
     /// Per frame, the targets the other resources are decoded with.
     pub others: &'a [u8],
     /// Number of association states (idle is `k`).
@@ -612,7 +609,6 @@ mod tests {
             path,
             masks,
             target_bits: &[],
-            primitives: &[0, 0, 0, 0],
             others: &[],
             k,
             starts: &[],
