@@ -264,24 +264,32 @@ fn target_bit(ra: &ResourceActivations, s: usize) -> u8 {
         .map_or(0, |t| 1u8 << t.min(7))
 }
 
-/// The target another resource is decoded with at frame `t`, as a bit, when
-/// that is unambiguous: no state with another target explains the frame as
-/// well ([`ResourceActivations::masks`]).
-fn clear_target(ra: &ResourceActivations, t: usize) -> u8 {
-    let s = ra.path[t];
-    let bit = target_bit(ra, s);
-    let mask = ra.masks.get(t).copied().unwrap_or(0);
-    let rivals = (0..ra.states.len().min(32))
-        .filter(|&j| mask & (1 << j) != 0)
-        .any(|j| {
-            let b = target_bit(ra, j);
-            b != 0 && b != bit
-        });
-    if rivals {
-        0
-    } else {
-        bit
-    }
+/// Per frame, the target `ra` is decoded with, as a bit, when that is
+/// unambiguous: no state with another target explains the frame as well
+/// ([`ResourceActivations::masks`]); 0 otherwise.
+fn clear_targets(ra: &ResourceActivations) -> Vec<u8> {
+    let bits: Vec<u8> = (0..ra.states.len().min(32))
+        .map(|s| target_bit(ra, s))
+        .collect();
+    ra.path
+        .iter()
+        .zip(&ra.masks)
+        .map(|(&s, &mask)| {
+            let bit = bits.get(s).copied().unwrap_or(0);
+            let mut rivals = 0u8;
+            let mut m = mask;
+            while m != 0 {
+                let j = m.trailing_zeros() as usize;
+                rivals |= bits.get(j).copied().unwrap_or(0);
+                m &= m - 1;
+            }
+            if rivals & !bit == 0 {
+                bit
+            } else {
+                0
+            }
+        })
+        .collect()
 }
 
 fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
@@ -290,11 +298,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let mut delays = Vec::new();
     let mut ambiguities = Vec::new();
     // Each resource's unambiguous target per frame, once.
-    let clear: Vec<Vec<u8>> = p
-        .acts
-        .iter()
-        .map(|ra| (0..n).map(|t| clear_target(ra, t)).collect())
-        .collect();
+    let clear: Vec<Vec<u8>> = p.acts.iter().map(clear_targets).collect();
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let others: Vec<u8> = (0..n)

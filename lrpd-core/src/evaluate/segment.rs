@@ -448,10 +448,10 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     let bin = p.bin.max(1e-4);
     let bins = (((hi - lo) / bin).ceil() as usize).clamp(1, 100_000);
     let width = ((p.min_width / bin).round() as usize).max(1);
-    // The delay: on frames every ~0.1 s, coarse steps of two
+    // The delay: on frames every ~0.1 s (at most 10 000), coarse steps of two
     // `delay_step_s` first, then the neighbours of the best.
     let stride = ((0.1 / dt).round() as usize)
-        .max(ev.path.len() / 20_000)
+        .max(ev.path.len() / 10_000)
         .max(1);
     let steps = if p.delay_step_s > 0.0 {
         (p.max_delay_s / p.delay_step_s).floor().max(0.0) as usize
@@ -491,9 +491,10 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     let best_delay = (try_lag(best_i), best_i as f64 * p.delay_step_s);
     let delay_s = best_delay.1;
     let shift = (delay_s / dt).round() as usize;
-    // The labelling itself on frames every ~0.02 s (50 Hz is finer than
-    // the bins: a visitor crosses a 2 cm bin in 0.02–0.07 s).
-    let fine = ((0.02 / dt).round() as usize).max(1);
+    // The labelling itself on frames every ~0.05 s (20 Hz: a visitor at
+    // 0.3–1.3 m/s moves 1.5–6.5 cm of `d` between them, a few bins, which
+    // the minimum width and the gap filling bridge).
+    let fine = ((0.05 / dt).round() as usize).max(1);
     let binning = Binning {
         shift,
         stride: fine,
