@@ -594,6 +594,21 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     let trace_names = trace_names(prog, names);
     let helpers = if needs_fold { fold_helpers() } else { quote!() };
     let doc = behavior_doc();
+    // The commands of this tick against the last: shared by `tick` and
+    // `tick_traced`.
+    let step_diff = quote! {
+        let commands = Commands { #(#rfields: #rlocals),* };
+        let sensors = Sensors { #(#sensor_values),* };
+        let old = self.commands;
+        let mut started = Commands::NONE;
+        let mut stopped = Commands::NONE;
+        #(
+            if commands.#rfields != old.#rfields {
+                started.#rfields = commands.#rfields;
+                stopped.#rfields = old.#rfields;
+            }
+        )*
+    };
     quote! {
         #helpers
         #doc
@@ -618,17 +633,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 #(#reads)*
                 #(#lets)*
                 #(#winners)*
-                let commands = Commands { #(#rfields: #rlocals),* };
-                let sensors = Sensors { #(#sensor_values),* };
-                let old = self.commands;
-                let mut started = Commands::NONE;
-                let mut stopped = Commands::NONE;
-                #(
-                    if commands.#rfields != old.#rfields {
-                        started.#rfields = commands.#rfields;
-                        stopped.#rfields = old.#rfields;
-                    }
-                )*
+                #step_diff
                 self.commands = commands;
                 Step { commands, started, stopped, sensors }
             }
@@ -652,17 +657,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 #(#lets)*
                 #(#trace_active)*
                 #(#winners)*
-                let commands = Commands { #(#rfields: #rlocals),* };
-                let sensors = Sensors { #(#sensor_values),* };
-                let old = self.commands;
-                let mut started = Commands::NONE;
-                let mut stopped = Commands::NONE;
-                #(
-                    if commands.#rfields != old.#rfields {
-                        started.#rfields = commands.#rfields;
-                        stopped.#rfields = old.#rfields;
-                    }
-                )*
+                #step_diff
                 #(#winner_nodes)*
                 self.commands = commands;
                 Step { commands, started, stopped, sensors }
