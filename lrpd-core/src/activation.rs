@@ -34,7 +34,21 @@ pub struct ResourceActivations {
     /// states past 31 are never marked): which associations explain the
     /// frame as well as the decoded one, for the evaluation's aliasing cost.
     pub masks: Vec<u32>,
+    /// Per frame, the association states the frame's evidence rejects
+    /// outright: their log emission is more than [`REJECT_NATS`] below the
+    /// best state's (bit `s`, as [`Self::masks`]). Labelling such a frame
+    /// with one costs the evaluation more than an ordinary mismatch, so a
+    /// brief but unmistakable activation (a short wave) is kept.
+    pub rejected: Vec<u32>,
 }
+
+/// A state is rejected by a frame ([`ResourceActivations::rejected`]) when
+/// its log emission is this many nats below the best state's (about 4 σ).
+pub const REJECT_NATS: f64 = 8.0;
+
+/// Idle is rejected by a frame when an association's log emission is this
+/// many nats above the idle state's constant one.
+pub const IDLE_REJECT_NATS: f64 = 3.0;
 
 /// Errors of the detection step.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -219,19 +233,31 @@ fn detect_from(
     }
     let mut rows = Vec::new();
     let mut masks: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
+    let mut rejected: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
     for start in (0..n).step_by(BLOCK_FRAMES) {
         let block = source.range(start, start + BLOCK_FRAMES);
         each_block(block);
-        for ((states, stream), mask) in assoc.iter().zip(&mut streams).zip(&mut masks) {
+        for (((states, stream), mask), reject) in assoc
+            .iter()
+            .zip(&mut streams)
+            .zip(&mut masks)
+            .zip(&mut rejected)
+        {
             if let Some(stream) = stream {
                 emission_rows(states, block, params, idle, &mut rows);
-                alias_masks(&rows, states.len() + 1, mask);
+                alias_masks(&rows, states.len() + 1, mask, reject);
                 stream.push(&rows).map_err(decode)?;
             }
         }
     }
     let mut out = Vec::new();
-    for (r, ((states, stream), masks)) in assoc.into_iter().zip(streams).zip(masks).enumerate() {
+    for (r, (((states, stream), masks), rejected)) in assoc
+        .into_iter()
+        .zip(streams)
+        .zip(masks)
+        .zip(rejected)
+        .enumerate()
+    {
         let Some(stream) = stream else { continue };
         let k = states.len() + 1;
         let path = stream.finish().map_err(decode)?;
@@ -256,6 +282,7 @@ fn detect_from(
             path: states_path,
             log_prob: path.log_prob,
             masks,
+            rejected,
         });
     }
     Ok(out)
@@ -335,16 +362,25 @@ pub fn persist_ends(ra: &mut ResourceActivations, onset_frames: usize) {
 
 /// Appends, per row of width `k` (the last column idle), the mask of the
 /// association columns within [`ALIAS_NATS`] of the row's best.
-fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>) {
+fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>, rejected: &mut Vec<u32>) {
     for row in rows.chunks_exact(k) {
         let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let mut m = 0u32;
+        let (mut m, mut r) = (0u32, 0u32);
         for (j, &x) in row[..k - 1].iter().enumerate().take(32) {
             if x >= best - ALIAS_NATS {
                 m |= 1 << j;
             }
+            if x < best - REJECT_NATS {
+                r |= 1 << j;
+            }
+        }
+        // Idle (no statement) is rejected where an association explains
+        // the frame clearly better than the idle state does.
+        if k <= 32 && row[k - 1] < best - IDLE_REJECT_NATS {
+            r |= 1 << (k - 1);
         }
         out.push(m);
+        rejected.push(r);
     }
 }
 

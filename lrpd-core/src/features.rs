@@ -27,6 +27,18 @@ pub const DRIFT_WINDOW_S: f64 = 1.4;
 /// position, well below the 0.75–2.5 m/s of a wave's peak).
 pub const REVERSAL_HYSTERESIS: f64 = 0.15;
 
+/// Speed from which the body counts as walking, m/s (people stand below
+/// ~0.1 m/s and walk at 0.6–1.4; 0.3 is where stepping turns become steering).
+pub const WALKING_SPEED: f64 = 0.3;
+
+/// How long the direction of the last walk is remembered
+/// ([`FrameFeatures::walked_toward`]), seconds.
+/// Cosine of the largest angle between a walk and the bearing to a target
+/// for the walk to count as toward it (40°).
+pub const WALKED_TOWARD_COS: f64 = 0.766;
+
+pub const WALK_MEMORY_S: f64 = 20.0;
+
 /// Wraps an angle to (-π, π].
 #[inline]
 pub fn wrap(a: f64) -> f64 {
@@ -92,6 +104,12 @@ pub struct FrameFeatures {
     pub arm_azimuth: f64,
     /// Horizontal length of the shoulder→hand vector, m.
     pub arm_reach: f64,
+    /// The targets the last walk went toward (bit `k` for target `k`): at
+    /// the last frame (this one or earlier, at most [`WALK_MEMORY_S`] back)
+    /// where the body walked at [`WALKING_SPEED`] or more, those whose
+    /// bearing was within 40° of the velocity. Standing where a walk toward
+    /// a target ended is still going toward it, even once a visitor walks on.
+    pub walked_toward: u8,
 }
 
 impl FrameFeatures {
@@ -152,6 +170,9 @@ pub struct FeatureScratch {
     reversals: Vec<u32>,
     alternations: Vec<u32>,
     next_event: Vec<usize>,
+    /// The walk memory carried from one block to the next: the frame the
+    /// next block must start at, and the last walking frame before it.
+    walk: Option<(usize, Option<usize>)>,
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -190,7 +211,29 @@ pub fn compute_range_into(
         reversals,
         alternations,
         next_event,
+        walk,
     } = scratch;
+    let velocity_of = |i: usize| -> Vector2<f64> {
+        let a = i.saturating_sub(half);
+        let b = (i + half).min(n - 1);
+        let span = (frames[b].t - frames[a].t).max(1e-9);
+        if b > a {
+            (frames[b].body - frames[a].body) / span
+        } else {
+            Vector2::zeros()
+        }
+    };
+    let memory = ((WALK_MEMORY_S / dt.max(1e-6)).round() as usize).max(1);
+    let is_walking = |v: &Vector2<f64>| v.norm_squared() >= WALKING_SPEED * WALKING_SPEED;
+    // The last walking frame before `start`: carried from the previous
+    // block, or found by scanning the memory window.
+    let mut last_walk = match *walk {
+        Some((next, last)) if next == start => last,
+        _ => (start.saturating_sub(memory)..start)
+            .rev()
+            .find(|&j| is_walking(&velocity_of(j))),
+    };
+
     yaw_sc.clear();
     yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
     rel.clear();
@@ -206,10 +249,27 @@ pub fn compute_range_into(
         let b = (i + half).min(n - 1);
         let span = (frames[b].t - frames[a].t).max(1e-9);
         let (fa, fb) = (&frames[a], &frames[b]);
-        let velocity = if b > a {
-            (fb.body - fa.body) / span
-        } else {
-            Vector2::zeros()
+        let velocity = velocity_of(i);
+        if is_walking(&velocity) {
+            last_walk = Some(i);
+        }
+        let walked_toward = match last_walk {
+            Some(j) if i - j <= memory => {
+                let v = if j == i { velocity } else { velocity_of(j) };
+                let g = &frames[j];
+                let then = [g.visitor, g.stand, g.intercept()];
+                // The target the walk went most directly toward, if within 40°.
+                let mut best = (WALKED_TOWARD_COS, 0u8);
+                for (k, t) in then.iter().enumerate() {
+                    let to = t - g.body;
+                    let cos = v.dot(&to) / (v.norm() * to.norm()).max(1e-12);
+                    if cos >= best.0 {
+                        best = (cos, 1 << k);
+                    }
+                }
+                best.1
+            }
+            _ => 0,
         };
         let yaw_rate = if b > a {
             wrap(fb.body_yaw - fa.body_yaw) / span
@@ -247,8 +307,10 @@ pub fn compute_range_into(
             shoulder_bearings,
             arm_azimuth: fast_atan2(arm.y, arm.x),
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
+            walked_toward,
         });
     }
+    *walk = Some((end, last_walk));
     // Sliding-window hand statistics, centred, with running sums over
     // lo..hi (indices below are local to lo): O(frames).
     let m = rel.len();

@@ -77,6 +77,9 @@ pub struct InverseParams {
     /// Residual of `go_toward` on arrival on top of standing still, so that
     /// standing still is `go_stop` unless the demonstrator just walked there.
     pub arrival_penalty: f64,
+    /// Extra arrival band where the last walk went toward the target, m
+    /// (a sloppy stop: people stop up to ~0.3 m short of where they usually do).
+    pub sloppy_stop: f64,
     /// Band beyond the safety distance counted as "arrived", per target
     /// (visitor, stand, intercept), m: people stop 0.8–1.1 m from a person,
     /// 0.6–0.9 m from the stand and 0.5–0.7 m from a floor point.
@@ -134,6 +137,7 @@ impl Default for InverseParams {
             safety_point: 0.3,
             arrival_band: [0.6, 0.6, 0.4],
             arrival_penalty: 0.5,
+            sloppy_stop: 0.3,
             turn_deadband: 0.2,
             braking_gain: 0.8,
             neck_limit: 1.35,
@@ -239,7 +243,12 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// point) plus `arrival_band` (people stop 0.5–1.1 m short of a target) it
 /// either stands still (σ_stop, plus `arrival_penalty`, so that standing is
 /// `go_stop` unless the walk explains it better) or still walks in, at a
-/// speed ramping down to 0 at the safety distance (`braking_gain`).
+/// speed ramping down to 0 at the safety distance (`braking_gain`). Where
+/// the last walk went toward T ([`FrameFeatures::walked_toward`]), standing
+/// is arriving: no `arrival_penalty`, and the band is `sloppy_stop` wider,
+/// so that `go_toward` and `go_stop` explain the stop alike and the
+/// evaluation keeps the association the walk had (persistence) instead of
+/// writing a `go_stop` the robot would execute wherever it happens to be.
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
     let dist = f.distance(t);
@@ -255,10 +264,14 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let u = to / dist;
     let along = f.velocity.dot(&u);
     let across = (f.velocity - u * along).norm();
-    if dist <= safety + p.arrival_band[t.min(2)] {
+    // The last walk went toward T: standing where it ended is arriving.
+    let walked_here = f.walked_toward & (1 << t.min(7)) != 0;
+    let band = p.arrival_band[t.min(2)] + if walked_here { p.sloppy_stop } else { 0.0 };
+    if dist <= safety + band {
         // Arrived, or arriving: standing, or still walking toward it.
-        let standing = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
-            + p.arrival_penalty * p.arrival_penalty;
+        let penalty = if walked_here { 0.0 } else { p.arrival_penalty };
+        let standing =
+            f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop) + penalty * penalty;
         let expected = p
             .approach_speed
             .min(p.braking_gain * (dist - safety).max(0.0));

@@ -237,6 +237,7 @@ fn detect_all(
                 for (acc, ra) in p.acts.iter_mut().zip(detected.activations) {
                     acc.path.extend(ra.path);
                     acc.masks.extend(ra.masks);
+                    acc.rejected.extend(ra.rejected);
                     acc.log_prob += ra.log_prob;
                 }
             }
@@ -313,6 +314,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         let ev = Evidence {
             path: &ra.path,
             masks: &ra.masks,
+            rejected: &ra.rejected,
             target_bits: &bits,
             others: &others,
             k: ra.states.len(),

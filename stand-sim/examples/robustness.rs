@@ -192,6 +192,18 @@ fn run() -> Result<(), Box<dyn Error>> {
                         .unwrap_or_default(),
                     c.learned
                 );
+                for r in c.runs.iter().filter(|r| !r.behavior_reproduced) {
+                    println!(
+                        "    {} {}: {:.2} (position {:.2}, heading {:.2}, gaze {:.2}, hand {:.2})",
+                        r.scenario,
+                        r.seed,
+                        r.behavior_agreement,
+                        r.checks.position,
+                        r.checks.heading,
+                        r.checks.gaze,
+                        r.checks.hand
+                    );
+                }
             }
         }
         println!("{}", harness::render(&grid.demonstrator, &rows));

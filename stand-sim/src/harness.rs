@@ -35,7 +35,7 @@ use playful::Program;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Resource;
-use crate::fidelity::{self, BehaviorThresholds, Scenario, Sweep};
+use crate::fidelity::{self, BehaviorChecks, BehaviorThresholds, Scenario, Sweep};
 use crate::record::Recording;
 use crate::visitor::Behavior;
 use crate::world::WorldConfig;
@@ -113,6 +113,8 @@ pub struct Run {
     pub behavior_reproduced: bool,
     /// Command agreement per resource ([`Resource::ALL`] order).
     pub commands: Vec<f64>,
+    /// Each behavior check on its own (position, heading, gaze, hand).
+    pub checks: BehaviorChecks,
 }
 
 /// One case's result.
@@ -197,6 +199,7 @@ pub fn run_case(grid: &Grid<'_>, name: &str, truth: &Program, seed: u64) -> Case
                 behavior_agreement: c.behavior_agreement,
                 behavior_reproduced: c.behavior_reproduced,
                 commands: c.commands.iter().map(|r| r.agreement).collect(),
+                checks: c.checks,
             }),
             Err(e) => return failed(name, seed, truth_size, format!("closed loop: {e}")),
         }

@@ -70,6 +70,8 @@ pub struct SegmentParams {
     pub alias_cost: f64,
     /// Extra mismatch of a label whose target no other resource has there.
     pub branch_cost: f64,
+    /// Extra mismatch of a label the frame rejects outright.
+    pub reject_cost: f64,
     /// An interval end this close to the covered range's end is left open, m.
     pub edge_margin: f64,
     /// Largest reaction delay tried, s.
@@ -95,6 +97,7 @@ impl Default for SegmentParams {
             statement_cost_s: 0.5,
             alias_cost: 0.15,
             branch_cost: 0.15,
+            reject_cost: 2.0,
             edge_margin: 0.2,
             max_delay_s: 0.8,
             delay_step_s: 0.05,
@@ -111,6 +114,10 @@ pub struct Evidence<'a> {
     pub path: &'a [usize],
     /// Per frame, the states within [`ALIAS_NATS`] of the best (bit `s`).
     pub masks: &'a [u32],
+    /// Per frame, the states the frame rejects outright (bit `s`; see
+    /// [`crate::activation::ResourceActivations::rejected`]): a label among
+    /// them costs `reject_cost` more (empty: none).
+    pub rejected: &'a [u32],
     /// Per state, its target bit (`1 << target`), 0 when untargeted.
     pub target_bits: &'a [u8],
     /// Per frame, the targets the other resources are decoded with.
@@ -221,6 +228,7 @@ fn bin_costs(
         .collect();
     let alias_gain = (1.0 - p.alias_cost) * w;
     let branch = p.branch_cost * w;
+    let reject = p.reject_cost * w;
     for (t, b) in binning.frames(ev, d) {
         // Every label costs w, less what the frame's evidence forgives.
         total[b] += w;
@@ -237,6 +245,14 @@ fn bin_costs(
                 *c -= alias_gain;
             }
             mask &= mask - 1;
+        }
+        let mut rejected = ev.rejected.get(t).copied().unwrap_or(0);
+        while rejected != 0 {
+            let l = rejected.trailing_zeros() as usize;
+            if let Some(c) = row.get_mut(l) {
+                *c += reject;
+            }
+            rejected &= rejected - 1;
         }
         let mut pen = penalised[usize::from(ev.others.get(t).copied().unwrap_or(0))];
         while pen != 0 {
@@ -609,6 +625,7 @@ mod tests {
         Evidence {
             path,
             masks,
+            rejected: &[],
             target_bits: &[],
             others: &[],
             k,
