@@ -40,7 +40,22 @@ pub struct ResourceActivations {
     /// with one costs the evaluation more than an ordinary mismatch, so a
     /// brief but unmistakable activation (a short wave) is kept.
     pub rejected: Vec<u32>,
+    /// Per frame decoded idle while the resource moves (its stop
+    /// primitive rejected), the association explaining the frame best, if
+    /// within [`FALLBACK_NATS`] of idle; [`NO_FALLBACK`] otherwise. Moving
+    /// is not being left free (a free resource holds still), so the
+    /// evaluation counts such a frame for its best association, as an
+    /// alias, and against leaving the resource free: a brief raise-and-wave
+    /// too short to be recognised is not written as no statement.
+    pub fallback: Vec<u8>,
 }
+
+/// [`ResourceActivations::fallback`] of a frame without one.
+pub const NO_FALLBACK: u8 = u8::MAX;
+
+/// How far below idle's log emission a moving frame's best association
+/// may be to stand in for it, nats.
+pub const FALLBACK_NATS: f64 = 3.0;
 
 /// A state is rejected by a frame ([`ResourceActivations::rejected`]) when
 /// its log emission is this many nats below the best state's (about 4 σ).
@@ -234,28 +249,59 @@ fn detect_from(
     let mut rows = Vec::new();
     let mut masks: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
     let mut rejected: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
+    let mut fallback: Vec<Vec<u8>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
+    // Per resource, its stop primitives' states (bit s).
+    let stops: Vec<u32> = assoc
+        .iter()
+        .map(|states| {
+            states
+                .iter()
+                .enumerate()
+                .take(32)
+                .fold(0u32, |acc, (s, (_, a))| {
+                    if matches!(
+                        a.primitive,
+                        Primitive::TurnStop | Primitive::GoStop | Primitive::ArmFreeze
+                    ) {
+                        acc | (1 << s)
+                    } else {
+                        acc
+                    }
+                })
+        })
+        .collect();
     for start in (0..n).step_by(BLOCK_FRAMES) {
         let block = source.range(start, start + BLOCK_FRAMES);
         each_block(block);
-        for (((states, stream), mask), reject) in assoc
+        for (r, (((states, stream), mask), reject)) in assoc
             .iter()
             .zip(&mut streams)
             .zip(&mut masks)
             .zip(&mut rejected)
+            .enumerate()
         {
             if let Some(stream) = stream {
                 emission_rows(states, block, params, idle, &mut rows);
-                alias_masks(&rows, states.len() + 1, mask, reject);
+                let k = states.len() + 1;
+                alias_masks(&rows, k, mask, reject);
+                fallbacks(
+                    &rows,
+                    k,
+                    stops[r],
+                    &reject[reject.len() - rows.len() / k..],
+                    &mut fallback[r],
+                );
                 stream.push(&rows).map_err(decode)?;
             }
         }
     }
     let mut out = Vec::new();
-    for (r, (((states, stream), masks), rejected)) in assoc
+    for (r, ((((states, stream), masks), rejected), fallback)) in assoc
         .into_iter()
         .zip(streams)
         .zip(masks)
         .zip(rejected)
+        .zip(fallback)
         .enumerate()
     {
         let Some(stream) = stream else { continue };
@@ -283,6 +329,7 @@ fn detect_from(
             log_prob: path.log_prob,
             masks,
             rejected,
+            fallback,
         });
     }
     Ok(out)
@@ -381,6 +428,32 @@ fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>, rejected: &mut Vec<u3
         }
         out.push(m);
         rejected.push(r);
+    }
+}
+
+/// [`ResourceActivations::fallback`] of each row of `rows` (whose rejected
+/// masks are `rejected`): the best association of a frame idle explains
+/// best while a stop state (`stops`) is rejected.
+fn fallbacks(rows: &[f64], k: usize, stops: u32, rejected: &[u32], out: &mut Vec<u8>) {
+    for (row, &rej) in rows.chunks_exact(k).zip(rejected) {
+        let idle = row[k - 1];
+        let (mut best, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
+        for (j, &x) in row[..k - 1]
+            .iter()
+            .enumerate()
+            .take(usize::from(NO_FALLBACK))
+        {
+            if x > best {
+                best = x;
+                best_j = j as u8;
+            }
+        }
+        let moving = rej & stops != 0;
+        out.push(if moving && best >= idle - FALLBACK_NATS {
+            best_j
+        } else {
+            NO_FALLBACK
+        });
     }
 }
 

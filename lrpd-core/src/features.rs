@@ -104,6 +104,9 @@ pub struct FrameFeatures {
     pub arm_azimuth: f64,
     /// Horizontal length of the shoulder→hand vector, m.
     pub arm_reach: f64,
+    /// Rate of change of the shoulder→hand vector (world frame), m/s: an
+    /// arm on its way to a pose.
+    pub arm_velocity: Vector3<f64>,
     /// The targets the last walk went toward (bit `k` for target `k`): at
     /// the last frame (this one or earlier, at most [`WALK_MEMORY_S`] back)
     /// where the body walked at [`WALKING_SPEED`] or more, those whose
@@ -280,6 +283,13 @@ pub fn compute_range_into(
         let shoulder = shoulder_of(f, yaw_sc[i - lo]);
         let targets = [f.visitor, f.stand, f.intercept()];
         let arm = f.hand - shoulder;
+        let arm_velocity = if b > a {
+            let arm_a = fa.hand - shoulder_of(fa, yaw_sc[a - lo]);
+            let arm_b = fb.hand - shoulder_of(fb, yaw_sc[b - lo]);
+            (arm_b - arm_a) / span
+        } else {
+            Vector3::zeros()
+        };
         let mut bearings = [0.0; 3];
         let mut distances = [0.0; 3];
         let mut shoulder_bearings = [0.0; 3];
@@ -308,6 +318,7 @@ pub fn compute_range_into(
             arm_azimuth: fast_atan2(arm.y, arm.x),
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
             walked_toward,
+            arm_velocity,
         });
     }
     *walk = Some((end, last_walk));

@@ -92,6 +92,13 @@ pub struct InverseParams {
     pub point_reach: f64,
     /// σ of the reach shortfall, m.
     pub sigma_reach: f64,
+    /// Speed from which the hand counts as on its way to a pose, m/s (a
+    /// raise or a reach takes 0.3–0.8 s for 0.3–0.8 m).
+    pub arm_transient_speed: f64,
+    /// Residual of an arm on its way to a primitive's pose (pointing's aim,
+    /// waving's height): the primitive explains the movement, a little
+    /// less well than the pose itself.
+    pub arm_transient_residual: f64,
     /// Spread of the body-relative hand position of waving, m.
     pub waving_spread: f64,
     /// Fewest sideways reversals of the hand over the drift window for
@@ -145,6 +152,8 @@ impl Default for InverseParams {
             sigma_point: 0.2,
             point_reach: 0.4,
             sigma_reach: 0.1,
+            arm_transient_speed: 0.3,
+            arm_transient_residual: 1.0,
             waving_spread: 0.04,
             waving_reversals: 2.0,
             sigma_reversals: 0.7,
@@ -316,10 +325,34 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 /// shoulder→hand vector against the bearing from the shoulder to T
 /// (σ_point), with the arm reaching out horizontally at least
 /// `point_reach` (σ_reach).
+///
+/// An arm on its way there — the hand moving at `arm_transient_speed` or
+/// more toward the pointing pose (the arm held out horizontally toward T
+/// at `point_reach` plus 0.15 m), within 45° — is pointing too, at
+/// `arm_transient_residual`: the raise belongs to the pointing it leads to.
 pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
     let short = (p.point_reach - f.arm_reach).max(0.0);
-    (e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2)
+    let pose = (e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2);
+    let b = f.shoulder_bearing(t);
+    let reach = p.point_reach + 0.15;
+    let aim = nalgebra::Vector3::new(reach * b.cos(), reach * b.sin(), 0.0);
+    pose.min(arm_transient(f, aim - f.arm, p))
+}
+
+/// [`point_toward`]'s and [`waving`]'s arm on its way to a pose: the hand
+/// moves at `arm_transient_speed` or more within 45° of `toward` (still
+/// more than 0.1 m away).
+fn arm_transient(f: &FrameFeatures, toward: nalgebra::Vector3<f64>, p: &InverseParams) -> f64 {
+    let (gap, speed) = (toward.norm(), f.arm_velocity.norm());
+    if gap > 0.1
+        && speed >= p.arm_transient_speed
+        && f.arm_velocity.dot(&toward) >= 0.707 * gap * speed
+    {
+        p.arm_transient_residual * p.arm_transient_residual
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// `waving`, recognised by its frequency band. Geometry: the hand's sideways
@@ -329,11 +362,22 @@ pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 /// oscillation energy — the RMS spread of the body-frame hand over a sliding
 /// window of [`crate::features::WAVING_WINDOW_S`] reaches `waving_spread`
 /// (σ_spread) — and the hand no more than 0.3 m below the shoulder.
+///
+/// A hand rising toward waving height (0.2 m above the shoulder) is waving
+/// too, at `arm_transient_residual` (see [`point_toward`]): a wave too
+/// brief to oscillate is still the raise it began with.
 pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
     let low = (-0.3 - f.arm.z).max(0.0);
     let few = (p.waving_reversals - f.hand_reversals).max(0.0);
-    (short / p.sigma_spread).powi(2) + (low / 0.1).powi(2) + (few / p.sigma_reversals).powi(2)
+    let wave =
+        (short / p.sigma_spread).powi(2) + (low / 0.1).powi(2) + (few / p.sigma_reversals).powi(2);
+    let up = nalgebra::Vector3::new(0.0, 0.0, 0.2 - f.arm.z);
+    if f.arm.z < 0.1 {
+        wave.min(arm_transient(f, up, p))
+    } else {
+        wave
+    }
 }
 
 /// `arm_freeze`. Geometry: the hand is still relative to the body — the
@@ -518,6 +562,15 @@ mod tests {
             hand: Point3::new(2.0, 1.7, 0.8 + 0.5 * t),
             ..still(t)
         });
-        assert!(r(Primitive::Waving, None, &raise) > 1.0);
+        // ... though a raise toward waving height is waving's transient:
+        // explained, less well than the wave itself.
+        let rw = r(Primitive::Waving, None, &raise);
+        assert!(rw >= 1.0 && rw > r(Primitive::Waving, None, &w));
+        // A hand already above the shoulder moving on up is not waving.
+        let high = mid(|t| Frame {
+            hand: Point3::new(2.0, 1.7, 1.6 + 0.3 * t),
+            ..still(t)
+        });
+        assert!(r(Primitive::Waving, None, &high) > 1.5);
     }
 }

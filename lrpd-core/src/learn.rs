@@ -238,6 +238,7 @@ fn detect_all(
                     acc.path.extend(ra.path);
                     acc.masks.extend(ra.masks);
                     acc.rejected.extend(ra.rejected);
+                    acc.fallback.extend(ra.fallback);
                     acc.log_prob += ra.log_prob;
                 }
             }
@@ -315,6 +316,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             path: &ra.path,
             masks: &ra.masks,
             rejected: &ra.rejected,
+            fallback: &ra.fallback,
             target_bits: &bits,
             others: &others,
             k: ra.states.len(),

@@ -118,6 +118,10 @@ pub struct Evidence<'a> {
     /// [`crate::activation::ResourceActivations::rejected`]): a label among
     /// them costs `reject_cost` more (empty: none).
     pub rejected: &'a [u32],
+    /// Per frame decoded idle while the resource moves, the association
+    /// that stands in for idle (see
+    /// [`crate::activation::ResourceActivations::fallback`]; empty: none).
+    pub fallback: &'a [u8],
     /// Per state, its target bit (`1 << target`), 0 when untargeted.
     pub target_bits: &'a [u8],
     /// Per frame, the targets the other resources are decoded with.
@@ -234,8 +238,19 @@ fn bin_costs(
         total[b] += w;
         let row = &mut cost[b * labels..(b + 1) * labels];
         let s = ev.path[t];
-        if let Some(c) = row.get_mut(s) {
-            *c -= w;
+        match ev.fallback.get(t).copied() {
+            // Moving, decoded idle: the best association counts as an
+            // alias, and leaving the resource free does not match.
+            Some(f) if s == ev.k && f != crate::activation::NO_FALLBACK => {
+                if let Some(c) = row.get_mut(usize::from(f)) {
+                    *c -= alias_gain;
+                }
+            }
+            _ => {
+                if let Some(c) = row.get_mut(s) {
+                    *c -= w;
+                }
+            }
         }
         let mut mask =
             ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
@@ -626,6 +641,7 @@ mod tests {
             path,
             masks,
             rejected: &[],
+            fallback: &[],
             target_bits: &[],
             others: &[],
             k,
