@@ -112,6 +112,13 @@ pub struct InverseParams {
     /// rad: within it, `turn_toward` expects no turning (people turn in
     /// steps with a dead-band of 5–10°, plus a few degrees of aim).
     pub turn_deadband: f64,
+    /// σ of the heading error beyond the dead-band of a standing person
+    /// pausing between stepping turns, rad (the trunk joins a gaze shift
+    /// only beyond ~40°: a person lets a moving target run ahead).
+    pub sigma_pause: f64,
+    /// Residual of a standing person's stepping turn toward the target at
+    /// a rate of their own (steps are minimum-jerk, not proportional).
+    pub step_residual: f64,
     /// Deceleration with which a walker brakes toward where they stop,
     /// m/s per metre left (`go_toward`'s expected speed ramps down to 0 at
     /// the arrival band).
@@ -146,6 +153,8 @@ impl Default for InverseParams {
             arrival_penalty: 0.5,
             sloppy_stop: 0.3,
             turn_deadband: 0.2,
+            sigma_pause: 0.6,
+            step_residual: 1.4,
             braking_gain: 0.8,
             neck_limit: 1.35,
             sigma_head: 0.15,
@@ -219,7 +228,10 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// except in the share the body is already turning toward T: turning at the
 /// ideal rate (a turn from one target to the next) costs no heading
 /// penalty, so the whole turn is explained by the target it ends on rather
-/// than by whichever other target it sweeps past.
+/// than by whichever other target it sweeps past. A person standing (below
+/// walking speed) turns in steps: a step toward T at any rate fits at
+/// `step_residual`, and a pause between steps with the error beyond the
+/// dead-band at σ_pause.
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
@@ -236,6 +248,20 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         // the error spread over the band.
         let still = (f.yaw_rate / p.sigma_yaw_rate).powi(2) + (e / p.turn_deadband).powi(2);
         return turning.min(still);
+    }
+    if f.velocity.norm_squared() < crate::features::WALKING_SPEED * crate::features::WALKING_SPEED {
+        // Standing, people turn in steps: a step toward T at the person's
+        // own rate (`step_residual`, whatever the rate), or a pause between
+        // steps, in which the error beyond the dead-band counts only at
+        // σ_pause (a moving target runs ahead of the next step).
+        let pause = (f.yaw_rate / p.sigma_yaw_rate).powi(2)
+            + ((e.abs() - p.turn_deadband) / p.sigma_pause).powi(2);
+        let step = if f.yaw_rate * e.signum() >= 2.0 * p.sigma_yaw_rate {
+            p.step_residual * p.step_residual
+        } else {
+            f64::INFINITY
+        };
+        return turning.min(pause).min(step);
     }
     turning
 }
