@@ -107,11 +107,13 @@ pub struct FrameFeatures {
     /// Rate of change of the shoulder→hand vector (world frame), m/s: an
     /// arm on its way to a pose.
     pub arm_velocity: Vector3<f64>,
-    /// The targets the last walk went toward (bit `k` for target `k`): at
+    /// The target the last walk went toward (bit `k` for target `k`): at
     /// the last frame (this one or earlier, at most [`WALK_MEMORY_S`] back)
-    /// where the body walked at [`WALKING_SPEED`] or more, those whose
-    /// bearing was within 40° of the velocity. Standing where a walk toward
-    /// a target ended is still going toward it, even once a visitor walks on.
+    /// where the body walked at [`WALKING_SPEED`] or more with some target
+    /// within 40° of its velocity, the best aligned one. Standing where a
+    /// walk toward a target ended is still going toward it, even once a
+    /// visitor walks on or past (the last steps, at a bearing that swings,
+    /// aim at none).
     pub walked_toward: u8,
 }
 
@@ -174,8 +176,9 @@ pub struct FeatureScratch {
     alternations: Vec<u32>,
     next_event: Vec<usize>,
     /// The walk memory carried from one block to the next: the frame the
-    /// next block must start at, and the last walking frame before it.
-    walk: Option<(usize, Option<usize>)>,
+    /// next block must start at, and the last aimed walking frame before
+    /// it with its target bit.
+    walk: Option<(usize, Option<(usize, u8)>)>,
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -227,14 +230,30 @@ pub fn compute_range_into(
         }
     };
     let memory = ((WALK_MEMORY_S / dt.max(1e-6)).round() as usize).max(1);
-    let is_walking = |v: &Vector2<f64>| v.norm_squared() >= WALKING_SPEED * WALKING_SPEED;
-    // The last walking frame before `start`: carried from the previous
-    // block, or found by scanning the memory window.
-    let mut last_walk = match *walk {
+    // The target a walking frame goes most directly toward, within 40°.
+    let aimed = |j: usize| -> Option<u8> {
+        let v = velocity_of(j);
+        if v.norm_squared() < WALKING_SPEED * WALKING_SPEED {
+            return None;
+        }
+        let g = &frames[j];
+        let mut best = (WALKED_TOWARD_COS, None);
+        for (k, t) in [g.visitor, g.stand, g.intercept()].iter().enumerate() {
+            let to = t - g.body;
+            let cos = v.dot(&to) / (v.norm() * to.norm()).max(1e-12);
+            if cos >= best.0 {
+                best = (cos, Some(1u8 << k));
+            }
+        }
+        best.1
+    };
+    // The last aimed walking frame before `start`: carried from the
+    // previous block, or found by scanning the memory window.
+    let mut last_aim = match *walk {
         Some((next, last)) if next == start => last,
         _ => (start.saturating_sub(memory)..start)
             .rev()
-            .find(|&j| is_walking(&velocity_of(j))),
+            .find_map(|j| aimed(j).map(|bit| (j, bit))),
     };
 
     yaw_sc.clear();
@@ -253,25 +272,11 @@ pub fn compute_range_into(
         let span = (frames[b].t - frames[a].t).max(1e-9);
         let (fa, fb) = (&frames[a], &frames[b]);
         let velocity = velocity_of(i);
-        if is_walking(&velocity) {
-            last_walk = Some(i);
+        if let Some(bit) = aimed(i) {
+            last_aim = Some((i, bit));
         }
-        let walked_toward = match last_walk {
-            Some(j) if i - j <= memory => {
-                let v = if j == i { velocity } else { velocity_of(j) };
-                let g = &frames[j];
-                let then = [g.visitor, g.stand, g.intercept()];
-                // The target the walk went most directly toward, if within 40°.
-                let mut best = (WALKED_TOWARD_COS, 0u8);
-                for (k, t) in then.iter().enumerate() {
-                    let to = t - g.body;
-                    let cos = v.dot(&to) / (v.norm() * to.norm()).max(1e-12);
-                    if cos >= best.0 {
-                        best = (cos, 1 << k);
-                    }
-                }
-                best.1
-            }
+        let walked_toward = match last_aim {
+            Some((j, bit)) if i - j <= memory => bit,
             _ => 0,
         };
         let yaw_rate = if b > a {
@@ -321,7 +326,7 @@ pub fn compute_range_into(
             arm_velocity,
         });
     }
-    *walk = Some((end, last_walk));
+    *walk = Some((end, last_aim));
     // Sliding-window hand statistics, centred, with running sums over
     // lo..hi (indices below are local to lo): O(frames).
     let m = rel.len();
