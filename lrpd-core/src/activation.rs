@@ -284,13 +284,8 @@ fn detect_from(
                 emission_rows(states, block, params, idle, &mut rows);
                 let k = states.len() + 1;
                 alias_masks(&rows, k, mask, reject);
-                fallbacks(
-                    &rows,
-                    k,
-                    stops[r],
-                    &reject[reject.len() - rows.len() / k..],
-                    &mut fallback[r],
-                );
+                let from = reject.len() - rows.len() / k;
+                fallbacks(&rows, k, stops[r], &mut reject[from..], &mut fallback[r]);
                 stream.push(&rows).map_err(decode)?;
             }
         }
@@ -434,8 +429,8 @@ fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>, rejected: &mut Vec<u3
 /// [`ResourceActivations::fallback`] of each row of `rows` (whose rejected
 /// masks are `rejected`): the best association of a frame idle explains
 /// best while a stop state (`stops`) is rejected.
-fn fallbacks(rows: &[f64], k: usize, stops: u32, rejected: &[u32], out: &mut Vec<u8>) {
-    for (row, &rej) in rows.chunks_exact(k).zip(rejected) {
+fn fallbacks(rows: &[f64], k: usize, stops: u32, rejected: &mut [u32], out: &mut Vec<u8>) {
+    for (row, rej) in rows.chunks_exact(k).zip(rejected) {
         let idle = row[k - 1];
         let (mut best, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
         for (j, &x) in row[..k - 1]
@@ -448,12 +443,16 @@ fn fallbacks(rows: &[f64], k: usize, stops: u32, rejected: &[u32], out: &mut Vec
                 best_j = j as u8;
             }
         }
-        let moving = rej & stops != 0;
-        out.push(if moving && best >= idle - FALLBACK_NATS {
-            best_j
+        let moving = *rej & stops != 0;
+        if moving && best >= idle - FALLBACK_NATS {
+            out.push(best_j);
+            // Moving is not being left free.
+            if k <= 32 {
+                *rej |= 1 << (k - 1);
+            }
         } else {
-            NO_FALLBACK
-        });
+            out.push(NO_FALLBACK);
+        }
     }
 }
 

@@ -231,7 +231,8 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// than by whichever other target it sweeps past. A person standing (below
 /// walking speed) turns in steps: a step toward T at any rate fits at
 /// `step_residual`, and a pause between steps with the error beyond the
-/// dead-band at σ_pause.
+/// dead-band at σ_pause (within it, standing still fits exactly as well as
+/// `turn_stop`, so persistence decides).
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
@@ -243,19 +244,21 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     };
     let heading = (e / p.sigma_heading) * (1.0 - progress);
     let turning = rate * rate + heading * heading;
-    if e.abs() < p.turn_deadband {
-        // Within the dead-band a person may also stand without turning,
-        // the error spread over the band.
+    let standing =
+        f.velocity.norm_squared() < crate::features::WALKING_SPEED * crate::features::WALKING_SPEED;
+    if e.abs() < p.turn_deadband && !standing {
+        // Within the dead-band a walker may also hold the heading, the
+        // error spread over the band.
         let still = (f.yaw_rate / p.sigma_yaw_rate).powi(2) + (e / p.turn_deadband).powi(2);
         return turning.min(still);
     }
-    if f.velocity.norm_squared() < crate::features::WALKING_SPEED * crate::features::WALKING_SPEED {
+    if standing {
         // Standing, people turn in steps: a step toward T at the person's
         // own rate (`step_residual`, whatever the rate), or a pause between
         // steps, in which the error beyond the dead-band counts only at
         // σ_pause (a moving target runs ahead of the next step).
         let pause = (f.yaw_rate / p.sigma_yaw_rate).powi(2)
-            + ((e.abs() - p.turn_deadband) / p.sigma_pause).powi(2);
+            + ((e.abs() - p.turn_deadband).max(0.0) / p.sigma_pause).powi(2);
         let step = if f.yaw_rate * e.signum() >= 2.0 * p.sigma_yaw_rate {
             p.step_residual * p.step_residual
         } else {
@@ -522,6 +525,88 @@ mod tests {
         assert!(r(Primitive::TurnStop, None, &f) > 5.0);
         let s = mid(still);
         assert!(r(Primitive::TurnStop, None, &s) < 0.5);
+    }
+
+    #[test]
+    fn a_standing_person_turns_in_steps() {
+        // The visitor is at bearing π (behind-left); the body faces π − 0.5
+        // and does not turn: a pause between steps, not a stop.
+        let pause = mid(|t| Frame {
+            body_yaw: std::f64::consts::PI - 0.5,
+            ..still(t)
+        });
+        let toward = r(Primitive::TurnToward, Some(0), &pause);
+        assert!(toward < 1.0, "{toward}");
+        // Walking past with that error and not turning is not turning toward.
+        let walking = mid(|t| Frame {
+            body: Point2::new(2.0, 1.5 + 0.8 * t),
+            body_yaw: std::f64::consts::PI - 0.5,
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(0), &walking) > 2.0);
+        // A step toward the visitor at the person's own rate fits; a step
+        // the other way does not.
+        let step = mid(|t| Frame {
+            body_yaw: std::f64::consts::PI - 1.5 + 0.5 * t,
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(0), &step) <= 1.5);
+        let away = mid(|t| Frame {
+            body_yaw: std::f64::consts::PI - 1.5 - 0.5 * t,
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(0), &away) > 3.0);
+    }
+
+    #[test]
+    fn standing_where_a_walk_toward_a_target_ended_is_going_toward_it() {
+        // Walks toward the visitor (at x = 0) for 1 s, then stands 0.9 m
+        // from them: as good as a stop. Standing there without the walk is a
+        // stop (the arrival penalty).
+        let walk_then_stand = |t: f64| Frame {
+            body: Point2::new(0.9 + 0.8 * (1.0 - t).max(0.0), 1.5),
+            body_yaw: std::f64::consts::PI,
+            ..still(t)
+        };
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..300).map(|i| walk_then_stand(i as f64 * 0.01)).collect(),
+        };
+        let f = crate::features::compute(&demo)[250];
+        assert_eq!(f.walked_toward, 0b001);
+        let go = r(Primitive::GoToward, Some(0), &f);
+        let stop = r(Primitive::GoStop, None, &f);
+        assert!((go - stop).abs() < 0.05, "{go} {stop}");
+        let stood = mid(|t| Frame {
+            body: Point2::new(0.9, 1.5),
+            ..still(t)
+        });
+        assert_eq!(stood.walked_toward, 0);
+        assert!(r(Primitive::GoToward, Some(0), &stood) > r(Primitive::GoStop, None, &stood) + 0.3);
+    }
+
+    #[test]
+    fn an_arm_on_its_way_to_point_is_pointing() {
+        // The hand moves from rest toward the pointing pose at the stand.
+        let shoulder = Point2::new(2.0, 1.7);
+        let dir = (Point2::new(4.7, 2.7) - shoulder).normalize();
+        let f = mid(|t| {
+            // Half a second from the hanging hand to the pose, 1 s in.
+            let s = ((t - 0.75) / 0.5).clamp(0.0, 1.0);
+            Frame {
+                hand: Point3::new(
+                    2.0 + s * 0.55 * dir.x,
+                    1.7 + s * 0.55 * dir.y,
+                    0.8 + s * 0.6,
+                ),
+                ..still(t)
+            }
+        });
+        let p = InverseParams::default();
+        let stand = r(Primitive::PointToward, Some(1), &f);
+        assert!(stand <= p.arm_transient_residual + 1e-9, "{stand}");
+        assert!(r(Primitive::PointToward, Some(0), &f) > 3.0);
     }
 
     #[test]

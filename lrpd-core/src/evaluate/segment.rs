@@ -650,6 +650,83 @@ mod tests {
     }
 
     /// d falls from 6 to 0 over 60 s at 100 Hz; `label(d)` per frame.
+    /// The default criterion without a reaction delay.
+    fn no_delay() -> SegmentParams {
+        SegmentParams {
+            max_delay_s: 0.0,
+            ..Default::default()
+        }
+    }
+
+    /// A fast visitor: d falls from 6 to 0 in 6 s at 100 Hz; `label(d)`.
+    fn fast(label: impl Fn(f64) -> usize) -> (Vec<f64>, Vec<usize>) {
+        let d: Vec<f64> = (0..600).map(|i| 6.0 - i as f64 * 0.01).collect();
+        let path = d.iter().map(|&x| label(x)).collect();
+        (d, path)
+    }
+
+    #[test]
+    fn a_brief_unmistakable_activation_survives_parsimony() {
+        // 0.45 s of state 1 (a short wave) in state 0 (a frozen arm): less
+        // than its segments' and statement's price (1 s) as mere mismatches,
+        // more once its frames reject state 0 outright.
+        let inside = |x: f64| (3.0..3.45).contains(&x);
+        let (d, path) = fast(|x| usize::from(inside(x)));
+        let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let plain = segment(&evidence(&path, &masks, 2), &d, 0.01, &no_delay());
+        assert!(plain.domains[1].is_none(), "{:?}", plain.domains);
+        let rejected: Vec<u32> = path.iter().map(|&s| u32::from(s == 1)).collect();
+        let ev = Evidence {
+            rejected: &rejected,
+            ..evidence(&path, &masks, 2)
+        };
+        let kept = segment(&ev, &d, 0.01, &no_delay());
+        let wave = kept.domains[1].as_ref().expect("the wave is kept");
+        assert!(wave.contains(3.2) && !wave.contains(3.7) && !wave.contains(2.7));
+    }
+
+    #[test]
+    fn a_moving_resource_decoded_idle_is_not_left_free() {
+        // The arm moves in d ∈ [3.0, 3.45] (a raise too short to oscillate):
+        // decoded idle, state 0 rejected, state 1 its best explanation.
+        let inside = |x: f64| (3.0..3.45).contains(&x);
+        let (d, path) = fast(|x| if inside(x) { 2 } else { 0 });
+        let masks: Vec<u32> = path.iter().map(|&s| if s == 0 { 1 } else { 0 }).collect();
+        // State 0 rejected; idle too, once it has a stand-in (detection's
+        // rule: moving is not being left free).
+        let rejected: Vec<u32> = path.iter().map(|&s| u32::from(s == 2)).collect();
+        let free = Evidence {
+            rejected: &rejected,
+            ..evidence(&path, &masks, 2)
+        };
+        let s = segment(&free, &d, 0.01, &no_delay());
+        // Without a stand-in the gap stays free (no statement there).
+        assert!(s.domains[1].is_none());
+        assert!(!s.domains[0].as_ref().is_some_and(|a| a.contains(3.2)));
+        let fallback: Vec<u8> = path
+            .iter()
+            .map(|&s| {
+                if s == 2 {
+                    1
+                } else {
+                    crate::activation::NO_FALLBACK
+                }
+            })
+            .collect();
+        let rejected: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 2 { 0b101 } else { 0 })
+            .collect();
+        let ev = Evidence {
+            fallback: &fallback,
+            rejected: &rejected,
+            ..free
+        };
+        let s = segment(&ev, &d, 0.01, &no_delay());
+        let raise = s.domains[1].as_ref().expect("the raise is an association");
+        assert!(raise.contains(3.2));
+    }
+
     fn approach(label: impl Fn(f64) -> usize) -> (Vec<f64>, Vec<usize>) {
         let d: Vec<f64> = (0..6000).map(|i| 6.0 - i as f64 * 0.001).collect();
         let path = d.iter().map(|&x| label(x)).collect();
