@@ -76,6 +76,9 @@ pub struct FrameFeatures {
     pub body_yaw: f64,
     /// Body velocity (world frame), m/s.
     pub velocity: Vector2<f64>,
+    /// Body acceleration (world frame), m/s²: the velocity's centred
+    /// difference over ±[`DERIVATIVE_WINDOW_S`].
+    pub acceleration: Vector2<f64>,
     /// Body yaw rate, rad/s.
     pub yaw_rate: f64,
     /// Head heading (world frame).
@@ -272,6 +275,12 @@ pub fn compute_range_into(
         let span = (frames[b].t - frames[a].t).max(1e-9);
         let (fa, fb) = (&frames[a], &frames[b]);
         let velocity = velocity_of(i);
+        let (pa, pb) = (i.saturating_sub(half), (i + half).min(n - 1));
+        let acceleration = if pb > pa {
+            (velocity_of(pb) - velocity_of(pa)) / (frames[pb].t - frames[pa].t).max(1e-9)
+        } else {
+            Vector2::zeros()
+        };
         if let Some(bit) = aimed(i) {
             last_aim = Some((i, bit));
         }
@@ -311,6 +320,7 @@ pub fn compute_range_into(
             body: f.body,
             body_yaw: f.body_yaw,
             velocity,
+            acceleration,
             yaw_rate,
             head_yaw: f.head_yaw,
             targets,

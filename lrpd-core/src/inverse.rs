@@ -74,6 +74,17 @@ pub struct InverseParams {
     pub safety_person: f64,
     /// Safety distance `go_toward` keeps to a point target, m.
     pub safety_point: f64,
+    /// Walking pace a walker heads for, m/s (the `go_toward` transient's
+    /// desired velocity: people walk at 1.0–1.4 m/s).
+    pub walking_pace: f64,
+    /// Acceleration from which a walker counts as changing to a new
+    /// velocity (starting, braking, curving), m/s² (people accelerate at
+    /// 0.5–1 m/s²).
+    pub transient_accel: f64,
+    /// Residual of a walker accelerating toward a primitive's velocity
+    /// (`go_toward`'s pace toward T, `go_stop`'s rest): the primitive
+    /// explains the change a little less well than the steady motion.
+    pub walk_transient_residual: f64,
     /// Residual of `go_toward` on arrival on top of standing still, so that
     /// standing still is `go_stop` unless the demonstrator just walked there.
     pub arrival_penalty: f64,
@@ -151,6 +162,9 @@ impl Default for InverseParams {
             safety_point: 0.3,
             arrival_band: [0.6, 0.6, 0.4],
             arrival_penalty: 0.5,
+            walking_pace: 1.0,
+            transient_accel: 0.3,
+            walk_transient_residual: 1.0,
             sloppy_stop: 0.3,
             turn_deadband: 0.2,
             sigma_pause: 0.6,
@@ -287,6 +301,10 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// so that `go_toward` and `go_stop` explain the stop alike and the
 /// evaluation keeps the association the walk had (persistence) instead of
 /// writing a `go_stop` the robot would execute wherever it happens to be.
+/// Away from T, a walker accelerating toward `walking_pace` along u
+/// (starting, braking out of another walk, curving onto T) fits at
+/// `walk_transient_residual`, so a switch shows when the walk starts to
+/// change, not only once it has.
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
     let dist = f.distance(t);
@@ -319,12 +337,29 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         return standing.min(walking);
     }
     let short = (p.approach_speed - along).max(0.0);
-    (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2)
+    let steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
+    steady.min(walk_transient(f, u * p.walking_pace - f.velocity, p))
+}
+
+/// A walker changing velocity toward `change` (the desired velocity less
+/// the current one): accelerating at `transient_accel` or more within 45°
+/// of it, while it is still more than 0.3 m/s away. Starting, braking and
+/// curving onto a new target belong to the primitive they lead to.
+fn walk_transient(f: &FrameFeatures, change: nalgebra::Vector2<f64>, p: &InverseParams) -> f64 {
+    let (gap, a) = (change.norm(), f.acceleration.norm());
+    if gap > 0.3 && a >= p.transient_accel && f.acceleration.dot(&change) >= 0.707 * gap * a {
+        p.walk_transient_residual * p.walk_transient_residual
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// `go_stop`. Geometry: the body's speed |v|; ideal 0; r = |v| / σ_stop.
+/// Braking to a stop (decelerating at `transient_accel` or more) fits at
+/// `walk_transient_residual`.
 pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
-    f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
+    let steady = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop);
+    steady.min(walk_transient(f, -f.velocity, p))
 }
 
 /// `look_at T`. Geometry: the head's world heading against the bearing from
@@ -502,6 +537,9 @@ mod tests {
         }
     }
 
+    /// Below it a body counts as standing.
+    const WALKING_SPEED_FOR_TESTS: f64 = crate::features::WALKING_SPEED;
+
     fn r(p: Primitive, t: Option<usize>, f: &FrameFeatures) -> f64 {
         residual(
             Association {
@@ -607,6 +645,35 @@ mod tests {
         let stand = r(Primitive::PointToward, Some(1), &f);
         assert!(stand <= p.arm_transient_residual + 1e-9, "{stand}");
         assert!(r(Primitive::PointToward, Some(0), &f) > 3.0);
+    }
+
+    #[test]
+    fn starting_and_braking_show_the_new_walk() {
+        // From rest, accelerating at 0.8 m/s² toward the stand: going
+        // toward it from the first steps, not a stop.
+        let dir = (Point2::new(4.7, 2.7) - Point2::new(2.0, 1.5)).normalize();
+        let start = mid(|t| {
+            let s = 0.4 * (t - 0.9).max(0.0).powi(2);
+            Frame {
+                body: Point2::new(2.0, 1.5) + dir * s,
+                ..still(t)
+            }
+        });
+        assert!(start.velocity.norm() < WALKING_SPEED_FOR_TESTS);
+        assert!(r(Primitive::GoToward, Some(1), &start) <= 1.0 + 1e-9);
+        assert!(r(Primitive::GoToward, Some(0), &start) > 2.0);
+        // Walking toward the visitor at 1 m/s and braking at 0.8 m/s²
+        // toward the stand behind: the stand's walk (or a stop), no longer
+        // the visitor's.
+        let brake = mid(|t| {
+            let x = 1.0 * t - 0.4 * (t - 0.8).max(0.0).powi(2);
+            Frame {
+                body: Point2::new(3.0 - x, 1.5),
+                ..still(t)
+            }
+        });
+        assert!(r(Primitive::GoToward, Some(1), &brake) <= 1.0 + 1e-9);
+        assert!(r(Primitive::GoStop, None, &brake) <= 1.0 + 1e-9);
     }
 
     #[test]
