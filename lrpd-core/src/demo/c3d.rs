@@ -1,231 +1,42 @@
-//! The C3D motion-capture reader and the [`MarkerMap`] from marker labels to
-//! demonstration entities.
+//! The C3D motion-capture reader: a file's bytes to a [`Recording`] (its
+//! markers in metres, rates, units, processor type and analog channels).
 //!
-//! C3D files are parsed with the `c3dio` crate. Each demonstration entity is
-//! computed from markers named by a [`MarkerMap`]:
+//! C3D files are parsed with the `c3dio` crate (the patched copy in
+//! `vendor/c3dio`, see its `PATCHES.md`). Before `c3dio` sees the bytes,
+//! the header and the parameter section are walked here exactly as `c3dio`
+//! will walk them, and everything it would overflow on or index out of
+//! bounds with is refused with one plain message. What the point data does
+//! not need (analog channels, force platforms, events) never blocks it: a
+//! problem there is a [`Recording::warnings`] entry.
 //!
-//! * body position: centroid (x, y) of the `body` markers;
-//! * body yaw / head yaw: heading of a marker pair, either front/back
-//!   (direction back → front) or left/right (direction right → left turned
-//!   by -90°);
-//! * hand: the `hand` marker (x, y, z);
-//! * visitor and stand: centroid (x, y) of their markers.
-//!
-//! A point whose residual is negative (the C3D "invalid point" flag) is a
-//! dropout; an entity is a dropout whenever any of its markers is (and a yaw
-//! whose two markers coincide on the floor is a dropout too). Dropouts are
-//! then filled by the shared [`validate`](super::gaps::validate), rows being
-//! 0-based frame indices of the file. Coordinates are converted to metres
-//! from the file's `POINT:UNITS` (`mm`, `cm`, `m`; blank means `mm`), and
-//! time is `frame index / POINT:RATE`, starting at 0. The C3D laboratory
-//! frame is taken as the world frame (z up).
+//! A point whose residual word is negative (the C3D "invalid point" flag)
+//! is missing. Coordinates are converted to metres from the file's
+//! `POINT:UNITS` (`mm`, `cm`, `m`, also `mete`/`meter(s)`/`metre(s)`,
+//! `millimeters`...; blank or absent means `mm`, as the C3D specification
+//! says). Turning a recording into a demonstration is
+//! [`marker_map`](super::marker_map)'s job.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use c3dio::C3d;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use super::error::{DemoError, Location, Row};
-use super::frame::Demonstration;
-use super::gaps::{validate, RawRow, RawTable};
-use super::load::LoadOptions;
+use super::error::{DemoError, Location};
 
-/// A pair of markers giving a heading on the floor.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum YawMarkers {
-    /// Heading from the `back` marker toward the `front` marker.
-    FrontBack {
-        /// Marker in front.
-        front: String,
-        /// Marker behind.
-        back: String,
-    },
-    /// Heading perpendicular to the right → left direction (forward is the
-    /// left direction turned clockwise by 90°).
-    LeftRight {
-        /// Marker on the left.
-        left: String,
-        /// Marker on the right.
-        right: String,
-    },
-}
-
-impl YawMarkers {
-    fn labels(&self) -> [&str; 2] {
-        match self {
-            YawMarkers::FrontBack { front, back } => [front, back],
-            YawMarkers::LeftRight { left, right } => [left, right],
+/// Metres per unit of the C3D `POINT:UNITS` text, `None` when unknown.
+/// The text is trimmed of spaces and NUL padding; C3D strings are padded,
+/// and some writers cut `meters` to the 4 characters `mete`.
+pub fn unit_scale(units: &str) -> Option<f64> {
+    let u = units
+        .trim_matches(|c: char| c.is_whitespace() || c == '\0')
+        .to_ascii_lowercase();
+    match u.as_str() {
+        "" | "mm" | "mill" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => {
+            Some(1e-3)
         }
-    }
-
-    /// The heading (radians, counter-clockwise from +x) given the floor
-    /// positions of the pair's first and second markers, in the order of
-    /// the variant's fields. `None` when the two coincide.
-    pub fn heading(&self, first: [f64; 2], second: [f64; 2]) -> Option<f64> {
-        let dx = first[0] - second[0];
-        let dy = first[1] - second[1];
-        if dx == 0.0 && dy == 0.0 {
-            return None;
-        }
-        Some(match self {
-            YawMarkers::FrontBack { .. } => dy.atan2(dx),
-            // forward = (left - right) rotated by -90°: (x, y) -> (y, -x)
-            YawMarkers::LeftRight { .. } => (-dx).atan2(dy),
-        })
-    }
-}
-
-/// Which C3D marker labels make up each demonstration entity.
-///
-/// Deserializable (e.g. from JSON); missing keys take their default.
-/// Labels are compared exactly after trimming surrounding spaces.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct MarkerMap {
-    /// Markers whose centroid is the body position (at least one).
-    pub body: Vec<String>,
-    /// Marker pair giving the body yaw.
-    pub body_yaw: YawMarkers,
-    /// Marker pair giving the head yaw.
-    pub head_yaw: YawMarkers,
-    /// The hand marker.
-    pub hand: String,
-    /// Markers whose centroid is the visitor position (at least one).
-    pub visitor: Vec<String>,
-    /// Markers whose centroid is the stand position (at least one).
-    pub stand: Vec<String>,
-}
-
-impl Default for MarkerMap {
-    /// Vicon Plug-in Gait names for the demonstrator (pelvis `LASI`, `RASI`,
-    /// `LPSI`, `RPSI`; head `LFHD`, `RFHD`; left finger `LFIN`) plus single
-    /// `VISITOR` and `STAND` markers.
-    fn default() -> Self {
-        let s = |x: &str| x.to_string();
-        MarkerMap {
-            body: vec![s("LASI"), s("RASI"), s("LPSI"), s("RPSI")],
-            body_yaw: YawMarkers::LeftRight {
-                left: s("LASI"),
-                right: s("RASI"),
-            },
-            head_yaw: YawMarkers::LeftRight {
-                left: s("LFHD"),
-                right: s("RFHD"),
-            },
-            hand: s("LFIN"),
-            visitor: vec![s("VISITOR")],
-            stand: vec![s("STAND")],
-        }
-    }
-}
-
-/// Levenshtein distance between two strings, compared case-insensitively.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.to_lowercase().chars().collect();
-    let b: Vec<char> = b.to_lowercase().chars().collect();
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    let mut current = vec![0; b.len() + 1];
-    for (i, ca) in a.iter().enumerate() {
-        current[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitute = previous[j] + usize::from(ca != cb);
-            current[j + 1] = substitute.min(previous[j + 1] + 1).min(current[j] + 1);
-        }
-        std::mem::swap(&mut previous, &mut current);
-    }
-    previous[b.len()]
-}
-
-/// The available label closest to `wanted` by edit distance, if close enough
-/// (at most half of the longer length, and at least one character in common).
-fn closest<'a>(wanted: &str, available: &'a [String]) -> Option<&'a String> {
-    let mut best: Option<(usize, &String)> = None;
-    for label in available {
-        let d = edit_distance(wanted, label);
-        if best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, label));
-        }
-    }
-    best.and_then(|(d, label)| {
-        let limit = wanted.chars().count().max(label.chars().count()) / 2;
-        (d <= limit.max(1)).then_some(label)
-    })
-}
-
-/// Resolved column indices of the markers of one entity.
-struct Resolved {
-    body: Vec<usize>,
-    body_yaw: [usize; 2],
-    head_yaw: [usize; 2],
-    hand: usize,
-    visitor: Vec<usize>,
-    stand: Vec<usize>,
-}
-
-fn find(labels: &[String], wanted: &str, role: &str) -> Result<usize, DemoError> {
-    let wanted_trimmed = wanted.trim();
-    labels
-        .iter()
-        .position(|l| l.trim() == wanted_trimmed)
-        .ok_or_else(|| DemoError::MarkerNotFound {
-            loc: Box::new(Location::none()),
-            marker: wanted_trimmed.to_string(),
-            role: role.to_string(),
-            available: labels.iter().map(|l| l.trim().to_string()).collect(),
-            suggestion: closest(wanted_trimmed, labels).map(|l| l.trim().to_string()),
-        })
-}
-
-fn find_all(labels: &[String], wanted: &[String], role: &str) -> Result<Vec<usize>, DemoError> {
-    if wanted.is_empty() {
-        return Err(DemoError::InvalidMarkerMap {
-            loc: Box::new(Location::none()),
-            message: format!("no {role} marker listed"),
-        });
-    }
-    wanted.iter().map(|w| find(labels, w, role)).collect()
-}
-
-fn resolve(map: &MarkerMap, labels: &[String]) -> Result<Resolved, DemoError> {
-    let pair = |yaw: &YawMarkers, role: &str| -> Result<[usize; 2], DemoError> {
-        let [a, b] = yaw.labels();
-        Ok([find(labels, a, role)?, find(labels, b, role)?])
-    };
-    Ok(Resolved {
-        body: find_all(labels, &map.body, "body")?,
-        body_yaw: pair(&map.body_yaw, "body yaw")?,
-        head_yaw: pair(&map.head_yaw, "head yaw")?,
-        hand: find(labels, &map.hand, "hand")?,
-        visitor: find_all(labels, &map.visitor, "visitor")?,
-        stand: find_all(labels, &map.stand, "stand")?,
-    })
-}
-
-/// Describes the markers of an entity for error messages: `marker 'A'` or
-/// `markers 'A', 'B'`.
-fn describe_markers<S: AsRef<str>>(labels: &[S]) -> String {
-    let quoted: Vec<String> = labels
-        .iter()
-        .map(|l| format!("'{}'", l.as_ref().trim()))
-        .collect();
-    if quoted.len() == 1 {
-        format!("marker {}", quoted.join(", "))
-    } else {
-        format!("markers {}", quoted.join(", "))
-    }
-}
-
-/// Metres per unit of the C3D `POINT:UNITS` text.
-fn unit_scale(units: &str) -> Result<f64, DemoError> {
-    match units.trim().to_ascii_lowercase().as_str() {
-        "" | "mm" => Ok(1e-3),
-        "cm" => Ok(1e-2),
-        "m" => Ok(1.0),
-        other => Err(DemoError::C3d {
-            loc: Box::new(Location::none()),
-            message: format!("unsupported POINT:UNITS '{other}' (expected mm, cm or m)"),
-        }),
+        "cm" | "cent" | "centimeter" | "centimeters" | "centimetre" | "centimetres" => Some(1e-2),
+        "m" | "mete" | "metr" | "meter" | "meters" | "metre" | "metres" => Some(1.0),
+        _ => None,
     }
 }
 
@@ -261,22 +72,28 @@ struct Record {
     content: usize,
 }
 
-/// Walks the parameter section exactly as c3dio does: from byte 512 + 4
+/// Walks the parameter section exactly as (patched) c3dio does: from byte
+/// `start` + 4 (`start` being the header's parameter block)
 /// to the start of the data section (`end`), each record's offset being
 /// relative to the byte after its name, until a group id of 0 or the end.
 /// Every byte c3dio would read must lie inside the section; a record that
 /// reaches past it (c3dio would index out of bounds), a name length or
 /// group id of -128 (it takes their absolute value) or dimensions whose
 /// product overflows are errors.
-fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Record>, DemoError> {
-    let section = bytes.get(512..end).unwrap_or_default();
+fn walk_parameters(
+    bytes: &[u8],
+    start: usize,
+    end: usize,
+    endian: Endian,
+) -> Result<Vec<Record>, DemoError> {
+    let section = bytes.get(start..end).unwrap_or_default();
     let len = section.len();
     let mut out = Vec::new();
     let mut index = 4usize;
     let past = |at: usize, what: &str| {
         c3d_error(format!(
             "parameter record at byte {}: its {what} runs past the parameter section (which ends at byte {end})",
-            512 + at
+            start + at
         ))
     };
     // `index` strictly increases (each record is at least 4 bytes): the walk ends.
@@ -289,7 +106,7 @@ fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Recor
         if id == i8::MIN || name_len == i8::MIN {
             return Err(c3d_error(format!(
                 "parameter record at byte {}: {} -128 is out of range (C3D allows -127 to 127)",
-                512 + index,
+                start + index,
                 if id == i8::MIN {
                     "group id"
                 } else {
@@ -317,7 +134,7 @@ fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Recor
                     out.push(Record {
                         id,
                         label,
-                        content: 512 + content,
+                        content: start + content,
                     });
                     break;
                 }
@@ -340,7 +157,7 @@ fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Recor
                 .ok_or_else(|| {
                     c3d_error(format!(
                         "parameter '{label}' (byte {}): dimensions {dims:?} overflow",
-                        512 + index
+                        start + index
                     ))
                 })?;
             if i + product > len {
@@ -348,7 +165,7 @@ fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Recor
                 out.push(Record {
                     id,
                     label,
-                    content: 512 + content,
+                    content: start + content,
                 });
                 break;
             }
@@ -361,7 +178,7 @@ fn walk_parameters(bytes: &[u8], end: usize, endian: Endian) -> Result<Vec<Recor
         out.push(Record {
             id,
             label,
-            content: 512 + content,
+            content: start + content,
         });
         index = next;
     }
@@ -522,7 +339,7 @@ fn precheck_parameters(records: &[Record], bytes: &[u8], endian: Endian) -> Resu
 /// Rejects files whose header would make c3dio misbehave: out-of-range
 /// sections, impossible frame ranges, and dimensions that would make it
 /// allocate far more memory than the file could hold.
-fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
+fn precheck(bytes: &[u8]) -> Result<Processor, DemoError> {
     let (Some(&parameter_block), Some(&magic)) = (bytes.first(), bytes.get(1)) else {
         return Err(c3d_error("file too short"));
     };
@@ -543,9 +360,10 @@ fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
             "parameter section (block {parameter_block}) is outside the file"
         )));
     }
-    let endian = match bytes.get(parameter_start + 3) {
-        Some(0x54) | Some(0x55) => Endian::Little,
-        Some(0x56) => Endian::Big,
+    let (processor, endian) = match bytes.get(parameter_start + 3) {
+        Some(0x54) => (Processor::Intel, Endian::Little),
+        Some(0x55) => (Processor::Dec, Endian::Little),
+        Some(0x56) => (Processor::SgiMips, Endian::Big),
         other => {
             return Err(c3d_error(format!(
                 "unknown processor type {:?} (expected 0x54, 0x55 or 0x56)",
@@ -554,10 +372,9 @@ fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
         }
     };
     let header = |w: usize| word(bytes, 2 * w, endian).map_or(0, usize::from);
-    let (markers, analog_per_frame) = (header(1), header(2));
+    let markers = header(1);
     let (first, last) = (header(3), header(4));
     let data_block = header(8);
-    let analog_per_channel = header(9);
     if data_block <= usize::from(parameter_block) {
         return Err(c3d_error(format!(
             "data section (block {data_block}) does not follow the parameters (block {parameter_block})"
@@ -580,7 +397,7 @@ fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
             "data section (block {data_block}) is outside the file or leaves no parameter block"
         )));
     }
-    let records = walk_parameters(bytes, section_end, endian)?;
+    let records = walk_parameters(bytes, parameter_start, section_end, endian)?;
     // c3dio indexes a frame's points with 16-bit byte offsets.
     let used_points = find_integer_parameter(&records, bytes, endian, "POINT", "USED").unwrap_or(0);
     if markers > 4095 || used_points > 4095 {
@@ -607,160 +424,187 @@ fn precheck(bytes: &[u8]) -> Result<(), DemoError> {
             }
         }
     }
-    let used = find_integer_parameter(&records, bytes, endian, "ANALOG", "USED").unwrap_or(0);
-    let used = usize::try_from(used).unwrap_or(0);
-    let analog_product = used.saturating_mul(analog_per_channel);
-    if analog_product != 0 && analog_product != analog_per_frame {
-        return Err(c3d_error(format!(
-            "inconsistent analog dimensions: {used} channels x {analog_per_channel} samples \
-             per frame, but the header says {analog_per_frame} samples per frame"
-        )));
+    Ok(processor)
+}
+
+/// The processor type a C3D file was written on (byte 4 of its parameter
+/// section), which fixes its byte order and float format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Processor {
+    /// Intel (little-endian, IEEE floats): 0x54.
+    Intel,
+    /// DEC VAX/PDP-11 (little-endian, DEC floats): 0x55.
+    Dec,
+    /// SGI/MIPS (big-endian, IEEE floats): 0x56.
+    SgiMips,
+}
+
+impl Processor {
+    /// The name printed by `codegen markers`: `Intel`, `DEC`, `SGI/MIPS`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Processor::Intel => "Intel",
+            Processor::Dec => "DEC",
+            Processor::SgiMips => "SGI/MIPS",
+        }
     }
-    Ok(())
+}
+
+/// What a C3D file holds: its markers (coordinates in metres), point rate,
+/// units, processor type, analog channels, and the problems that did not
+/// stop the points from being read.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    /// Marker labels, in file order, trimmed (`Subject:LASI` when the
+    /// system prefixes subjects).
+    pub labels: Vec<String>,
+    /// Points per second (`POINT:RATE`, or the header's rate).
+    pub rate: f64,
+    /// `POINT:UNITS` as written, trimmed (`mm` when the file has none).
+    pub units: String,
+    /// Metres per unit of the file.
+    pub scale: f64,
+    /// The processor type the file was written on.
+    pub processor: Processor,
+    /// Analog channel labels, trimmed (empty when the file has none or
+    /// they could not be read).
+    pub analog_labels: Vec<String>,
+    /// Analog samples per second (0 when there are none).
+    pub analog_rate: f64,
+    /// Problems that did not stop the points from being read (analog data,
+    /// force platforms, events), one line each.
+    pub warnings: Vec<String>,
+    frames: usize,
+    /// `frames x labels.len()` positions in metres; `None` = missing.
+    points: Vec<Option<[f64; 3]>>,
+}
+
+impl Recording {
+    /// The number of frames.
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// The position (metres) of marker `marker` (an index into `labels`) at
+    /// frame `frame`, or `None` when it is missing there.
+    pub fn point(&self, frame: usize, marker: usize) -> Option<[f64; 3]> {
+        if marker >= self.labels.len() {
+            return None;
+        }
+        *self.points.get(frame * self.labels.len() + marker)?
+    }
+
+    /// The share (0 to 1) of frames in which marker `marker` is missing
+    /// (0 for a recording without frames).
+    pub fn missing_share(&self, marker: usize) -> f64 {
+        if self.frames == 0 {
+            return 0.0;
+        }
+        let missing = (0..self.frames)
+            .filter(|&f| self.point(f, marker).is_none())
+            .count();
+        missing as f64 / self.frames as f64
+    }
+
+    /// The subject of a label: the text before its last `:`
+    /// (`Subject:LASI` → `Subject`), or `None`.
+    pub fn subject_of(label: &str) -> Option<&str> {
+        label.rsplit_once(':').map(|(s, _)| s)
+    }
+}
+
+/// A C3D string without its padding (spaces and NUL characters).
+fn clean(text: &str) -> String {
+    text.trim_matches(|c: char| c.is_whitespace() || c == '\0')
+        .to_string()
 }
 
 /// Parses C3D bytes with c3dio, turning malformed input into errors.
-fn parse(bytes: &[u8]) -> Result<C3d, DemoError> {
-    precheck(bytes)?;
+fn parse(bytes: &[u8]) -> Result<(C3d, Processor), DemoError> {
+    let processor = precheck(bytes)?;
     // c3dio insists on whole 512-byte blocks; some writers do not pad the end.
     let mut padded = bytes.to_vec();
     padded.resize(bytes.len().div_ceil(512) * 512, 0);
     // c3dio indexes raw bytes and may still panic on corrupt files: contain that.
     let parsed = catch_unwind(AssertUnwindSafe(|| {
-        C3d::from_bytes(&padded).map_err(|e| format!("{e:?}"))
+        C3d::from_bytes(&padded).map_err(|e| e.to_string())
     }));
     match parsed {
-        Ok(Ok(c3d)) => Ok(c3d),
+        Ok(Ok(c3d)) => Ok((c3d, processor)),
         Ok(Err(e)) => Err(c3d_error(e)),
         Err(_) => Err(c3d_error("corrupt file (the C3D parser gave up)")),
     }
 }
 
-/// Reads a C3D file's bytes into a demonstration using `options.markers`.
+/// Reads a C3D file's bytes into a [`Recording`].
 ///
-/// Errors carry frame indices and marker names but no path;
-/// [`load`](super::load) adds the path.
-pub fn read_c3d(bytes: &[u8], options: &LoadOptions) -> Result<Demonstration, DemoError> {
-    let c3d = parse(bytes)?;
+/// Errors (a file that really cannot be read) are one plain message naming
+/// the section or parameter and the reason, without the path;
+/// [`load`](super::load) adds it.
+pub fn read_recording(bytes: &[u8]) -> Result<Recording, DemoError> {
+    let (c3d, processor) = parse(bytes)?;
     let points = &c3d.points;
     let rate = f64::from(points.frame_rate);
     if !(rate.is_finite() && rate > 0.0) {
-        return Err(c3d_error(format!("invalid frame rate {rate}")));
+        return Err(c3d_error(format!(
+            "POINT:RATE {rate} is not a positive frame rate"
+        )));
     }
-    let units: String = points.units.iter().collect();
-    let scale = unit_scale(&units)?;
-    let labels = &points.labels;
-    let map = &options.markers;
-    let r = resolve(map, labels)?;
-
-    let mut table = RawTable::new(String::new());
-    let body = describe_markers(&map.body);
-    let body_yaw = describe_markers(&map.body_yaw.labels());
-    let head_yaw = describe_markers(&map.head_yaw.labels());
-    let hand = describe_markers(&[map.hand.as_str()]);
-    let visitor = describe_markers(&map.visitor);
-    let stand = describe_markers(&map.stand);
-    let entities = [
-        (1, &body),
-        (2, &body),
-        (3, &body_yaw),
-        (4, &head_yaw),
-        (5, &hand),
-        (6, &hand),
-        (7, &hand),
-        (8, &visitor),
-        (9, &visitor),
-        (10, &stand),
-        (11, &stand),
-    ];
-    for (c, e) in entities {
-        table.set_entity(c, e.as_str());
+    let units = clean(&points.units.iter().collect::<String>());
+    let scale = unit_scale(&units).ok_or_else(|| {
+        c3d_error(format!(
+            "POINT:UNITS '{units}' is not a length unit (expected mm, cm or m)"
+        ))
+    })?;
+    let columns = points.cols();
+    let mut labels: Vec<String> = points.labels.iter().map(|l| clean(l)).collect();
+    // Unlabelled columns are named by their 1-based number, as ezc3d does.
+    labels.truncate(columns);
+    while labels.len() < columns {
+        labels.push(format!("point{}", labels.len() + 1));
     }
-
-    for f in 0..points.rows() {
-        // Marker position in metres, or None for an invalid point.
-        let marker = |col: usize| -> Option<[f64; 3]> {
-            let p = points.get(f, col)?;
-            if p.residual < 0.0 {
-                return None;
-            }
-            Some(p.point.map(|v| f64::from(v) * scale))
-        };
-        let centroid = |cols: &[usize]| -> Option<[f64; 2]> {
-            let mut sum = [0.0, 0.0];
-            for &c in cols {
-                let p = marker(c)?;
-                sum[0] += p[0];
-                sum[1] += p[1];
-            }
-            let n = cols.len() as f64;
-            Some([sum[0] / n, sum[1] / n])
-        };
-        let yaw = |yaw: &YawMarkers, cols: [usize; 2]| -> Option<f64> {
-            let a = marker(cols[0])?;
-            let b = marker(cols[1])?;
-            yaw.heading([a[0], a[1]], [b[0], b[1]])
-        };
-        let body = centroid(&r.body);
-        let hand = marker(r.hand);
-        let visitor = centroid(&r.visitor);
-        let stand = centroid(&r.stand);
-        let values: RawRow = [
-            Some(f as f64 / rate),
-            body.map(|p| p[0]),
-            body.map(|p| p[1]),
-            yaw(&map.body_yaw, r.body_yaw),
-            yaw(&map.head_yaw, r.head_yaw),
-            hand.map(|p| p[0]),
-            hand.map(|p| p[1]),
-            hand.map(|p| p[2]),
-            visitor.map(|p| p[0]),
-            visitor.map(|p| p[1]),
-            stand.map(|p| p[0]),
-            stand.map(|p| p[1]),
-        ];
-        table.push(Row::Frame(f), values);
+    let frames = points.rows();
+    let mut values = Vec::with_capacity(frames * columns);
+    let mut non_finite = 0usize;
+    for f in 0..frames {
+        for m in 0..columns {
+            let value = points.get(f, m).and_then(|p| {
+                if p.residual < 0.0 {
+                    return None;
+                }
+                let v = p.point.map(|v| f64::from(v) * scale);
+                if v.iter().all(|x| x.is_finite()) {
+                    Some(v)
+                } else {
+                    non_finite += 1;
+                    None
+                }
+            });
+            values.push(value);
+        }
     }
-    validate(table, options.max_gap)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn edit_distance_counts_insertions_deletions_substitutions() {
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("", "abc"), 3);
-        assert_eq!(edit_distance("LFIN", "lfin"), 0);
-        assert_eq!(edit_distance("LFIN", "LFIN2"), 1);
+    let mut warnings: Vec<String> = c3d.warnings().to_vec();
+    if non_finite > 0 {
+        warnings.push(format!(
+            "{non_finite} point(s) with non-finite coordinates are taken as missing"
+        ));
     }
-
-    #[test]
-    fn closest_picks_the_nearest_label_or_nothing() {
-        let labels = vec!["LASI".to_string(), "RFIN".to_string(), "STAND".to_string()];
-        assert_eq!(closest("LFIN", &labels).map(String::as_str), Some("RFIN"));
-        assert_eq!(closest("XYZWVUTS", &labels), None);
-    }
-
-    #[test]
-    fn headings_follow_the_frame_conventions() {
-        let fb = YawMarkers::FrontBack {
-            front: "F".into(),
-            back: "B".into(),
-        };
-        let lr = YawMarkers::LeftRight {
-            left: "L".into(),
-            right: "R".into(),
-        };
-        // Facing +y: front is at +y of back; left is at -x of right.
-        let a = fb.heading([0.0, 1.0], [0.0, 0.0]).unwrap_or(f64::NAN);
-        assert!((a - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-        let b = lr.heading([-1.0, 0.0], [1.0, 0.0]).unwrap_or(f64::NAN);
-        assert!((b - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-        // Facing +x: left is at +y.
-        let c = lr.heading([0.0, 1.0], [0.0, -1.0]).unwrap_or(f64::NAN);
-        assert!(c.abs() < 1e-12);
-        assert_eq!(fb.heading([1.0, 1.0], [1.0, 1.0]), None);
-    }
+    let analog_labels: Vec<String> = c3d.analog.labels.iter().map(|l| clean(l)).collect();
+    let analog_rate = f64::from(c3d.analog.rate);
+    Ok(Recording {
+        labels,
+        rate,
+        units,
+        scale,
+        processor,
+        analog_labels,
+        analog_rate: if analog_rate.is_finite() {
+            analog_rate
+        } else {
+            0.0
+        },
+        warnings,
+        frames,
+        points: values,
+    })
 }

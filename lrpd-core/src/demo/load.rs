@@ -5,15 +5,15 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::c3d::{read_c3d, MarkerMap};
 use super::csv::read_csv;
 use super::error::{DemoError, Location, Row};
 use super::frame::{Demonstration, Frame};
 use super::gaps::{validate, RawTable, DEFAULT_MAX_GAP};
 use super::json::read_json;
+use super::marker_map::{read_c3d, MarkerMap};
 
 /// Options of every reader.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LoadOptions {
     /// Longest run of consecutive missing values (frames) that is filled

@@ -7,9 +7,10 @@ mod frame;
 mod gaps;
 mod json;
 mod load;
+mod marker_map;
 mod plausible;
 
-pub use self::c3d::{edit_distance, read_c3d, MarkerMap, YawMarkers};
+pub use self::c3d::{read_recording, unit_scale, Processor, Recording};
 pub use self::csv::{read_csv, save_csv, VERSION_TAG};
 pub use error::{DemoError, Location, Row};
 pub use frame::{Demonstration, Frame, INTERCEPT_OFFSET, SCHEMA_VERSION};
@@ -20,4 +21,5 @@ pub use json::{read_json, save_json, SCHEMA_NAME};
 pub use load::{
     check_writable, flat_values, load, load_bytes, Format, LoadOptions, MAX_FILE_BYTES,
 };
+pub use marker_map::{edit_distance, find_marker, read_c3d, MarkerMap, StandMarkers, YawMarkers};
 pub use plausible::{check_plausible, check_plausible_with, Plausibility};
