@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
-use lrpd_core::demo::{self, Demonstration, LoadOptions};
+use lrpd_core::demo::{self, Demonstration, LoadOptions, MarkerMap, Recording};
 use playful::{Library, Program, Source};
 use stand_sim::visitor::{Behavior, ScriptedVisitor, VisitorMotion};
 use stand_sim::{Track, TrackVisitor, WorldConfig};
@@ -197,14 +197,62 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
 }
 
 /// Loads a demonstration (CSV, JSON or C3D by extension) and checks that it
-/// is plausible for the stand scenario ([`demo::check_plausible`]).
+/// is plausible for the stand scenario ([`demo::check_plausible`]). C3D
+/// files use the built-in marker map.
 pub fn demonstration(path: &Path) -> Result<Demonstration> {
+    demonstration_with(path, None)
+}
+
+/// Like [`demonstration`], with the marker map `markers` for a C3D file
+/// (`--markers`; the built-in map when `None`). The C3D reader's warnings
+/// (analog data, force platforms) go to standard error; a map given for a
+/// CSV or JSON file is ignored, with a warning.
+pub fn demonstration_with(path: &Path, markers: Option<&MarkerMap>) -> Result<Demonstration> {
     let format = demo::Format::from_path(path).map_err(|e| CliError::input(e.to_string()))?;
-    let bytes = read_bytes(path)?;
-    let d = demo::load_bytes(path, format, &bytes, &LoadOptions::default())
-        .map_err(|e| CliError::input(e.to_string()))?;
+    let d = if format == demo::Format::C3d {
+        let rec = recording(path)?;
+        let default = MarkerMap::default();
+        rec.demonstration(markers.unwrap_or(&default), demo::DEFAULT_MAX_GAP)
+            .map_err(|e| CliError::input(e.with_path(path).to_string()))
+            .map(|mut d| {
+                d.source = path.display().to_string();
+                d
+            })?
+    } else {
+        if markers.is_some() {
+            note!(
+                "{}: warning: --markers is ignored: it maps the markers of .c3d recordings, and this file is already a demonstration",
+                path.display()
+            );
+        }
+        let bytes = read_bytes(path)?;
+        demo::load_bytes(path, format, &bytes, &LoadOptions::default())
+            .map_err(|e| CliError::input(e.to_string()))?
+    };
     demo::check_plausible(&d).map_err(|e| CliError::input(e.with_path(path).to_string()))?;
     Ok(d)
+}
+
+/// Reads a C3D recording, printing its reader warnings to standard error.
+pub fn recording(path: &Path) -> Result<Recording> {
+    let bytes = read_bytes(path)?;
+    let rec =
+        demo::read_recording(&bytes).map_err(|e| CliError::input(e.with_path(path).to_string()))?;
+    for w in &rec.warnings {
+        note!("{}: warning: {w}", path.display());
+    }
+    Ok(rec)
+}
+
+/// Reads a marker map (JSON, see `docs/marker-maps.md`).
+pub fn marker_map(path: &Path) -> Result<MarkerMap> {
+    let text = read_text(path)?;
+    MarkerMap::from_json(&text).map_err(|e| CliError::input(e.with_path(path).to_string()))
+}
+
+/// The marker map of `--markers`, if given.
+pub fn marker_map_opt(path: Option<&Path>) -> Result<Option<MarkerMap>> {
+    path.map(marker_map).transpose()
 }
 
 /// The visitor of a scenario: one of the paper's three behaviors, or a

@@ -134,6 +134,8 @@ enum Command {
     Trace(cmd::trace::Args),
     Btcpp(cmd::btcpp::Args),
     Replay(cmd::replay::Args),
+    Markers(cmd::markers::Args),
+    Convert(cmd::convert::Args),
 }
 
 fn main() -> ExitCode {
@@ -174,6 +176,8 @@ fn main() -> ExitCode {
         Some(Command::Trace(a)) => cmd::trace::run(&a),
         Some(Command::Btcpp(a)) => cmd::btcpp::run(&a),
         Some(Command::Replay(a)) => cmd::replay::run(&a),
+        Some(Command::Markers(a)) => cmd::markers::run(&a),
+        Some(Command::Convert(a)) => cmd::convert::run(&a),
     };
     let result = result.and_then(|()| match output::stdout_error() {
         Some(e) => Err(error::CliError::input(format!(

@@ -49,6 +49,12 @@ pub struct Args {
     /// or `tree` (a depth-limited decision tree over d, 0.4 s delay).
     #[arg(long, value_enum, default_value_t = ClassifierKind::Segment)]
     pub classifier: ClassifierKind,
+    /// Which markers of a C3D recording give the body, the yaws, the hand,
+    /// the visitor and the stand (JSON; see docs/marker-maps.md). Default:
+    /// Plug-in Gait names plus `VISITOR` and `STAND` markers. Ignored (with
+    /// a warning) for CSV and JSON demonstrations.
+    #[arg(long, value_name = "MAP.json")]
+    pub markers: Option<PathBuf>,
 }
 
 /// Which evaluation classifier learns the `whenever` conditions.
@@ -127,7 +133,8 @@ fn learn_file(
     report: Option<&Path>,
     args: &Args,
 ) -> Result<Learned> {
-    let demo = input::demonstration(demo_path)?;
+    let map = input::marker_map_opt(args.markers.as_deref())?;
+    let demo = input::demonstration_with(demo_path, map.as_ref())?;
     let name = demo_path.display().to_string();
     let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
     let warnings = warnings(&learned);
@@ -198,9 +205,10 @@ fn run_pooled(args: &Args) -> Result<()> {
         ));
     }
     let files = pooled_files(args)?;
+    let map = input::marker_map_opt(args.markers.as_deref())?;
     let demos = files
         .iter()
-        .map(|f| input::demonstration(f))
+        .map(|f| input::demonstration_with(f, map.as_ref()))
         .collect::<Result<Vec<_>>>()?;
     let options = LearnOptions {
         tolerance: args.tolerance,

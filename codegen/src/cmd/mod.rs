@@ -2,10 +2,12 @@
 
 pub mod btcpp;
 pub mod check;
+pub mod convert;
 pub mod demonstrate;
 pub mod dot;
 pub mod learn;
 pub mod main_job;
+pub mod markers;
 pub mod plot;
 pub mod replay;
 pub mod rust;
