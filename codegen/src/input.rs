@@ -197,14 +197,9 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
 }
 
 /// Loads a demonstration (CSV, JSON or C3D by extension) and checks that it
-/// is plausible for the stand scenario ([`demo::check_plausible`]). C3D
-/// files use the built-in marker map.
-pub fn demonstration(path: &Path) -> Result<Demonstration> {
-    demonstration_with(path, None)
-}
-
-/// Like [`demonstration`], with the marker map `markers` for a C3D file
-/// (`--markers`; the built-in map when `None`). The C3D reader's warnings
+/// is plausible for the stand scenario ([`demo::check_plausible`]), with
+/// the marker map `markers` for a C3D file (`--markers`; the built-in map
+/// when `None`). The C3D reader's warnings
 /// (analog data, force platforms) go to standard error; a map given for a
 /// CSV or JSON file is ignored, with a warning.
 pub fn demonstration_with(path: &Path, markers: Option<&MarkerMap>) -> Result<Demonstration> {

@@ -36,6 +36,9 @@ pub enum Figure {
         /// The script replayed on the demonstration's d.
         #[arg(long, requires = "demo")]
         script: Option<PathBuf>,
+        /// The marker map of a C3D demonstration (docs/marker-maps.md).
+        #[arg(long, requires = "demo", value_name = "MAP.json")]
+        markers: Option<PathBuf>,
         /// A report written by `codegen learn --report`.
         #[arg(long, required_unless_present = "demo")]
         report: Option<PathBuf>,
@@ -195,6 +198,7 @@ pub fn run(args: &Args) -> Result<()> {
         Figure::Timeline {
             demo,
             script,
+            markers,
             report,
             output,
         } => {
@@ -202,7 +206,8 @@ pub fn run(args: &Args) -> Result<()> {
             let (timeline, title) = match (demo, script, report) {
                 (Some(demo), Some(script), _) => {
                     let program = input::script(script, &input::library(None)?)?;
-                    let d = demo_d(&input::demonstration(demo)?);
+                    let map = input::marker_map_opt(markers.as_deref())?;
+                    let d = demo_d(&input::demonstration_with(demo, map.as_ref())?);
                     (
                         replay_timeline(&program, &d)?,
                         format!("{} replayed on {}", script.display(), demo.display()),
