@@ -198,6 +198,23 @@ fn analog_problems_are_warnings_not_errors() {
 }
 
 #[test]
+fn a_parameter_running_past_its_section_is_named() {
+    // admarche2 with its data section moved up to block 3: the parameter
+    // section is one block, and the parameter crossing its end is named.
+    let mut bytes = sample("sample_30_admarche2.c3d");
+    bytes[16..18].copy_from_slice(&3u16.to_le_bytes());
+    let e = read_recording(&bytes)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.starts_with("invalid C3D: parameter "), "{e}");
+    assert!(
+        e.contains(':') && e.contains("runs past the parameter section"),
+        "{e}"
+    );
+}
+
+#[test]
 fn mutated_real_files_never_panic() {
     // Cheap fuzzing of real files: flip bytes in the header and the
     // parameter section; every outcome is Ok or a plain error.

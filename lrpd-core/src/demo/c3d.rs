@@ -129,14 +129,14 @@ fn walk_parameters(
                 -1 | 1 => 1usize,
                 2 => 2,
                 4 => 4,
-                // c3dio refuses the type with an error: nothing more to check.
-                _ => {
-                    out.push(Record {
-                        id,
-                        label,
-                        content: start + content,
-                    });
-                    break;
+                // c3dio refuses the type too: say which parameter.
+                other => {
+                    let name = full_name(&out, id, &label);
+                    let at = start + index;
+                    return Err(c3d_error(format!(
+                        "parameter {name} (byte {at}): unknown data type {other} \
+                         (expected -1, 1, 2 or 4)"
+                    )));
                 }
             };
             let ndims = usize::from(
@@ -161,13 +161,14 @@ fn walk_parameters(
                     ))
                 })?;
             if i + product > len {
-                // c3dio refuses this with an error.
-                out.push(Record {
-                    id,
-                    label,
-                    content: start + content,
-                });
-                break;
+                // c3dio refuses this too: say which parameter.
+                return Err(c3d_error(format!(
+                    "parameter {} (byte {}): its data ({} bytes for dimensions {dims:?}) runs past \
+                     the parameter section, which ends at byte {end}",
+                    full_name(&out, id, &label),
+                    start + index,
+                    product
+                )));
             }
             i += product;
         }
@@ -183,6 +184,18 @@ fn walk_parameters(
         index = next;
     }
     Ok(out)
+}
+
+/// `GROUP:NAME` of a parameter of group `id`, from the groups walked so far
+/// (`group 3:NAME` when its group is not known yet).
+fn full_name(records: &[Record], id: i8, label: &str) -> String {
+    match records
+        .iter()
+        .find(|r| r.id < 0 && r.id.checked_neg() == Some(id))
+    {
+        Some(group) => format!("{}:{label}", group.label),
+        None => format!("{label} (group {id})"),
+    }
 }
 
 /// A parameter's type, dimensions and the offset of its data.
