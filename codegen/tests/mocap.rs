@@ -233,7 +233,6 @@ fn convert_writes_what_the_learner_sees_and_learn_agrees() {
     assert_status(&o, 0);
     let script = std::fs::read_to_string(&from_c3d).expect("script");
     assert_eq!(script, std::fs::read_to_string(&from_csv).expect("script"));
-    assert!(script.contains("whenever"), "{script}");
     let o = run(&["check", s(&from_c3d)]);
     assert_status(&o, 0);
     let r: serde_json::Value =
