@@ -387,6 +387,9 @@ pub enum DemoFormat {
     Csv,
     /// `.json`: the JSON demonstration, `null` for dropouts.
     Json,
+    /// `.c3d`: a motion-capture recording through a marker map
+    /// (`demonstrate` only; see [`lrpd_core::demo::write_c3d`]).
+    C3d,
 }
 
 /// The format `path` asks for; any other extension is refused (usage). A
@@ -399,6 +402,7 @@ pub fn demo_format(path: &Path) -> Result<DemoFormat> {
     match ext.as_str() {
         "csv" => Ok(DemoFormat::Csv),
         "json" => Ok(DemoFormat::Json),
+        "c3d" => Ok(DemoFormat::C3d),
         // A device or FIFO (`/dev/null`, `/dev/stdout`) gets CSV.
         "" if matches!(classify(path), Ok((_, DestKind::WriteThrough))) => Ok(DemoFormat::Csv),
         _ => Err(CliError::usage(format!(
@@ -427,6 +431,10 @@ pub fn demonstration_bytes(
         }
     }
     match format {
+        DemoFormat::C3d => Err(CliError::usage(format!(
+            "-o {}: this command writes a demonstration as .csv or .json (only `demonstrate --markers` writes .c3d)",
+            path.display()
+        ))),
         DemoFormat::Csv => Ok(mocap.to_csv_string().into_bytes()),
         DemoFormat::Json => {
             use serde_json::{json, Value};

@@ -404,3 +404,59 @@ fn subject_prefixes_are_stripped_and_ambiguity_is_an_error() {
     let o = run(&["learn", s(&rec), "--markers", s(&map), "-o", s(&script)]);
     assert_status(&o, 0);
 }
+
+#[test]
+fn demonstrate_writes_c3d_recordings_that_learn_like_the_csv() {
+    let dir = tmp();
+    let script = root().join("examples/scripts/demonstrator2.pf");
+    let demo = |out: &Path, map: Option<&Path>| {
+        let mut args = vec![
+            "demonstrate",
+            s(&script),
+            "--visitor",
+            "approach",
+            "--seed",
+            "3",
+            "-o",
+            s(out),
+        ];
+        if let Some(m) = map {
+            args.extend(["--markers", s(m)]);
+        }
+        run(&args)
+    };
+    let csv = dir.path().join("d.csv");
+    assert_status(&demo(&csv, None), 0);
+    let vicon = root().join("docs/marker-maps/vicon-plug-in-gait.json");
+    let c3d = dir.path().join("d.c3d");
+    assert_status(&demo(&c3d, Some(&vicon)), 0);
+    let o = run(&["markers", s(&c3d)]);
+    assert_status(&o, 0);
+    assert!(
+        stdout(&o).contains("Demonstrator (7), Stand (3), Visitor (4)"),
+        "{}",
+        stdout(&o)
+    );
+    let learn = |input: &Path, map: Option<&Path>, out: &Path| {
+        let mut args = vec!["learn", s(input), "-o", s(out)];
+        if let Some(m) = map {
+            args.extend(["--markers", s(m)]);
+        }
+        let o = run(&args);
+        assert_status(&o, 0);
+        std::fs::read_to_string(out).expect("script")
+    };
+    let from_csv = learn(&csv, None, &dir.path().join("a.pf"));
+    let from_c3d = learn(&c3d, Some(&vicon), &dir.path().join("b.pf"));
+    assert_eq!(from_csv, from_c3d);
+    // --markers only applies to a .c3d output; a fixed stand elsewhere
+    // than the demonstration's is refused.
+    let o = demo(&dir.path().join("e.csv"), Some(&vicon));
+    assert_status(&o, 2);
+    let map = dir.path().join("fixed.json");
+    std::fs::write(&map, r#"{"stand": {"fixed": [0, 0]}}"#).expect("write");
+    let o = demo(&dir.path().join("f.c3d"), Some(&map));
+    assert_status(&o, 1);
+    assert!(stderr(&o).contains("fixed stand"), "{}", stderr(&o));
+    assert!(!dir.path().join("f.c3d").exists());
+}

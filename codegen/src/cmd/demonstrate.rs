@@ -33,9 +33,17 @@ pub struct Args {
     /// Seed of the visitor, the demonstrator and the capture noise.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Where to write the demonstration: `.csv` or `.json` (by extension).
-    #[arg(short, long, value_name = "DEMO.csv|DEMO.json")]
+    /// Where to write the demonstration: `.csv`, `.json` or `.c3d` (by
+    /// extension; `.c3d` is a motion-capture recording with the markers of
+    /// --markers).
+    #[arg(short, long, value_name = "DEMO.csv|DEMO.json|DEMO.c3d")]
     pub output: PathBuf,
+    /// For a `.c3d` output: which markers to write (a marker map, see
+    /// docs/marker-maps.md; default: Plug-in Gait names plus `VISITOR` and
+    /// `STAND`). Learning the file back with the same map gives the
+    /// demonstration.
+    #[arg(long, value_name = "MAP.json")]
+    pub markers: Option<PathBuf>,
     /// Also write the ground-truth labels (CSV `t,resource,primitive,target`).
     #[arg(long, value_name = "LABELS.csv")]
     pub labels: Option<PathBuf>,
@@ -123,7 +131,18 @@ pub fn run(args: &Args) -> Result<()> {
         setup.pace = pace;
     }
     let rec = record(args.human, &program, &args.visitor, &setup, args.seed)?;
-    let bytes = output::demonstration_bytes(&args.output, format, &rec.mocap)?;
+    let bytes = if format == output::DemoFormat::C3d {
+        let map = input::marker_map_opt(args.markers.as_deref())?.unwrap_or_default();
+        lrpd_core::demo::write_c3d(&rec.mocap.rows, &map)
+            .map_err(|e| CliError::input(format!("{}: {e}", args.output.display())))?
+    } else {
+        if args.markers.is_some() {
+            return Err(CliError::usage(
+                "--markers names the markers of a .c3d output (-o DEMO.c3d)".to_string(),
+            ));
+        }
+        output::demonstration_bytes(&args.output, format, &rec.mocap)?
+    };
     output::write_atomic(&args.output, &bytes)?;
     if let Some(labels) = &args.labels {
         output::write_atomic(labels, rec.labels_csv_string().as_bytes())?;

@@ -9,6 +9,7 @@ mod json;
 mod load;
 mod marker_map;
 mod plausible;
+mod synth;
 
 pub use self::c3d::{read_recording, unit_scale, Processor, Recording};
 pub use self::csv::{read_csv, save_csv, VERSION_TAG};
@@ -23,3 +24,4 @@ pub use load::{
 };
 pub use marker_map::{edit_distance, find_marker, read_c3d, MarkerMap, StandMarkers, YawMarkers};
 pub use plausible::{check_plausible, check_plausible_with, Plausibility};
+pub use synth::write_c3d;
