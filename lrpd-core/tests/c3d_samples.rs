@@ -215,6 +215,24 @@ fn a_parameter_running_past_its_section_is_named() {
 }
 
 #[test]
+fn inconsistent_analog_dimensions_are_a_warning_not_an_allocation() {
+    // pc_int.c3d with 0 analog samples per frame but 65 535 per channel in
+    // its header: the points are read, the analog data is a warning.
+    let mut bytes = sample("sample_02_pc_int.c3d");
+    bytes[4..6].copy_from_slice(&0u16.to_le_bytes());
+    bytes[18..20].copy_from_slice(&u16::MAX.to_le_bytes());
+    let rec = read_recording(&bytes).expect("points are read");
+    assert_eq!(rec.labels.len(), 36);
+    assert!(
+        rec.warnings
+            .iter()
+            .any(|w| w.starts_with("analog data ignored")),
+        "{:?}",
+        rec.warnings
+    );
+}
+
+#[test]
 fn mutated_real_files_never_panic() {
     // Cheap fuzzing of real files: flip bytes in the header and the
     // parameter section; every outcome is Ok or a plain error.
