@@ -18,6 +18,10 @@ pub const DERIVATIVE_WINDOW_S: f64 = 0.2;
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
 pub const WAVING_WINDOW_S: f64 = 0.6;
 
+/// Length of the short window of [`FrameFeatures::hand_motion`], seconds
+/// (half a period of a slow wave).
+pub const MOTION_WINDOW_S: f64 = 0.3;
+
 /// Length of the window over which the hand's sideways reversals are
 /// counted, seconds: long enough to hold two periods of a slow (1.2 Hz) wave.
 pub const DRIFT_WINDOW_S: f64 = 1.4;
@@ -97,6 +101,10 @@ pub struct FrameFeatures {
     /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
     /// amplitude/√2 for a waving one.
     pub hand_spread: f64,
+    /// The same over the short window [`MOTION_WINDOW_S`]: whether the hand
+    /// moves *now* (a wave's end shows here 0.15 s after it, in the waving
+    /// window 0.3 s and in the reversal count 0.4–0.7 s after).
+    pub hand_motion: f64,
     /// Bearing from the body to each target (cached for [`Self::bearing`]).
     pub bearings: [f64; 3],
     /// Distance from the body to each target.
@@ -206,6 +214,7 @@ pub fn compute_range_into(
     };
     let half = ((DERIVATIVE_WINDOW_S / dt.max(1e-6)).round() as usize).max(1);
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
+    let sw = ((MOTION_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     // Frames lo..hi feed the sliding windows of start..end.
     // The reversal count of a frame reads velocities `half` further out.
@@ -327,6 +336,7 @@ pub fn compute_range_into(
             arm,
             hand_reversals: 0.0,
             hand_spread: 0.0,
+            hand_motion: 0.0,
             bearings,
             distances,
             shoulder_bearings,
@@ -404,6 +414,12 @@ pub fn compute_range_into(
         let mean = (pos[b + 1] - pos[a]) / count;
         let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
         o.hand_spread = var.max(0.0).sqrt();
+        let a = i.saturating_sub(sw / 2) - lo;
+        let b = (i + sw / 2).min(n - 1) - lo;
+        let count = (b - a + 1) as f64;
+        let mean = (pos[b + 1] - pos[a]) / count;
+        let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
+        o.hand_motion = var.max(0.0).sqrt();
         let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
         let mut count = reversals[b + 1] - reversals[a];
         if let Some(&f) = next_event.get(a) {

@@ -119,6 +119,11 @@ pub struct InverseParams {
     pub sigma_reversals: f64,
     /// σ of the hand spread (`arm_freeze`, and waving's shortfall), m.
     pub sigma_spread: f64,
+    /// Spread over the short window a waving hand keeps, m (a still hand's
+    /// mocap noise is ~1 cm; half a period of a 0.1–0.2 m wave, 4–8 cm).
+    pub waving_motion: f64,
+    /// σ of the short-window shortfall, m.
+    pub sigma_motion: f64,
     /// Heading error a standing person tolerates before stepping round,
     /// rad: within it, `turn_toward` expects no turning (people turn in
     /// steps with a dead-band of 5–10°, plus a few degrees of aim).
@@ -181,6 +186,8 @@ impl Default for InverseParams {
             waving_reversals: 2.0,
             sigma_reversals: 0.7,
             sigma_spread: 0.02,
+            waving_motion: 0.025,
+            sigma_motion: 0.008,
             freeze_aimed_penalty: 2.5,
             idle_residual: 3.0,
         }
@@ -425,7 +432,9 @@ fn arm_transient(f: &FrameFeatures, toward: nalgebra::Vector3<f64>, p: &InverseP
 /// lowering or holding the arm at most once; σ_reversals), with some
 /// oscillation energy — the RMS spread of the body-frame hand over a sliding
 /// window of [`crate::features::WAVING_WINDOW_S`] reaches `waving_spread`
-/// (σ_spread) — and the hand no more than 0.3 m below the shoulder.
+/// (σ_spread) — and the hand no more than 0.3 m below the shoulder, still
+/// moving now (its spread over [`crate::features::MOTION_WINDOW_S`] at
+/// least `waving_motion`: the longer windows outlast a wave's end).
 ///
 /// A hand rising toward waving height (0.2 m above the shoulder) is waving
 /// too, at `arm_transient_residual` (see [`point_toward`]): a wave too
@@ -434,8 +443,12 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
     let low = (-0.3 - f.arm.z).max(0.0);
     let few = (p.waving_reversals - f.hand_reversals).max(0.0);
-    let wave =
-        (short / p.sigma_spread).powi(2) + (low / 0.1).powi(2) + (few / p.sigma_reversals).powi(2);
+    // And the hand moves now: the windows above outlast a wave's end.
+    let resting = (p.waving_motion - f.hand_motion).max(0.0);
+    let wave = (short / p.sigma_spread).powi(2)
+        + (low / 0.1).powi(2)
+        + (few / p.sigma_reversals).powi(2)
+        + (resting / p.sigma_motion).powi(2);
     let up = nalgebra::Vector3::new(0.0, 0.0, 0.2 - f.arm.z);
     if f.arm.z < 0.1 {
         wave.min(arm_transient(f, up, p))
@@ -445,12 +458,12 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
 }
 
 /// `arm_freeze`. Geometry: the hand is still relative to the body — the
-/// spread of its body-frame position over the sliding window is ~0
+/// spread of its body-frame position over the short motion window is ~0
 /// (σ_spread). A still arm that reaches out aimed at a target is better
 /// explained by `point_toward`, so it adds `freeze_aimed_penalty` weighted
 /// by how well it is aimed.
 pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
-    let still = f.hand_spread / p.sigma_spread;
+    let still = f.hand_motion / p.sigma_spread;
     let mut aimed = 0.0f64;
     if f.arm_reach >= p.point_reach {
         for i in 0..TARGETS.len() {
@@ -674,6 +687,28 @@ mod tests {
         });
         assert!(r(Primitive::GoToward, Some(1), &brake) <= 1.0 + 1e-9);
         assert!(r(Primitive::GoStop, None, &brake) <= 1.0 + 1e-9);
+    }
+
+    #[test]
+    fn a_wave_ends_where_the_hand_stops() {
+        // Waves at 1.5 Hz until 1.0 s, then holds the hand where it is: a
+        // quarter of a second later the arm is frozen, not waving.
+        let at = |t: f64| {
+            let phase = std::f64::consts::TAU * 1.5 * t.min(1.0);
+            Frame {
+                hand: Point3::new(2.1, 1.8 + 0.16 * phase.sin(), 1.8),
+                ..still(t)
+            }
+        };
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..200).map(|i| at(i as f64 * 0.01)).collect(),
+        };
+        let f = crate::features::compute(&demo)[125];
+        assert!(f.hand_motion < 0.02, "{}", f.hand_motion);
+        assert!(r(Primitive::Waving, None, &f) > 1.5);
+        assert!(r(Primitive::ArmFreeze, None, &f) < r(Primitive::Waving, None, &f));
     }
 
     #[test]
