@@ -1,15 +1,31 @@
 #!/usr/bin/env python3
-"""Time hmmlearn's Viterbi on the matrices of lrpd-core/benches/viterbi.rs.
+"""Time hmmlearn's Viterbi on the matrices of lrpd-core/benches/viterbi.rs,
+or side by side with this crate's dense Viterbi on identical log-matrices.
 
-The problems come from the same SplitMix64 generator, drawn in the same
-order (start probabilities, transition rows, then T x K log-emissions), with
-the same left-to-right normalisation, so both sides decode bit-identical
-inputs. Prints G state-transitions per second (T*K*K / time).
+`--kind uniform` (the default): the problems come from the same SplitMix64
+generator as lrpd-core/benches/viterbi.rs, drawn in the same order (start
+probabilities, transition rows, then T x K log-emissions), with the same
+left-to-right normalisation. `--kind sticky`: random sticky transition
+matrices (Dirichlet rows mixed with 0.1 x identity) and Gaussian
+log-emissions (numpy, seeded by K).
 
-Usage: pip install hmmlearn && python3 scripts/hmmlearn_bench.py [--repeat N]
+Without `--side` it times `model.decode` and prints G state-transitions per
+second (T*K*K / time). With `--side` it times hmmlearn's C++
+`_hmmc.viterbi` and, in the same run, lrpd-core's `viterbi_dense` (the bench
+binary `lrpd-core/benches/viterbi_side.rs`, built with `cargo bench
+--no-run`) on the very same log-matrices, checks that the paths are
+identical and prints the ratio of the best times.
+
+Usage: pip install hmmlearn==0.3.3 numpy
+       python3 scripts/hmmlearn_bench.py [--repeat N]
+       python3 scripts/hmmlearn_bench.py --side --kind sticky --t 100000 --repeat 5
 """
 
 import argparse
+import json
+import pathlib
+import subprocess
+import tempfile
 import time
 
 import numpy as np
@@ -48,6 +64,72 @@ def problem(k, t):
     return startprob, transmat, log_emissions
 
 
+def sticky_problem(k, t):
+    rng = np.random.default_rng(k)
+    startprob = rng.dirichlet(np.ones(k))
+    transmat = 0.9 * rng.dirichlet(np.ones(k), size=k) + 0.1 * np.eye(k)
+    log_emissions = rng.normal(-1.0, 2.0, size=(t, k))
+    return startprob, transmat, log_emissions
+
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def side_binary():
+    """Builds lrpd-core's `viterbi_side` bench binary and returns its path."""
+    out = subprocess.run(
+        ["cargo", "bench", "-p", "lrpd-core", "--bench", "viterbi_side", "--no-run",
+         "--message-format=json"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    ).stdout
+    for line in out.splitlines():
+        msg = json.loads(line)
+        if msg.get("reason") == "compiler-artifact" and msg.get("executable") \
+                and msg["target"]["name"] == "viterbi_side":
+            return msg["executable"]
+    raise SystemExit("viterbi_side was not built")
+
+
+def side(args, ks, make):
+    from hmmlearn import _hmmc
+
+    binary = side_binary()
+    t = args.t
+    print(f"kind={args.kind} T={t}, best of {args.repeat} each (seconds); ratio = hmmlearn / lrpd")
+    print("|   K | lrpd-core best | hmmlearn _hmmc.viterbi best | ratio | same path |")
+    print("|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        problem_file = pathlib.Path(tmp) / "problem.bin"
+        path_file = pathlib.Path(tmp) / "path.bin"
+        for k in ks:
+            startprob, transmat, log_emissions = make(k, t)
+            log_pi = np.log(startprob)
+            log_a = np.ascontiguousarray(np.log(transmat))
+            log_b = np.ascontiguousarray(log_emissions, dtype=np.float64)
+            with open(problem_file, "wb") as f:
+                f.write(np.array([k, t], dtype="<u8").tobytes())
+                f.write(log_pi.astype("<f8").tobytes())
+                f.write(log_a.astype("<f8").tobytes())
+                f.write(log_b.astype("<f8").tobytes())
+            _hmmc.viterbi(log_pi, log_a, log_b)  # warm-up
+            times = []
+            for _ in range(args.repeat):
+                start = time.perf_counter()
+                log_prob, path = _hmmc.viterbi(log_pi, log_a, log_b)
+                times.append(time.perf_counter() - start)
+            ref_best = min(times)
+            out = subprocess.run(
+                [binary, str(problem_file), str(path_file), str(args.repeat)],
+                check=True, capture_output=True, text=True,
+            ).stdout
+            fields = dict(kv.split("=") for kv in out.split())
+            ours = float(fields["best_s"])
+            ours_path = np.fromfile(path_file, dtype="<u4")
+            same = bool(np.array_equal(ours_path, np.asarray(path)))
+            print(f"| {k:3d} | {ours * 1e3:9.3f} ms | {ref_best * 1e3:9.3f} ms | "
+                  f"{ref_best / ours:5.2f}x | {'yes' if same else 'NO'} |", flush=True)
+
+
 class FixedEmissionHMM(BaseHMM):
     def __init__(self, log_emissions, startprob, transmat):
         super().__init__(n_components=len(startprob))
@@ -72,10 +154,21 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeat", type=int, default=20)
     parser.add_argument("--t", type=int, default=10_000)
+    parser.add_argument("--kind", choices=("uniform", "sticky"), default="uniform")
+    parser.add_argument("--ks", default=None,
+                        help="comma-separated K (default: 2,16,32,64; with --side 2..8,12,16,24,31,32,33,48,64)")
+    parser.add_argument("--side", action="store_true",
+                        help="time lrpd-core's viterbi_dense side by side, on the same log-matrices")
     args = parser.parse_args()
     t = args.t
-    for k in (2, 16, 32, 64):
-        startprob, transmat, log_emissions = problem(k, t)
+    make = problem if args.kind == "uniform" else sticky_problem
+    default_ks = "2,3,4,5,6,7,8,12,16,24,31,32,33,48,64" if args.side else "2,16,32,64"
+    ks = [int(k) for k in (args.ks or default_ks).split(",")]
+    if args.side:
+        side(args, ks, make)
+        return
+    for k in ks:
+        startprob, transmat, log_emissions = make(k, t)
         model = FixedEmissionHMM(log_emissions, startprob, transmat)
         x = np.zeros((t, 1))
         model.decode(x, algorithm="viterbi")  # warm-up

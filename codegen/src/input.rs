@@ -93,9 +93,9 @@ pub fn is_input(path: &Path) -> Option<PathBuf> {
     inputs.as_ref()?.get(&id).cloned()
 }
 
-/// Reads an input file, bounded by [`max_input_bytes`] (see the module
-/// documentation), and records it as an input.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
+/// Checks an input file before reading it (see the module documentation):
+/// its metadata and whether it is a FIFO. Records it as an input.
+fn check_input(path: &Path) -> Result<(std::fs::Metadata, bool)> {
     let limit = max_input_bytes();
     let meta =
         std::fs::metadata(path).map_err(|e| CliError::io(path, format!("cannot read: {e}")))?;
@@ -120,18 +120,29 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
             "cannot read: not a regular file (devices and sockets are refused: they may never end)",
         ));
     }
-    let too_big = || {
-        CliError::io(
-            path,
-            format!(
-                "cannot read: larger than the input limit of {limit} bytes (raise it with --max-input-bytes)"
-            ),
-        )
-    };
     if ft.is_file() && meta.len() > limit {
-        return Err(too_big());
+        return Err(too_big(path, limit));
     }
     register_input(path);
+    Ok((meta, fifo))
+}
+
+fn too_big(path: &Path, limit: u64) -> CliError {
+    CliError::io(
+        path,
+        format!(
+            "cannot read: larger than the input limit of {limit} bytes (raise it with --max-input-bytes)"
+        ),
+    )
+}
+
+/// Reads an input file, bounded by [`max_input_bytes`] (see the module
+/// documentation), and records it as an input.
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
+    let limit = max_input_bytes();
+    let (meta, _) = check_input(path)?;
+    let ft = meta.file_type();
+    let too_big = || too_big(path, limit);
     let file =
         std::fs::File::open(path).map_err(|e| CliError::io(path, format!("cannot read: {e}")))?;
     let mut bytes = Vec::with_capacity(if ft.is_file() { meta.len() as usize } else { 0 });
@@ -198,13 +209,54 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
 
 /// Loads a demonstration (CSV, JSON or C3D by extension) and checks that it
 /// is plausible for the stand scenario ([`demo::check_plausible`]).
+///
+/// A regular CSV or JSON file is streamed straight into the frames
+/// ([`demo::read_fast`]); anything the streaming reader does not decide
+/// (an error, an unusual layout, C3D, a FIFO) is read whole by the full
+/// reader, which gives the same result and the located error.
 pub fn demonstration(path: &Path) -> Result<Demonstration> {
     let format = demo::Format::from_path(path).map_err(|e| CliError::input(e.to_string()))?;
-    let bytes = read_bytes(path)?;
-    let d = demo::load_bytes(path, format, &bytes, &LoadOptions::default())
-        .map_err(|e| CliError::input(e.to_string()))?;
+    let d = match stream_demonstration(path, format)? {
+        Some(d) => d,
+        None => {
+            let bytes = read_bytes(path)?;
+            demo::load_bytes(path, format, &bytes, &LoadOptions::default())
+                .map_err(|e| CliError::input(e.to_string()))?
+        }
+    };
     demo::check_plausible(&d).map_err(|e| CliError::input(e.with_path(path).to_string()))?;
     Ok(d)
+}
+
+/// The demonstration in the regular file `path` through the streaming
+/// reader, or `None` when the full reader must read it.
+fn stream_demonstration(path: &Path, format: demo::Format) -> Result<Option<Demonstration>> {
+    if format == demo::Format::C3d {
+        return Ok(None);
+    }
+    let (meta, fifo) = check_input(path)?;
+    if fifo {
+        return Ok(None);
+    }
+    let Ok(file) = std::fs::File::open(path) else {
+        return Ok(None);
+    };
+    let limit = max_input_bytes();
+    let mut counted = demo::Counted::new(file.take(limit.saturating_add(1)));
+    match demo::read_fast(
+        &mut counted,
+        format,
+        Some(meta.len()),
+        &LoadOptions::default(),
+    ) {
+        Ok(Some(mut d)) if counted.bytes <= limit => {
+            if d.source.is_empty() {
+                d.source = path.display().to_string();
+            }
+            Ok(Some(d))
+        }
+        _ => Ok(None),
+    }
 }
 
 /// The visitor of a scenario: one of the paper's three behaviors, or a

@@ -70,7 +70,7 @@ fn decode_utf8(bytes: &[u8]) -> Result<&str, DemoError> {
 }
 
 /// Checks the version line and extracts the source comment, if any.
-fn read_leading_comments(text: &str) -> Result<String, DemoError> {
+pub(super) fn read_leading_comments(text: &str) -> Result<String, DemoError> {
     let mut source = String::new();
     for (i, line) in text.lines().enumerate() {
         let trimmed = line.trim();

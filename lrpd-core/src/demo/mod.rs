@@ -8,6 +8,7 @@ mod gaps;
 mod json;
 mod load;
 mod plausible;
+mod stream;
 
 pub use self::c3d::{edit_distance, read_c3d, MarkerMap, YawMarkers};
 pub use self::csv::{read_csv, save_csv, VERSION_TAG};
@@ -21,3 +22,4 @@ pub use load::{
     check_writable, flat_values, load, load_bytes, Format, LoadOptions, MAX_FILE_BYTES,
 };
 pub use plausible::{check_plausible, check_plausible_with, Plausibility};
+pub use stream::{load_streaming, read_fast, Counted};
