@@ -103,19 +103,22 @@ def side(args, ks, make):
         path_file = pathlib.Path(tmp) / "path.bin"
         for k in ks:
             startprob, transmat, log_emissions = make(k, t)
-            log_pi = np.log(startprob)
-            log_a = np.ascontiguousarray(np.log(transmat))
+            # `_hmmc.viterbi` takes linear start and transition
+            # probabilities and takes their logs itself (std::log); the bench
+            # binary takes the same logs (f64::ln: the same libm).
+            pi = np.ascontiguousarray(startprob, dtype=np.float64)
+            a = np.ascontiguousarray(transmat, dtype=np.float64)
             log_b = np.ascontiguousarray(log_emissions, dtype=np.float64)
             with open(problem_file, "wb") as f:
                 f.write(np.array([k, t], dtype="<u8").tobytes())
-                f.write(log_pi.astype("<f8").tobytes())
-                f.write(log_a.astype("<f8").tobytes())
+                f.write(pi.astype("<f8").tobytes())
+                f.write(a.astype("<f8").tobytes())
                 f.write(log_b.astype("<f8").tobytes())
-            _hmmc.viterbi(log_pi, log_a, log_b)  # warm-up
+            _hmmc.viterbi(pi, a, log_b)  # warm-up
             times = []
             for _ in range(args.repeat):
                 start = time.perf_counter()
-                log_prob, path = _hmmc.viterbi(log_pi, log_a, log_b)
+                log_prob, path = _hmmc.viterbi(pi, a, log_b)
                 times.append(time.perf_counter() - start)
             ref_best = min(times)
             out = subprocess.run(

@@ -3,8 +3,9 @@
 //! side in one run (the script drives both and compares the paths).
 //!
 //! `viterbi_side PROBLEM.bin PATH.bin REPEAT` reads the problem (`u64` K,
-//! `u64` T, then little-endian `f64`s: log π (K), log A row-major (K × K),
-//! log-emissions (T × K)), decodes it REPEAT times, prints
+//! `u64` T, then little-endian `f64`s: π (K), A row-major (K × K),
+//! log-emissions (T × K); π and A are linear, as hmmlearn's `_hmmc.viterbi`
+//! takes them, and their logs are taken here with the same libm `log`), decodes it REPEAT times, prints
 //! `best_s=<seconds> median_s=<seconds> log_prob=<value>` and writes the
 //! path as little-endian `u32`s to PATH.bin.
 //!
@@ -33,9 +34,11 @@ fn main() {
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
         .collect();
     assert_eq!(floats.len(), k + k * k + t * k, "problem size");
-    let (log_pi, rest) = floats.split_at(k);
-    let (log_a, log_b) = rest.split_at(k * k);
-    let a = DenseTransitions::from_log(k, log_a).expect("transitions");
+    let (pi, rest) = floats.split_at(k);
+    let (probs, log_b) = rest.split_at(k * k);
+    let log_pi: Vec<f64> = pi.iter().map(|p| p.ln()).collect();
+    let log_pi = log_pi.as_slice();
+    let a = DenseTransitions::from_probs(k, probs).expect("transitions");
     let emissions = Emissions::new(t, k, log_b.to_vec()).expect("emissions");
     let mut times = Vec::with_capacity(repeat);
     let mut path = None;

@@ -197,11 +197,17 @@ macro_rules! need {
 }
 
 /// Frames as they are read: missing cells are NaN (never a valid value:
-/// every read value is finite), angles already wrapped.
+/// every read value is finite), angles already wrapped; the runs of
+/// missing cells are recorded as they end, so that filling them costs
+/// nothing for the cells that are there.
 struct FrameSink {
     frames: Vec<Frame>,
-    /// Whether column `c` has a missing cell.
-    gaps: [bool; NUM_COLUMNS],
+    /// Whether column `c` has a value.
+    present: [bool; NUM_COLUMNS],
+    /// The first frame of column `c`'s open run of missing cells.
+    open: [Option<usize>; NUM_COLUMNS],
+    /// Runs of missing cells: (column, first frame, end frame exclusive).
+    runs: Vec<(usize, usize, usize)>,
     previous_t: f64,
 }
 
@@ -209,7 +215,9 @@ impl FrameSink {
     fn new() -> Self {
         FrameSink {
             frames: Vec::new(),
-            gaps: [false; NUM_COLUMNS],
+            present: [false; NUM_COLUMNS],
+            open: [None; NUM_COLUMNS],
+            runs: Vec::new(),
             previous_t: f64::NEG_INFINITY,
         }
     }
@@ -223,14 +231,25 @@ impl FrameSink {
 
     /// Appends a row (`NaN` = missing); `None` when the full reader must
     /// decide (time missing or not increasing).
-    fn push(&mut self, v: [f64; NUM_COLUMNS]) -> Option<()> {
+    #[inline]
+    fn push(&mut self, v: &[f64; NUM_COLUMNS]) -> Option<()> {
         let t = v[0];
         if !(t > self.previous_t) {
             return None;
         }
         self.previous_t = t;
-        for (gap, x) in self.gaps.iter_mut().zip(&v) {
-            *gap |= x.is_nan();
+        let index = self.frames.len();
+        for c in 1..NUM_COLUMNS {
+            if v[c].is_nan() {
+                if self.open[c].is_none() {
+                    self.open[c] = Some(index);
+                }
+            } else {
+                self.present[c] = true;
+                if let Some(start) = self.open[c].take() {
+                    self.runs.push((c, start, index));
+                }
+            }
         }
         self.frames.push(Frame {
             t,
@@ -247,13 +266,17 @@ impl FrameSink {
     /// Fills the gaps as [`validate`](super::gaps::validate) does; `None`
     /// when it would refuse the table.
     fn finish(mut self, source: String, max_gap: usize) -> Option<Demonstration> {
-        if self.frames.len() < 2 {
+        let n = self.frames.len();
+        if n < 2 || !self.present[1..].iter().all(|&p| p) {
             return None;
         }
         for c in 1..NUM_COLUMNS {
-            if self.gaps[c] {
-                fill(&mut self.frames, c, max_gap)?;
+            if let Some(start) = self.open[c].take() {
+                self.runs.push((c, start, n));
             }
+        }
+        for &(c, start, end) in &self.runs {
+            fill_run(&mut self.frames, c, start, end, max_gap)?;
         }
         Some(Demonstration {
             version: SCHEMA_VERSION,
@@ -280,55 +303,45 @@ fn cell(f: &mut Frame, c: usize) -> &mut f64 {
     }
 }
 
-/// Fills the NaN runs of column `c` exactly as `gaps::fill_column` does
-/// (linear in time between the valid neighbours, yaws along the shortest
-/// arc, the nearest valid value at the ends); `None` for a run longer than
-/// `max_gap` or a column with no value.
-fn fill(frames: &mut [Frame], c: usize, max_gap: usize) -> Option<()> {
-    let angle = is_angle_column(c);
-    let n = frames.len();
-    let mut i = 0;
-    let mut any = false;
-    while i < n {
-        if !cell(&mut frames[i], c).is_nan() {
-            any = true;
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && cell(&mut frames[i], c).is_nan() {
-            i += 1;
-        }
-        let end = i;
-        if end - start > max_gap {
-            return None;
-        }
-        let before = match start.checked_sub(1) {
-            Some(p) => Some((frames[p].t, *cell(&mut frames[p], c))),
-            None => None,
-        };
-        let after = if end < n {
-            Some((frames[end].t, *cell(&mut frames[end], c)))
-        } else {
-            None
-        };
-        for f in &mut frames[start..end] {
-            let value = match (before, after) {
-                (Some((ta, va)), Some((tb, vb))) => {
-                    let w = (f.t - ta) / (tb - ta);
-                    if angle {
-                        wrap_angle(va + w * wrap_angle(vb - va))
-                    } else {
-                        va + w * (vb - va)
-                    }
-                }
-                (Some((_, v)), None) | (None, Some((_, v))) => v,
-                (None, None) => return None,
-            };
-            *cell(f, c) = value;
-        }
+/// Fills the run `start..end` of missing cells of column `c` exactly as
+/// `gaps::fill_column` does (linear in time between the valid neighbours,
+/// yaws along the shortest arc, the nearest valid value at the ends);
+/// `None` for a run longer than `max_gap`.
+fn fill_run(
+    frames: &mut [Frame],
+    c: usize,
+    start: usize,
+    end: usize,
+    max_gap: usize,
+) -> Option<()> {
+    if end - start > max_gap {
+        return None;
     }
-    any.then_some(())
+    let angle = is_angle_column(c);
+    let before = match start.checked_sub(1) {
+        Some(p) => Some((frames[p].t, *cell(&mut frames[p], c))),
+        None => None,
+    };
+    let after = match frames.get_mut(end) {
+        Some(f) => Some((f.t, *cell(f, c))),
+        None => None,
+    };
+    for f in &mut frames[start..end] {
+        let value = match (before, after) {
+            (Some((ta, va)), Some((tb, vb))) => {
+                let w = (f.t - ta) / (tb - ta);
+                if angle {
+                    wrap_angle(va + w * wrap_angle(vb - va))
+                } else {
+                    va + w * (vb - va)
+                }
+            }
+            (Some((_, v)), None) | (None, Some((_, v))) => v,
+            (None, None) => return None,
+        };
+        *cell(f, c) = value;
+    }
+    Some(())
 }
 
 /// A finite number, as `str::parse` reads it (the full CSV reader's rule).
@@ -384,45 +397,144 @@ fn read_csv_fast<R: Read>(
     }
     need!(found.iter().all(|&f| f).then_some(()));
     let mut sink = FrameSink::new();
+    need!(read_rows(input, &column_of, &mut sink, size_hint)?);
+    Ok(sink.finish(source, options.max_gap))
+}
+
+/// Rows parsed from one chunk of whole lines: (value rows, bytes).
+type Parsed = Option<(Vec<[f64; NUM_COLUMNS]>, usize)>;
+
+/// The data rows, chunk by chunk: with two or more cores, one worker
+/// thread parses every other chunk while this thread parses the next one
+/// (the rows are appended in file order either way).
+fn read_rows<R: Read>(
+    input: &mut Input<R>,
+    column_of: &[Option<usize>],
+    sink: &mut FrameSink,
+    size_hint: Option<u64>,
+) -> std::io::Result<Option<()>> {
     let mut sized = size_hint.is_none();
-    let header_end = input.consumed();
-    let mut rows_read = 0u64;
-    loop {
-        let Some(line) = input.line()? else { break };
-        let line = need!(line.ok());
-        need!(plain(line).then_some(()));
-        if line[0] == b'#' {
-            // A comment line: skipped, but must be UTF-8.
-            need!(std::str::from_utf8(line).ok());
-            continue;
+    let mut append = |sink: &mut FrameSink, parsed: Parsed, consumed: u64| -> Option<()> {
+        let (rows, bytes) = parsed?;
+        if !sized && !rows.is_empty() {
+            // Size the frames once from the first chunk's mean row length.
+            sized = true;
+            let per_row = (bytes / rows.len()).max(1) as u64;
+            let rest = size_hint.unwrap_or(0).saturating_sub(consumed);
+            sink.reserve(rows.len() as u64 + rest / per_row);
         }
+        for row in &rows {
+            sink.push(row)?;
+        }
+        Some(())
+    };
+    let parallel = std::thread::available_parallelism().map_or(1, |n| n.get()) > 1;
+    if !parallel {
+        while let Some(chunk) = next_chunk(input)? {
+            let chunk = need!(chunk.ok());
+            let parsed = parse_rows(&chunk, column_of);
+            need!(append(sink, parsed, input.consumed()));
+        }
+        return Ok(Some(()));
+    }
+    std::thread::scope(|scope| {
+        let (to_worker, chunks) = std::sync::mpsc::sync_channel::<Vec<u8>>(1);
+        let (to_main, results) = std::sync::mpsc::sync_channel::<Parsed>(1);
+        scope.spawn(move || {
+            for chunk in chunks {
+                if to_main.send(parse_rows(&chunk, column_of)).is_err() {
+                    break;
+                }
+            }
+        });
+        loop {
+            let Some(first) = next_chunk(input)? else {
+                return Ok(Some(()));
+            };
+            let first = need!(first.ok());
+            if to_worker.send(first).is_err() {
+                return Ok(None);
+            }
+            let second = next_chunk(input)?;
+            let second = match second {
+                Some(chunk) => Some(parse_rows(&need!(chunk.ok()), column_of)),
+                None => None,
+            };
+            let Ok(parsed) = results.recv() else {
+                return Ok(None);
+            };
+            need!(append(sink, parsed, input.consumed()));
+            match second {
+                Some(parsed) => need!(append(sink, parsed, input.consumed())),
+                None => return Ok(Some(())),
+            }
+        }
+    })
+}
+
+/// The next chunk of whole lines (`Some(Err(()))` for a line too long).
+fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Vec<u8>, ()>>> {
+    let eof = {
+        let rest = input.fill(CHUNK / 2)?;
+        if rest.is_empty() {
+            return Ok(None);
+        }
+        input.eof
+    };
+    let rest = &input.buf[input.pos..input.len];
+    let cut = if eof {
+        rest.len()
+    } else {
+        match rest.iter().rposition(|&b| b == b'\n') {
+            Some(i) => i + 1,
+            None => return Ok(Some(Err(()))),
+        }
+    };
+    let chunk = rest[..cut].to_vec();
+    input.pos += cut;
+    Ok(Some(Ok(chunk)))
+}
+
+/// Parses whole data lines (`NaN` = missing cell); `None` when the full
+/// reader must decide: a blank line, a quote, a CR, a field count other
+/// than the header's, a cell `str::parse` does not read as a finite
+/// number (spaces included), a missing time, non-UTF-8 text.
+fn parse_rows(chunk: &[u8], column_of: &[Option<usize>]) -> Parsed {
+    let body = chunk.strip_suffix(b"\n").unwrap_or(chunk);
+    let mut rows = Vec::with_capacity(chunk.len() / 64);
+    for line in body.split(|&b| b == b'\n') {
+        match line.first() {
+            None => return None,
+            Some(b'#') => {
+                // A comment line: skipped, but must be UTF-8 and hold no CR.
+                if line.contains(&b'\r') {
+                    return None;
+                }
+                std::str::from_utf8(line).ok()?;
+                continue;
+            }
+            Some(_) => {}
+        }
+        if line.iter().any(|&b| b == b'"' || b == b'\r') {
+            return None;
+        }
+        let text = std::str::from_utf8(line).ok()?;
         let mut values = [f64::NAN; NUM_COLUMNS];
-        let mut fields = line.split(|&b| b == b',');
-        for slot in &column_of {
-            let field = need!(fields.next());
+        let mut fields = text.split(',');
+        for slot in column_of {
+            let field = fields.next()?;
             if let Some(c) = *slot {
                 if !field.is_empty() {
-                    values[c] = need!(number(field));
+                    values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
                 }
             }
         }
-        need!(fields.next().is_none().then_some(()));
-        if values[0].is_nan() {
-            return Ok(None);
+        if fields.next().is_some() || values[0].is_nan() {
+            return None;
         }
-        need!(sink.push(values));
-        rows_read += 1;
-        if !sized && rows_read == 256 {
-            // Size the frames once from the first rows' mean length.
-            sized = true;
-            let per_row = (input.consumed() - header_end) / rows_read;
-            if let Some(total) = size_hint {
-                let rest = total.saturating_sub(input.consumed());
-                sink.reserve(rest / per_row.max(1));
-            }
-        }
+        rows.push(values);
     }
-    Ok(sink.finish(source, options.max_gap))
+    Some((rows, chunk.len()))
 }
 
 /// A JSON tokenizer over the refillable window, for the fast path: whole
@@ -641,7 +753,7 @@ fn read_json_fast<R: Read>(
             if values[0].is_nan() {
                 return Ok(None);
             }
-            need!(sink.push(values));
+            need!(sink.push(&values));
             rows += 1;
             if !sized && rows == 256 {
                 sized = true;
