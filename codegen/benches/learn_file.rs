@@ -83,7 +83,7 @@ fn tiled(base: &[Row], minutes: f64) -> Vec<Row> {
     (0..n)
         .map(|i| {
             let lap = i / period;
-            let at = if lap % 2 == 0 {
+            let at = if lap & 1 == 0 {
                 i % period
             } else {
                 period - 1 - i % period

@@ -215,6 +215,15 @@ pub fn script(path: &Path, library: &Library) -> Result<Program> {
 /// (an error, an unusual layout, C3D, a FIFO) is read whole by the full
 /// reader, which gives the same result and the located error.
 pub fn demonstration(path: &Path) -> Result<Demonstration> {
+    let d = demonstration_unchecked(path)?;
+    plausible(path, &d)?;
+    Ok(d)
+}
+
+/// [`demonstration`] without the plausibility check: the caller runs
+/// [`plausible`] itself (`codegen learn` runs it beside the learner) and
+/// reports its error before anything else.
+pub fn demonstration_unchecked(path: &Path) -> Result<Demonstration> {
     let format = demo::Format::from_path(path).map_err(|e| CliError::input(e.to_string()))?;
     let d = match stream_demonstration(path, format)? {
         Some(d) => d,
@@ -224,8 +233,13 @@ pub fn demonstration(path: &Path) -> Result<Demonstration> {
                 .map_err(|e| CliError::input(e.to_string()))?
         }
     };
-    demo::check_plausible(&d).map_err(|e| CliError::input(e.with_path(path).to_string()))?;
     Ok(d)
+}
+
+/// Checks that the demonstration read from `path` is plausible for the
+/// stand scenario ([`demo::check_plausible`]).
+pub fn plausible(path: &Path, d: &Demonstration) -> Result<()> {
+    demo::check_plausible(d).map_err(|e| CliError::input(e.with_path(path).to_string()))
 }
 
 /// The demonstration in the regular file `path` through the streaming

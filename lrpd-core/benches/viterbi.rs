@@ -1,7 +1,12 @@
 //! Viterbi decoder throughput, in state transitions per second (T·K·K per decode).
 //!
-//! The problems come from the SplitMix64 generator also implemented in
-//! `scripts/hmmlearn_bench.py`, so hmmlearn is timed on identical matrices.
+//! `viterbi_dense`: the uniform-random problems come from the SplitMix64
+//! generator also implemented in `scripts/hmmlearn_bench.py`, so hmmlearn is
+//! timed on identical matrices. `viterbi_dense_sticky`: sticky matrices
+//! (Dirichlet rows mixed with 0.1 × identity) and Gaussian log-emissions;
+//! the side-by-side comparison with hmmlearn on such matrices is
+//! `scripts/hmmlearn_bench.py --side --kind sticky` (which feeds both the
+//! same numbers through `benches/viterbi_side.rs`).
 //! Run: `cargo bench -p lrpd-core --bench viterbi`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -62,12 +67,67 @@ fn problem(k: usize, t: usize) -> Problem {
     }
 }
 
+/// A sticky problem: Dirichlet(1) rows (normalised `-ln u`) mixed with
+/// 0.1 × identity, Gaussian log-emissions (Box–Muller), drawn from seed `k`.
+fn sticky_problem(k: usize, t: usize) -> Problem {
+    let mut rng = SplitMix64(1000 + k as u64);
+    let dirichlet = |rng: &mut SplitMix64| {
+        let w: Vec<f64> = (0..k).map(|_| -(1.0 - rng.uniform()).ln()).collect();
+        let s: f64 = w.iter().sum();
+        w.into_iter().map(|x| x / s).collect::<Vec<f64>>()
+    };
+    let startprob = dirichlet(&mut rng);
+    let mut transmat = Vec::with_capacity(k * k);
+    for i in 0..k {
+        let row = dirichlet(&mut rng);
+        transmat.extend(
+            row.iter()
+                .enumerate()
+                .map(|(j, p)| 0.9 * p + if i == j { 0.1 } else { 0.0 }),
+        );
+    }
+    let data: Vec<f64> = (0..t * k)
+        .map(|_| {
+            let (u, v) = (1.0 - rng.uniform(), rng.uniform());
+            -1.0 + 2.0 * (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+        })
+        .collect();
+    let emissions = match Emissions::new(t, k, data) {
+        Ok(e) => e,
+        Err(e) => panic!("benchmark emissions: {e}"),
+    };
+    Problem {
+        startprob,
+        transmat,
+        emissions,
+    }
+}
+
+/// Every K a learner's model has (3 to 8), odd sizes around the SIMD
+/// widths, and the large ones.
+const KS: [usize; 15] = [2, 3, 4, 5, 6, 7, 8, 12, 16, 17, 24, 31, 32, 33, 64];
+
 fn bench_dense(c: &mut Criterion) {
     let t = 10_000;
     let mut group = c.benchmark_group("viterbi_dense");
     group.sample_size(20);
-    for k in [2usize, 16, 32, 64] {
+    for k in KS {
         let p = problem(k, t);
+        let log_pi: Vec<f64> = p.startprob.iter().map(|x| x.ln()).collect();
+        let a = match DenseTransitions::from_probs(k, &p.transmat) {
+            Ok(a) => a,
+            Err(e) => panic!("benchmark transitions: {e}"),
+        };
+        group.throughput(Throughput::Elements((t * k * k) as u64));
+        group.bench_with_input(BenchmarkId::new("T=10000", k), &k, |b, _| {
+            b.iter(|| viterbi_dense(&log_pi, &p.emissions, &a))
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("viterbi_dense_sticky");
+    group.sample_size(20);
+    for k in KS {
+        let p = sticky_problem(k, t);
         let log_pi: Vec<f64> = p.startprob.iter().map(|x| x.ln()).collect();
         let a = match DenseTransitions::from_probs(k, &p.transmat) {
             Ok(a) => a,

@@ -127,9 +127,20 @@ fn learn_file(
     report: Option<&Path>,
     args: &Args,
 ) -> Result<Learned> {
-    let demo = input::demonstration(demo_path)?;
+    let demo = input::demonstration_unchecked(demo_path)?;
     let name = demo_path.display().to_string();
-    let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
+    // The plausibility check runs beside the learner; its error (checked
+    // first) is the one reported, exactly as when it ran before learning.
+    let (plausible, learned) = std::thread::scope(|scope| {
+        let check = scope.spawn(|| input::plausible(demo_path, &demo));
+        let learned = learn(&demo, args.tolerance, args.classifier, &name);
+        let plausible = check
+            .join()
+            .unwrap_or_else(|_| input::plausible(demo_path, &demo));
+        (plausible, learned)
+    });
+    plausible?;
+    let learned = learned?;
     let warnings = warnings(&learned);
     for w in &warnings {
         note!("{name}: warning: {w}");

@@ -234,13 +234,14 @@ impl FrameSink {
     #[inline]
     fn push(&mut self, v: &[f64; NUM_COLUMNS]) -> Option<()> {
         let t = v[0];
-        if !(t > self.previous_t) {
+        // Also refuses NaN (a missing time).
+        if t.partial_cmp(&self.previous_t) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
         self.previous_t = t;
         let index = self.frames.len();
-        for c in 1..NUM_COLUMNS {
-            if v[c].is_nan() {
+        for (c, x) in v.iter().enumerate().skip(1) {
+            if x.is_nan() {
                 if self.open[c].is_none() {
                     self.open[c] = Some(index);
                 }
@@ -318,10 +319,9 @@ fn fill_run(
         return None;
     }
     let angle = is_angle_column(c);
-    let before = match start.checked_sub(1) {
-        Some(p) => Some((frames[p].t, *cell(&mut frames[p], c))),
-        None => None,
-    };
+    let before = start
+        .checked_sub(1)
+        .map(|p| (frames[p].t, *cell(&mut frames[p], c)));
     let after = match frames.get_mut(end) {
         Some(f) => Some((f.t, *cell(f, c))),
         None => None,
