@@ -520,17 +520,30 @@ fn parse_rows(chunk: &[u8], column_of: &[Option<usize>]) -> Parsed {
         }
         let text = std::str::from_utf8(line).ok()?;
         let mut values = [f64::NAN; NUM_COLUMNS];
-        let mut fields = text.split(',');
-        for slot in column_of {
-            let field = fields.next()?;
+        // Fields end at commas (ASCII, so every cut is a char boundary).
+        let bytes = text.as_bytes();
+        let mut start = 0;
+        let mut end = 0;
+        for (n, slot) in column_of.iter().enumerate() {
+            if n > 0 {
+                if end >= bytes.len() {
+                    return None; // fewer fields than the header
+                }
+                start = end + 1;
+            }
+            end = bytes[start..]
+                .iter()
+                .position(|&b| b == b',')
+                .map_or(bytes.len(), |i| start + i);
             if let Some(c) = *slot {
+                let field = text.get(start..end)?;
                 if !field.is_empty() {
                     values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
                 }
             }
         }
-        if fields.next().is_some() || values[0].is_nan() {
-            return None;
+        if end != bytes.len() || values[0].is_nan() {
+            return None; // more fields than the header, or no time
         }
         rows.push(values);
     }
