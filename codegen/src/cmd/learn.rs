@@ -134,9 +134,20 @@ fn learn_file(
     args: &Args,
 ) -> Result<Learned> {
     let map = input::marker_map_opt(args.markers.as_deref())?;
-    let demo = input::demonstration_with(demo_path, map.as_ref())?;
+    let demo = input::demonstration_unchecked_with(demo_path, map.as_ref())?;
     let name = demo_path.display().to_string();
-    let learned = learn(&demo, args.tolerance, args.classifier, &name)?;
+    // The plausibility check runs beside the learner; its error (checked
+    // first) is the one reported, exactly as when it ran before learning.
+    let (plausible, learned) = std::thread::scope(|scope| {
+        let check = scope.spawn(|| input::plausible(demo_path, &demo));
+        let learned = learn(&demo, args.tolerance, args.classifier, &name);
+        let plausible = check
+            .join()
+            .unwrap_or_else(|_| input::plausible(demo_path, &demo));
+        (plausible, learned)
+    });
+    plausible?;
+    let learned = learned?;
     let warnings = warnings(&learned);
     for w in &warnings {
         note!("{name}: warning: {w}");
