@@ -283,9 +283,7 @@ fn detect_from(
             if let Some(stream) = stream {
                 emission_rows(states, block, params, idle, &mut rows);
                 let k = states.len() + 1;
-                alias_masks(&rows, k, mask, reject);
-                let from = reject.len() - rows.len() / k;
-                fallbacks(&rows, k, stops[r], &mut reject[from..], &mut fallback[r]);
+                alias_masks(&rows, k, stops[r], mask, reject, &mut fallback[r]);
                 stream.push(&rows).map_err(decode)?;
             }
         }
@@ -403,10 +401,29 @@ pub fn persist_ends(ra: &mut ResourceActivations, onset_frames: usize) {
 }
 
 /// Appends, per row of width `k` (the last column idle), the mask of the
-/// association columns within [`ALIAS_NATS`] of the row's best.
-fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>, rejected: &mut Vec<u32>) {
+/// association columns within [`ALIAS_NATS`] of the row's best, the
+/// rejected states ([`ResourceActivations::rejected`]) and the fallback
+/// ([`ResourceActivations::fallback`]); `stops` marks the resource's stop
+/// states.
+fn alias_masks(
+    rows: &[f64],
+    k: usize,
+    stops: u32,
+    out: &mut Vec<u32>,
+    rejected: &mut Vec<u32>,
+    fallback: &mut Vec<u8>,
+) {
     for row in rows.chunks_exact(k) {
-        let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let idle = row[k - 1];
+        let mut best = idle;
+        let (mut best_assoc, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
+        for (j, &x) in row[..k - 1].iter().enumerate() {
+            best = best.max(x);
+            if x > best_assoc {
+                best_assoc = x;
+                best_j = j.min(usize::from(NO_FALLBACK)) as u8;
+            }
+        }
         let (mut m, mut r) = (0u32, 0u32);
         for (j, &x) in row[..k - 1].iter().enumerate().take(32) {
             if x >= best - ALIAS_NATS {
@@ -417,42 +434,23 @@ fn alias_masks(rows: &[f64], k: usize, out: &mut Vec<u32>, rejected: &mut Vec<u3
             }
         }
         // Idle (no statement) is rejected where an association explains
-        // the frame clearly better than the idle state does.
-        if k <= 32 && row[k - 1] < best - IDLE_REJECT_NATS {
-            r |= 1 << (k - 1);
+        // the frame clearly better than the idle state does, and where the
+        // resource moves (a stop state rejected) with an association close
+        // enough to stand in for idle (moving is not being left free).
+        let idle_bit = if k <= 32 { 1u32 << (k - 1) } else { 0 };
+        let moving = r & stops != 0;
+        let f = if moving && best_assoc >= idle - FALLBACK_NATS {
+            r |= idle_bit;
+            best_j
+        } else {
+            NO_FALLBACK
+        };
+        if idle < best - IDLE_REJECT_NATS {
+            r |= idle_bit;
         }
         out.push(m);
         rejected.push(r);
-    }
-}
-
-/// [`ResourceActivations::fallback`] of each row of `rows` (whose rejected
-/// masks are `rejected`): the best association of a frame idle explains
-/// best while a stop state (`stops`) is rejected.
-fn fallbacks(rows: &[f64], k: usize, stops: u32, rejected: &mut [u32], out: &mut Vec<u8>) {
-    for (row, rej) in rows.chunks_exact(k).zip(rejected) {
-        let idle = row[k - 1];
-        let (mut best, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
-        for (j, &x) in row[..k - 1]
-            .iter()
-            .enumerate()
-            .take(usize::from(NO_FALLBACK))
-        {
-            if x > best {
-                best = x;
-                best_j = j as u8;
-            }
-        }
-        let moving = *rej & stops != 0;
-        if moving && best >= idle - FALLBACK_NATS {
-            out.push(best_j);
-            // Moving is not being left free.
-            if k <= 32 {
-                *rej |= 1 << (k - 1);
-            }
-        } else {
-            out.push(NO_FALLBACK);
-        }
+        fallback.push(f);
     }
 }
 

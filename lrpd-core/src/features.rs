@@ -118,6 +118,7 @@ pub struct FrameFeatures {
     /// Rate of change of the shoulder→hand vector (world frame), m/s: an
     /// arm on its way to a pose.
     pub arm_velocity: Vector3<f64>,
+
     /// The target the last walk went toward (bit `k` for target `k`): at
     /// the last frame (this one or earlier, at most [`WALK_MEMORY_S`] back)
     /// where the body walked at [`WALKING_SPEED`] or more with some target
@@ -190,6 +191,7 @@ pub struct FeatureScratch {
     /// next block must start at, and the last aimed walking frame before
     /// it with its target bit.
     walk: Option<(usize, Option<(usize, u8)>)>,
+    vel: Vec<Vector2<f64>>,
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -230,6 +232,7 @@ pub fn compute_range_into(
         alternations,
         next_event,
         walk,
+        vel,
     } = scratch;
     let velocity_of = |i: usize| -> Vector2<f64> {
         let a = i.saturating_sub(half);
@@ -242,23 +245,24 @@ pub fn compute_range_into(
         }
     };
     let memory = ((WALK_MEMORY_S / dt.max(1e-6)).round() as usize).max(1);
-    // The target a walking frame goes most directly toward, within 40°.
-    let aimed = |j: usize| -> Option<u8> {
-        let v = velocity_of(j);
-        if v.norm_squared() < WALKING_SPEED * WALKING_SPEED {
+    // The target a frame walking at `v` goes most directly toward, within 40°.
+    let aimed_at = |j: usize, v: Vector2<f64>| -> Option<u8> {
+        let speed_sq = v.norm_squared();
+        if speed_sq < WALKING_SPEED * WALKING_SPEED {
             return None;
         }
         let g = &frames[j];
         let mut best = (WALKED_TOWARD_COS, None);
         for (k, t) in [g.visitor, g.stand, g.intercept()].iter().enumerate() {
             let to = t - g.body;
-            let cos = v.dot(&to) / (v.norm() * to.norm()).max(1e-12);
+            let cos = v.dot(&to) / (speed_sq * to.norm_squared()).sqrt().max(1e-12);
             if cos >= best.0 {
                 best = (cos, Some(1u8 << k));
             }
         }
         best.1
     };
+    let aimed = |j: usize| aimed_at(j, velocity_of(j));
     // The last aimed walking frame before `start`: carried from the
     // previous block, or found by scanning the memory window.
     let mut last_aim = match *walk {
@@ -277,20 +281,22 @@ pub fn compute_range_into(
             .zip(yaw_sc.iter())
             .map(|(f, sc)| hand_in_body(f, *sc)),
     );
+    // Velocities of frames lo..hi, for the accelerations of start..end.
+    vel.clear();
+    vel.extend((lo..hi).map(velocity_of));
     out.reserve(end - start);
     for i in start..end {
         let a = i.saturating_sub(half);
         let b = (i + half).min(n - 1);
         let span = (frames[b].t - frames[a].t).max(1e-9);
         let (fa, fb) = (&frames[a], &frames[b]);
-        let velocity = velocity_of(i);
-        let (pa, pb) = (i.saturating_sub(half), (i + half).min(n - 1));
-        let acceleration = if pb > pa {
-            (velocity_of(pb) - velocity_of(pa)) / (frames[pb].t - frames[pa].t).max(1e-9)
+        let velocity = vel[i - lo];
+        let acceleration = if b > a {
+            (vel[b - lo] - vel[a - lo]) / span
         } else {
             Vector2::zeros()
         };
-        if let Some(bit) = aimed(i) {
+        if let Some(bit) = aimed_at(i, velocity) {
             last_aim = Some((i, bit));
         }
         let walked_toward = match last_aim {
@@ -316,6 +322,7 @@ pub fn compute_range_into(
         let mut bearings = [0.0; 3];
         let mut distances = [0.0; 3];
         let mut shoulder_bearings = [0.0; 3];
+
         for (k, t) in targets.iter().enumerate() {
             let v = t - f.body;
             bearings[k] = fast_atan2(v.y, v.x);

@@ -345,6 +345,9 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     }
     let short = (p.approach_speed - along).max(0.0);
     let steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
+    if f.acceleration.norm_squared() < p.transient_accel * p.transient_accel {
+        return steady;
+    }
     steady.min(walk_transient(f, u * p.walking_pace - f.velocity, p))
 }
 
@@ -405,9 +408,12 @@ pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
     let short = (p.point_reach - f.arm_reach).max(0.0);
     let pose = (e / p.sigma_point).powi(2) + (short / p.sigma_reach).powi(2);
-    let b = f.shoulder_bearing(t);
+    if f.arm_velocity.norm_squared() < p.arm_transient_speed * p.arm_transient_speed {
+        return pose;
+    }
+    let (sin, cos) = f.shoulder_bearing(t).sin_cos();
     let reach = p.point_reach + 0.15;
-    let aim = nalgebra::Vector3::new(reach * b.cos(), reach * b.sin(), 0.0);
+    let aim = nalgebra::Vector3::new(reach * cos, reach * sin, 0.0);
     pose.min(arm_transient(f, aim - f.arm, p))
 }
 
