@@ -282,7 +282,7 @@ fn as_commands(program: &playful::Program, step: &playful::Step) -> String {
     let names: Vec<Option<String>> = step
         .commands
         .iter()
-        .map(|c| c.map(|c| playful::rustgen::command_debug(program, &c)))
+        .map(|c| c.map(|c| playful_rustgen::command_debug(program, &c)))
         .collect();
     format!("{names:?}")
 }

@@ -1,4 +1,4 @@
-//! The `codegen` path: `playful::rustgen` writes Listing 2's module as a file
+//! The `codegen` path: `playful_rustgen` writes Listing 2's module as a file
 //! (checked in as `tests/golden/listing2_behavior.rs`), which compiles as an
 //! ordinary module and behaves exactly like the `playful!` expansion of the
 //! same script. A second test regenerates the file and compares it, so it
@@ -26,16 +26,16 @@ fn generate() -> String {
         &playful::Library::pepper(),
     )
     .expect("listing 2 checks");
-    let tokens = playful::rustgen::generate(
+    let tokens = playful_rustgen::generate(
         &program,
-        &playful::rustgen::Options {
+        &playful_rustgen::Options {
             header: Some(
-                "Listing 2 of the paper, compiled by `playful::rustgen` (the `codegen` path).\n\
+                "Listing 2 of the paper, compiled by `playful-rustgen` (the `codegen` path).\n\
                  Generated from examples/scripts/listing2.pf: do not edit; regenerate with\n\
                  `PLAYFUL_BLESS=1 cargo test --test golden`."
                     .to_string(),
             ),
-            script: Some(playful::rustgen::ScriptSource::Text(SCRIPT.to_string())),
+            script: Some(playful_rustgen::ScriptSource::Text(SCRIPT.to_string())),
             ..Default::default()
         },
     );

@@ -356,7 +356,8 @@ impl Replay {
                 .iter()
                 .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
             for c in conds {
-                collect_bounds(c, &mut bounds, &mut piecewise);
+                c.for_each_bound(&mut |_, b| bounds.push(b));
+                c.for_each_eval(&mut |_, _, _| piecewise = false);
             }
         }
         if !piecewise {
@@ -406,24 +407,6 @@ impl Replay {
             Replay::Cells(_, rows) | Replay::Frames(rows) => rows.get(cell),
         };
         row.and_then(|r| r.get(resource)).copied().flatten()
-    }
-}
-
-fn collect_bounds(c: &playful::ir::Cond, out: &mut Vec<f64>, piecewise: &mut bool) {
-    use playful::ir::Cond;
-    match c {
-        Cond::Cmp { value, .. } => out.push(*value),
-        Cond::In { lo, hi, .. } => {
-            out.push(*lo);
-            out.push(*hi);
-        }
-        Cond::Eval { .. } => *piecewise = false,
-        Cond::Not(c) => collect_bounds(c, out, piecewise),
-        Cond::And(a, b) | Cond::Or(a, b) => {
-            collect_bounds(a, out, piecewise);
-            collect_bounds(b, out, piecewise);
-        }
-        Cond::Const(_) => {}
     }
 }
 

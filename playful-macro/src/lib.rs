@@ -2,7 +2,7 @@
 //! allocation-free Rust module. A thin shell: it reads the macro's settings,
 //! loads the script and the library, runs the shared front end
 //! (`playful::parse`, `playful::check`) and hands the checked tree to
-//! `playful::rustgen`, which also serves the `codegen` command.
+//! `playful_rustgen`, which also serves the `codegen` command.
 //!
 //! Depend on this crate and import the macro with
 //! `use playful_macro::playful;`. The generated code uses nothing but
@@ -14,8 +14,8 @@ mod report;
 
 use std::path::PathBuf;
 
-use playful::rustgen::{self, Options, ScriptSource};
 use playful::{Library, Source};
+use playful_rustgen::{self as rustgen, Options, ScriptSource};
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -115,7 +115,7 @@ use report::Origin;
 /// (`commands`, `started`, `stopped`, `sensors`), the `World` trait (one
 /// method per feature and evaluation the script uses), the `NODES` table
 /// and `Behavior` (`const fn new()`, `tick(&mut self, &impl World) ->
-/// Step`). See `playful::rustgen` for the details and the exact semantics.
+/// Step`). See `playful_rustgen` for the details and the exact semantics.
 ///
 /// # Errors
 ///

@@ -49,7 +49,7 @@
 //!
 //! # The tick
 //!
-//! [`crate::interp`] is the contract and the generated `tick` reproduces it
+//! [`playful::interp`] is the contract and the generated `tick` reproduces it
 //! exactly, as straight-line code:
 //!
 //! * each feature is read once; each node's activation is a `bool` local
@@ -78,7 +78,7 @@
 //! (`mod behavior;` or `#[path = "..."] mod behavior;`), not `include!`d.
 //!
 //! ```
-//! use playful::rustgen::{generate, Options};
+//! use playful_rustgen::{generate, Options};
 //!
 //! let text = "waving, whenever d in [2.9, 4.6]\narm_freeze, whenever d > 4.7\n";
 //! let program = playful::compile_str("script.pf", text, &playful::Library::pepper()).unwrap();
@@ -100,10 +100,10 @@ use std::path::PathBuf;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::interp::Command;
-use crate::ir::Program;
-use crate::library::{Library, Literal};
-use crate::span::Span;
+use playful::interp::Command;
+use playful::ir::Program;
+use playful::library::{Library, Literal};
+use playful::span::Span;
 
 use names::Names;
 
@@ -299,7 +299,7 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
             pub const SCRIPT: &str = #t;
         },
         None => {
-            let t = crate::printer::print(&program.script);
+            let t = playful::print(&program.script);
             quote! {
                 /// The script this module was compiled from (canonical print).
                 pub const SCRIPT: &str = #t;
@@ -311,12 +311,12 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::interp::Command;
+    use playful::interp::Command;
 
-    const LISTING2: &str = include_str!("../../../examples/scripts/listing2.pf");
+    const LISTING2: &str = include_str!("../../examples/scripts/listing2.pf");
 
     fn code(script: &str, lib: &Library) -> String {
-        let p = crate::compile_str("test.pf", script, lib).expect("checks");
+        let p = playful::compile_str("test.pf", script, lib).expect("checks");
         generate(&p, &Options::default()).to_string()
     }
 
@@ -392,9 +392,9 @@ mod tests {
             "resource arm\ntarget ball\nmotor grasp on arm targeted | speed=0.2 ; path=[1.0, 2.5] ; how=\"soft\"\nmotor rest on arm\n",
         )
         .expect("library");
-        let p = crate::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
+        let p = playful::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
             .expect("checks");
-        let cmd = crate::interp::command_of(&p, 0).expect("a motor node");
+        let cmd = playful::interp::command_of(&p, 0).expect("a motor node");
         assert_eq!(
             command_debug(&p, &cmd),
             "Grasp { target: Ball, speed: -0.5, path: [1.0, 2.5], how: \"soft\" }"

@@ -5,7 +5,7 @@
 
 use proc_macro2::{Ident, Span};
 
-use crate::library::Library;
+use playful::library::Library;
 
 /// Rust keywords that can be written raw (`r#type`).
 const RAW_OK: &[&str] = &[

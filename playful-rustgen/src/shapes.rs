@@ -7,10 +7,10 @@ use quote::{quote, quote_spanned};
 
 use super::names::Names;
 use super::Options;
-use crate::ast;
-use crate::ir::{NodeKind, Program};
-use crate::library::{Library, Literal, NameKind, ParamDecl};
-use crate::span::Span;
+use playful::ast;
+use playful::ir::{NodeKind, Program};
+use playful::library::{Library, Literal, NameKind, ParamDecl};
+use playful::span::Span;
 
 fn doc(text: &Option<String>, fallback: String) -> TokenStream {
     let text = match text {

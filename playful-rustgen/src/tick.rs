@@ -3,18 +3,16 @@
 //! locals, and each resource's winner to an `if` chain resolved at build
 //! time or to a fold that reproduces the interpreter's path comparison.
 
-use std::cmp::Ordering;
-
 use proc_macro2::{Ident, Literal as PLiteral, Span as PSpan, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 use super::names::Names;
 use super::shapes::first_uses;
 use super::Options;
-use crate::ast::CmpOp;
-use crate::interp::command_of;
-use crate::ir::{compare_paths, Cond, NodeId, NodeKind, Program};
-use crate::library::{Library, Literal};
+use playful::ast::CmpOp;
+use playful::interp::command_of;
+use playful::ir::{linear_order, Cond, Definitely, NodeId, NodeKind, Program};
+use playful::library::{Library, Literal};
 
 /// A boolean known at build time, or an expression of the tick.
 #[derive(Clone)]
@@ -128,49 +126,10 @@ impl Gen<'_> {
     }
 
     /// The condition definitely holds (`neg == false`) or definitely fails
-    /// (`neg == true`): the interpreter's `holds` / `fails`.
+    /// (`neg == true`), with the interpreter's semantics
+    /// ([`Cond::definitely`]), constants folded.
     fn cond(&self, c: &Cond, neg: bool) -> B {
-        match c {
-            Cond::Const(b) => B::Const(*b != neg),
-            Cond::Cmp { feature, op, value } => {
-                let op = op_tokens(if neg { op.negate() } else { *op });
-                let f = self.feature(*feature);
-                let v = num(*value);
-                B::Expr(quote!((#f #op #v)))
-            }
-            Cond::In { feature, lo, hi } => {
-                let f = self.feature(*feature);
-                let (lo, hi) = (num(*lo), num(*hi));
-                if neg {
-                    B::Expr(quote!((#f < #lo || #f > #hi)))
-                } else {
-                    B::Expr(quote!((#lo <= #f && #f <= #hi)))
-                }
-            }
-            Cond::Eval { eval, target, args } => {
-                let call = self.eval_call(*eval, *target, *args);
-                if neg {
-                    B::Expr(quote!((!#call)))
-                } else {
-                    B::Expr(call)
-                }
-            }
-            Cond::Not(c) => self.cond(c, !neg),
-            Cond::And(a, b) => {
-                if neg {
-                    or(self.cond(a, true), self.cond(b, true))
-                } else {
-                    and(self.cond(a, false), self.cond(b, false))
-                }
-            }
-            Cond::Or(a, b) => {
-                if neg {
-                    and(self.cond(a, true), self.cond(b, true))
-                } else {
-                    or(self.cond(a, false), self.cond(b, false))
-                }
-            }
-        }
+        c.definitely(!neg, &mut Code(self))
     }
 
     fn eval_call(&self, eval: usize, target: Option<usize>, args: usize) -> TokenStream {
@@ -241,36 +200,59 @@ impl Gen<'_> {
     }
 }
 
-/// The order in which a resource's candidates win when every priority on
-/// their paths is constant: each candidate beats every later one (strictly
-/// greater path, or a tied path and declared earlier). `None` when the
-/// interpreter's rule is not a total order on them (a path tied with two
-/// paths that differ, through the prefix rule).
-pub(crate) fn linear_order(cands: &[NodeId], paths: &[Vec<f64>]) -> Option<Vec<usize>> {
-    if cands.len() > 256 {
-        return None;
+/// [`Definitely`] on code: each leaf an expression of the tick's locals.
+struct Code<'g, 'a>(&'g Gen<'a>);
+
+impl Definitely for Code<'_, '_> {
+    type Out = B;
+
+    fn constant(&mut self, b: bool) -> B {
+        B::Const(b)
     }
-    let dominates = |i: usize, j: usize| match compare_paths(&paths[i], &paths[j]) {
-        Ordering::Greater => true,
-        Ordering::Equal => cands[i] < cands[j],
-        Ordering::Less => false,
-    };
-    let mut remaining: Vec<usize> = (0..cands.len()).collect();
-    let mut order = Vec::with_capacity(cands.len());
-    while !remaining.is_empty() {
-        let pos = remaining
-            .iter()
-            .position(|&k| remaining.iter().all(|&j| j == k || dominates(k, j)))?;
-        order.push(remaining.remove(pos));
+
+    fn compare(&mut self, feature: usize, op: CmpOp, value: f64) -> B {
+        let (f, op, v) = (self.0.feature(feature), op_tokens(op), num(value));
+        B::Expr(quote!((#f #op #v)))
     }
-    Some(order)
+
+    fn interval(&mut self, feature: usize, lo: f64, hi: f64, inside: bool) -> B {
+        let (f, lo, hi) = (self.0.feature(feature), num(lo), num(hi));
+        if inside {
+            B::Expr(quote!((#lo <= #f && #f <= #hi)))
+        } else {
+            B::Expr(quote!((#f < #lo || #f > #hi)))
+        }
+    }
+
+    fn evaluation(&mut self, eval: usize, target: Option<usize>, args: usize, want: bool) -> B {
+        let call = self.0.eval_call(eval, target, args);
+        if want {
+            B::Expr(call)
+        } else {
+            B::Expr(quote!((!#call)))
+        }
+    }
+
+    fn both(&mut self, a: B, b: impl FnOnce(&mut Self) -> B) -> B {
+        if a.is_false() {
+            return a;
+        }
+        and(a, b(self))
+    }
+
+    fn either(&mut self, a: B, b: impl FnOnce(&mut Self) -> B) -> B {
+        if matches!(a, B::Const(true)) {
+            return a;
+        }
+        or(a, b(self))
+    }
 }
 
 /// The `Behavior` type for a checked program.
 pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> TokenStream {
     let lib = &prog.library;
     let (fs, es) = first_uses(prog);
-    let to_span = |s: Option<crate::span::Span>| match s {
+    let to_span = |s: Option<playful::span::Span>| match s {
         Some(s) => options.span(s),
         None => PSpan::call_site(),
     };
@@ -670,7 +652,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
 /// `TRACE_NAMES`: what a dump of the ring-buffer recorder needs to be read
 /// without the script (`::playful_trace::Ring::write_csv`).
 fn trace_names(prog: &Program, _names: &Names) -> TokenStream {
-    let owned = crate::trace::OwnedNames::new(prog);
+    let owned = playful::trace::OwnedNames::new(prog);
     owned.with(|n| {
         let features = n.features.iter();
         let resources = n.resources.iter();

@@ -26,9 +26,9 @@
 use std::fmt::Write as _;
 
 use crate::ast::CmpOp;
-use crate::ir::{Cond, NodeId, NodeKind, Program};
+use crate::ir::linear_order;
+use crate::ir::{Cond, Definitely, NodeId, NodeKind, Program};
 use crate::library::{Library, Literal, ParamDecl};
-use crate::rustgen::tick::linear_order;
 
 /// Escapes text for an XML attribute or element.
 fn esc(s: &str) -> String {
@@ -84,15 +84,6 @@ fn ieee(f: &str, op: CmpOp, v: f64) -> String {
     format!("!({f} {compl} {})", num(v))
 }
 
-fn negate(op: CmpOp) -> CmpOp {
-    match op {
-        CmpOp::Gt => CmpOp::Le,
-        CmpOp::Ge => CmpOp::Lt,
-        CmpOp::Lt => CmpOp::Ge,
-        CmpOp::Le => CmpOp::Gt,
-    }
-}
-
 fn has_eval(c: &Cond) -> bool {
     let mut any = false;
     c.for_each_eval(&mut |_, _, _| any = true);
@@ -103,6 +94,50 @@ struct Ex<'a> {
     prog: &'a Program,
     out: String,
     depth: usize,
+}
+
+/// [`Definitely`] on BehaviorTree.CPP script text (IEEE comparisons).
+struct ScriptText<'e, 'a>(&'e Ex<'a>);
+
+impl Definitely for ScriptText<'_, '_> {
+    type Out = String;
+
+    fn constant(&mut self, b: bool) -> String {
+        b.to_string()
+    }
+
+    fn compare(&mut self, feature: usize, op: CmpOp, value: f64) -> String {
+        ieee(&self.0.feature(feature), op, value)
+    }
+
+    fn interval(&mut self, feature: usize, lo: f64, hi: f64, inside: bool) -> String {
+        let f = self.0.feature(feature);
+        if inside {
+            format!(
+                "({} && {})",
+                ieee(&f, CmpOp::Ge, lo),
+                ieee(&f, CmpOp::Le, hi)
+            )
+        } else {
+            format!(
+                "({} || {})",
+                ieee(&f, CmpOp::Lt, lo),
+                ieee(&f, CmpOp::Gt, hi)
+            )
+        }
+    }
+
+    fn evaluation(&mut self, _: usize, _: Option<usize>, _: usize, _: bool) -> String {
+        "false".into()
+    }
+
+    fn both(&mut self, a: String, b: impl FnOnce(&mut Self) -> String) -> String {
+        format!("({a} && {})", b(self))
+    }
+
+    fn either(&mut self, a: String, b: impl FnOnce(&mut Self) -> String) -> String {
+        format!("({a} || {})", b(self))
+    }
 }
 
 impl Ex<'_> {
@@ -134,43 +169,9 @@ impl Ex<'_> {
     }
 
     /// The script for "definitely holds" (`positive`) or "definitely fails"
-    /// of an evaluation-free condition.
+    /// of an evaluation-free condition ([`Cond::definitely`]).
     fn script(&self, c: &Cond, positive: bool) -> String {
-        match c {
-            Cond::Const(b) => (if *b == positive { "true" } else { "false" }).into(),
-            Cond::Cmp { feature, op, value } => {
-                let f = self.feature(*feature);
-                let op = if positive { *op } else { negate(*op) };
-                ieee(&f, op, *value)
-            }
-            Cond::In { feature, lo, hi } => {
-                let f = self.feature(*feature);
-                if positive {
-                    format!(
-                        "({} && {})",
-                        ieee(&f, CmpOp::Ge, *lo),
-                        ieee(&f, CmpOp::Le, *hi)
-                    )
-                } else {
-                    format!(
-                        "({} || {})",
-                        ieee(&f, CmpOp::Lt, *lo),
-                        ieee(&f, CmpOp::Gt, *hi)
-                    )
-                }
-            }
-            Cond::Not(x) => self.script(x, !positive),
-            Cond::And(a, b) | Cond::Or(a, b) => {
-                let and = matches!(c, Cond::And(..)) == positive;
-                let op = if and { "&&" } else { "||" };
-                format!(
-                    "({} {op} {})",
-                    self.script(a, positive),
-                    self.script(b, positive)
-                )
-            }
-            Cond::Eval { .. } => "false".into(),
-        }
+        c.definitely(positive, &mut ScriptText(self))
     }
 
     fn eval_node(&mut self, eval: usize, target: Option<usize>, args: usize) {

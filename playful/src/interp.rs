@@ -283,41 +283,24 @@ fn priority<W: World + ?Sized>(chain: &[PriorityClause], world: &W, prog: &Progr
     f64::NEG_INFINITY
 }
 
-/// Whether the condition is definitely true.
-pub fn holds<W: World + ?Sized>(c: &Cond, world: &W, prog: &Program) -> bool {
-    match c {
-        Cond::Const(b) => *b,
-        Cond::Cmp { feature, op, value } => op.apply(world.feature(*feature), *value),
-        Cond::In { feature, lo, hi } => {
-            let v = world.feature(*feature);
-            *lo <= v && v <= *hi
-        }
-        Cond::Eval { eval, target, args } => world.evaluate(
-            *eval,
-            *target,
-            prog.arg_sets
-                .get(*args)
-                .map(|a| a.as_slice())
-                .unwrap_or(&[]),
-        ),
-        Cond::Not(c) => fails(c, world, prog),
-        Cond::And(a, b) => holds(a, world, prog) && holds(b, world, prog),
-        Cond::Or(a, b) => holds(a, world, prog) || holds(b, world, prog),
+/// A world state as conditions read it (every evaluation is known).
+struct Scene<'a, W: ?Sized> {
+    world: &'a W,
+    prog: &'a Program,
+}
+
+impl<W: World + ?Sized> Facts for Scene<'_, W> {
+    fn feature(&self, feature: FeatureId) -> f64 {
+        self.world.feature(feature)
+    }
+
+    fn evaluation(&self, eval: EvalId, target: Option<TargetId>, args: ArgSetId) -> Option<bool> {
+        let args = self.prog.arg_sets.get(args).map_or(&[][..], Vec::as_slice);
+        Some(self.world.evaluate(eval, target, args))
     }
 }
 
-/// Whether the condition is definitely false.
-pub fn fails<W: World + ?Sized>(c: &Cond, world: &W, prog: &Program) -> bool {
-    match c {
-        Cond::Const(b) => !*b,
-        Cond::Cmp { feature, op, value } => op.negate().apply(world.feature(*feature), *value),
-        Cond::In { feature, lo, hi } => {
-            let v = world.feature(*feature);
-            v < *lo || v > *hi
-        }
-        Cond::Eval { .. } => !holds(c, world, prog),
-        Cond::Not(c) => holds(c, world, prog),
-        Cond::And(a, b) => fails(a, world, prog) || fails(b, world, prog),
-        Cond::Or(a, b) => fails(a, world, prog) && fails(b, world, prog),
-    }
+/// Whether the condition definitely holds in `world` ([`Cond::definitely`]).
+fn holds<W: World + ?Sized>(c: &Cond, world: &W, prog: &Program) -> bool {
+    c.is(true, &Scene { world, prog })
 }

@@ -64,7 +64,115 @@ pub enum Cond {
     Or(Box<Cond>, Box<Cond>),
 }
 
+/// What a condition's leaves read, for [`Cond::is`]: feature values (NaN
+/// when unknown) and evaluation results (`None` when unknown).
+pub trait Facts {
+    /// The value of a numeric feature.
+    fn feature(&self, feature: FeatureId) -> f64;
+    /// The result of a named evaluation, if known.
+    fn evaluation(&self, eval: EvalId, target: Option<TargetId>, args: ArgSetId) -> Option<bool>;
+}
+
+/// A consumer of [`Cond::definitely`]: what each leaf of "the condition is
+/// definitely true" (or "definitely false") becomes, and how they combine.
+/// The interpreter and the checker compute booleans (through [`Cond::is`]);
+/// the Rust code generator and the BehaviorTree.CPP export build code.
+pub trait Definitely {
+    /// What a condition becomes.
+    type Out;
+    /// A constant, already negated when asking for "definitely false".
+    fn constant(&mut self, b: bool) -> Self::Out;
+    /// `feature op value` is true; the operator is already negated when
+    /// asking for "definitely false" (`d > 2` fails as `d <= 2`), so a NaN
+    /// feature is neither.
+    fn compare(&mut self, feature: FeatureId, op: CmpOp, value: f64) -> Self::Out;
+    /// `lo <= feature <= hi` (`inside`) or `feature < lo || feature > hi`
+    /// (not `inside`) is true.
+    fn interval(&mut self, feature: FeatureId, lo: f64, hi: f64, inside: bool) -> Self::Out;
+    /// The evaluation definitely returns `want`.
+    fn evaluation(
+        &mut self,
+        eval: EvalId,
+        target: Option<TargetId>,
+        args: ArgSetId,
+        want: bool,
+    ) -> Self::Out;
+    /// Both hold; `b` is built only when `a` leaves it undecided.
+    fn both(&mut self, a: Self::Out, b: impl FnOnce(&mut Self) -> Self::Out) -> Self::Out;
+    /// Either holds; `b` is built only when `a` leaves it undecided.
+    fn either(&mut self, a: Self::Out, b: impl FnOnce(&mut Self) -> Self::Out) -> Self::Out;
+}
+
+/// [`Definitely`] on booleans, reading [`Facts`].
+struct Truth<'f, F: ?Sized>(&'f F);
+
+impl<F: Facts + ?Sized> Definitely for Truth<'_, F> {
+    type Out = bool;
+
+    fn constant(&mut self, b: bool) -> bool {
+        b
+    }
+
+    fn compare(&mut self, feature: FeatureId, op: CmpOp, value: f64) -> bool {
+        op.apply(self.0.feature(feature), value)
+    }
+
+    fn interval(&mut self, feature: FeatureId, lo: f64, hi: f64, inside: bool) -> bool {
+        let v = self.0.feature(feature);
+        if inside {
+            lo <= v && v <= hi
+        } else {
+            v < lo || v > hi
+        }
+    }
+
+    fn evaluation(&mut self, e: EvalId, t: Option<TargetId>, a: ArgSetId, want: bool) -> bool {
+        self.0.evaluation(e, t, a) == Some(want)
+    }
+
+    fn both(&mut self, a: bool, b: impl FnOnce(&mut Self) -> bool) -> bool {
+        a && b(self)
+    }
+
+    fn either(&mut self, a: bool, b: impl FnOnce(&mut Self) -> bool) -> bool {
+        a || b(self)
+    }
+}
+
 impl Cond {
+    /// The condition's semantics, written once: three-valued (Kleene) logic,
+    /// as the pair "definitely true" (`want`) / "definitely false" (not
+    /// `want`). `not c` is definitely true when `c` is definitely false, a
+    /// conjunction is definitely false when either side is, a comparison on
+    /// a NaN feature is neither, and an unknown evaluation is neither.
+    /// Negation is pushed down to the leaves, so `v` never sees a `not`.
+    pub fn definitely<V: Definitely>(&self, want: bool, v: &mut V) -> V::Out {
+        match self {
+            Cond::Const(b) => v.constant(*b == want),
+            Cond::Cmp { feature, op, value } => {
+                v.compare(*feature, if want { *op } else { op.negate() }, *value)
+            }
+            Cond::In { feature, lo, hi } => v.interval(*feature, *lo, *hi, want),
+            Cond::Eval { eval, target, args } => v.evaluation(*eval, *target, *args, want),
+            Cond::Not(c) => c.definitely(!want, v),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                // "True and" / "false or" need both sides.
+                let x = a.definitely(want, v);
+                if matches!(self, Cond::And(..)) == want {
+                    v.both(x, |v| b.definitely(want, v))
+                } else {
+                    v.either(x, |v| b.definitely(want, v))
+                }
+            }
+        }
+    }
+
+    /// Whether the condition is definitely `want` given `facts` (see
+    /// [`Cond::definitely`]).
+    pub fn is<F: Facts + ?Sized>(&self, want: bool, facts: &F) -> bool {
+        self.definitely(want, &mut Truth(facts))
+    }
+
     /// Calls `f` on every feature the condition reads.
     pub fn for_each_feature(&self, f: &mut impl FnMut(FeatureId)) {
         match self {
@@ -73,6 +181,25 @@ impl Cond {
             Cond::And(a, b) | Cond::Or(a, b) => {
                 a.for_each_feature(f);
                 b.for_each_feature(f);
+            }
+            Cond::Const(_) | Cond::Eval { .. } => {}
+        }
+    }
+
+    /// Calls `f` on every bound a feature is compared with (both ends of an
+    /// interval), left to right: the points where the condition's truth can
+    /// change.
+    pub fn for_each_bound(&self, f: &mut impl FnMut(FeatureId, f64)) {
+        match self {
+            Cond::Cmp { feature, value, .. } => f(*feature, *value),
+            Cond::In { feature, lo, hi } => {
+                f(*feature, *lo);
+                f(*feature, *hi);
+            }
+            Cond::Not(c) => c.for_each_bound(f),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                a.for_each_bound(f);
+                b.for_each_bound(f);
             }
             Cond::Const(_) | Cond::Eval { .. } => {}
         }
@@ -233,12 +360,6 @@ impl Program {
             .map(|(f, _)| f)
             .collect()
     }
-
-    /// Whether every node's priority is a single constant, so each resource's
-    /// winner order is known at compile time.
-    pub fn has_static_priorities(&self) -> bool {
-        self.nodes.iter().all(|n| n.static_priority().is_some())
-    }
 }
 
 /// Compares two priority paths the way the scheduler does: element by
@@ -253,4 +374,29 @@ pub fn compare_paths(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
         }
     }
     std::cmp::Ordering::Equal
+}
+
+/// The order in which a resource's candidates win when every priority on
+/// their paths is constant: each candidate beats every later one (strictly
+/// greater path, or a tied path and declared earlier). `None` when the
+/// interpreter's rule is not a total order on them (a path tied with two
+/// paths that differ, through the prefix rule).
+pub fn linear_order(cands: &[NodeId], paths: &[Vec<f64>]) -> Option<Vec<usize>> {
+    if cands.len() > 256 {
+        return None;
+    }
+    let dominates = |i: usize, j: usize| match compare_paths(&paths[i], &paths[j]) {
+        std::cmp::Ordering::Greater => true,
+        std::cmp::Ordering::Equal => cands[i] < cands[j],
+        std::cmp::Ordering::Less => false,
+    };
+    let mut remaining: Vec<usize> = (0..cands.len()).collect();
+    let mut order = Vec::with_capacity(cands.len());
+    while !remaining.is_empty() {
+        let pos = remaining
+            .iter()
+            .position(|&k| remaining.iter().all(|&j| j == k || dominates(k, j)))?;
+        order.push(remaining.remove(pos));
+    }
+    Some(order)
 }

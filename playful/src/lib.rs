@@ -1,10 +1,12 @@
-//! The Playful language, as one ordinary library shared by the `playful!`
-//! macro, the `codegen` command, the LRPD learner and the simulator.
+//! The Playful language, as one ordinary library shared by the Rust code
+//! generator (`playful-rustgen`, behind the `playful!` macro and the
+//! `codegen` command), the LRPD learner and the simulator.
 //!
 //! ```text
 //! text ──lexer──▶ tokens ──parser──▶ ast::Script ──check(Library)──▶ ir::Program
 //!                                       │                              ├─▶ interp (reference interpreter)
-//!                                       └──printer (canonical text)    └─▶ rustgen (Rust tokens)
+//!                                       │                              ├─▶ btcpp (BehaviorTree.CPP XML)
+//!                                       └──printer (canonical text)    └─▶ playful-rustgen (Rust tokens)
 //! ```
 
 pub mod ast;
@@ -17,7 +19,6 @@ pub mod lexer;
 pub mod library;
 pub mod parser;
 pub mod printer;
-pub mod rustgen;
 pub mod span;
 pub mod suggest;
 pub mod trace;

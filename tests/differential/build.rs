@@ -1,7 +1,7 @@
 //! Generates the differential test's modules: random well-formed Playful
 //! scripts (a seeded RNG over the Pepper library and a small custom library
 //! with evaluations and parameters), kept when the checker accepts them, each
-//! compiled by `playful::rustgen` into `pub mod mK { ... }`, plus the glue
+//! compiled by `playful_rustgen` into `pub mod mK { ... }`, plus the glue
 //! that lets the test drive each module against the reference interpreter.
 //!
 //! `PLAYFUL_DIFF_SCRIPTS` (default 500) sets how many scripts,
@@ -15,7 +15,7 @@ use playful::library::{Library, Literal};
 #[path = "gen.rs"]
 mod gen;
 use gen::DEFAULT_SEED;
-use playful::rustgen::{self, Options, ScriptSource};
+use playful_rustgen::{self as rustgen, Options, ScriptSource};
 
 /// A Rust identifier for a Playful name, as the generator spells it.
 fn ident(name: &str) -> String {

@@ -1,4 +1,4 @@
-//! Listing 2 of the paper, compiled by `playful::rustgen` (the `codegen` path).
+//! Listing 2 of the paper, compiled by `playful-rustgen` (the `codegen` path).
 //! Generated from examples/scripts/listing2.pf: do not edit; regenerate with
 //! `PLAYFUL_BLESS=1 cargo test --test golden`.
 #![allow(

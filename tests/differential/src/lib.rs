@@ -6,7 +6,7 @@
 //! comparison of commands, started / stopped transitions and sensors.
 //!
 //! The modules themselves come from `build.rs` (random scripts through
-//! `playful::rustgen`); the paper's listings go through the `playful!`
+//! `playful_rustgen`); the paper's listings go through the `playful!`
 //! macro in `tests/differential.rs`.
 
 use std::collections::HashMap;
@@ -250,22 +250,6 @@ fn next_down(v: f64) -> f64 {
 
 /// Every bound each feature is compared with anywhere in the program.
 pub fn bounds(program: &Program) -> Vec<Vec<f64>> {
-    fn walk(c: &playful::ir::Cond, out: &mut [Vec<f64>]) {
-        use playful::ir::Cond;
-        match c {
-            Cond::Cmp { feature, value, .. } => out[*feature].push(*value),
-            Cond::In { feature, lo, hi } => {
-                out[*feature].push(*lo);
-                out[*feature].push(*hi);
-            }
-            Cond::Not(c) => walk(c, out),
-            Cond::And(a, b) | Cond::Or(a, b) => {
-                walk(a, out);
-                walk(b, out);
-            }
-            Cond::Const(_) | Cond::Eval { .. } => {}
-        }
-    }
     let mut out = vec![Vec::new(); program.library.features.len()];
     for n in &program.nodes {
         for c in n
@@ -273,7 +257,7 @@ pub fn bounds(program: &Program) -> Vec<Vec<f64>> {
             .iter()
             .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()))
         {
-            walk(c, &mut out);
+            c.for_each_bound(&mut |f, v| out[f].push(v));
         }
     }
     out
@@ -373,7 +357,7 @@ pub fn compare(
             let mut render = |c: &Command| {
                 expected
                     .entry(*c)
-                    .or_insert_with(|| playful::rustgen::command_debug(program, c))
+                    .or_insert_with(|| playful_rustgen::command_debug(program, c))
                     .clone()
             };
             let mut diffs = Vec::new();

@@ -1,5 +1,5 @@
 //! Compiled == interpreted: every generated module (random scripts through
-//! `playful::rustgen`) and the paper's Listings 1-3 (through the `playful!`
+//! `playful_rustgen`) and the paper's Listings 1-3 (through the `playful!`
 //! macro itself) give the reference interpreter's commands, transitions and
 //! sensors on every tick of 1 000 random world sequences each.
 //!
