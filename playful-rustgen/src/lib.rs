@@ -269,6 +269,7 @@ fn prelude(options: &Options) -> TokenStream {
             unused,
             unused_results,
             unused_qualifications,
+            unused_doc_comments,
             unreachable_pub,
             missing_docs,
             missing_copy_implementations,
@@ -336,9 +337,9 @@ mod tests {
         }
         // NaN-safe negation: `not d > 2` is `d <= 2`, never `!(d > 2)`.
         let c = code("waving, whenever not d > 2.0\n", &Library::pepper());
-        assert!(c.contains("(f0 <= 2f64)"), "{c}");
+        assert!(c.contains("(f0_d <= 2f64)"), "{c}");
         let c = code("waving, whenever not d in [1.0, 2.0]\n", &Library::pepper());
-        assert!(c.contains("(f0 < 1f64 || f0 > 2f64)"), "{c}");
+        assert!(c.contains("(f0_d < 1f64 || f0_d > 2f64)"), "{c}");
     }
 
     #[test]

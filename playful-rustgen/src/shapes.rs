@@ -7,9 +7,8 @@ use quote::{quote, quote_spanned};
 
 use super::names::Names;
 use super::Options;
-use playful::ast;
 use playful::ir::{NodeKind, Program};
-use playful::library::{Library, Literal, NameKind, ParamDecl};
+use playful::library::{Library, Literal, ParamDecl};
 use playful::span::Span;
 
 fn doc(text: &Option<String>, fallback: String) -> TokenStream {
@@ -216,52 +215,29 @@ pub(super) fn empty_node_table() -> TokenStream {
     }
 }
 
-/// Where each feature and evaluation is first used in the script.
+/// Where each feature and evaluation is first named in the script (the
+/// earliest span among the program's conditions).
 pub(super) fn first_uses(program: &Program) -> (Vec<Option<Span>>, Vec<Option<Span>>) {
     let lib = &program.library;
     let mut features = vec![None; lib.features.len()];
     let mut evals = vec![None; lib.evaluations.len()];
-    fn walk(
-        c: &ast::Cond,
-        lib: &Library,
-        features: &mut [Option<Span>],
-        evals: &mut [Option<Span>],
-    ) {
-        let mut note = |name: &ast::Ident| match lib.lookup(&name.name) {
-            Some(NameKind::Feature(f)) => {
-                if let Some(slot @ None) = features.get_mut(f) {
-                    *slot = Some(name.span);
+    for n in &program.nodes {
+        let conds = n
+            .condition
+            .iter()
+            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
+        for c in conds {
+            c.for_each_name(&mut |name, span| {
+                let slot = match name {
+                    Ok(f) => features.get_mut(f),
+                    Err(e) => evals.get_mut(e),
+                };
+                if let Some(slot) = slot {
+                    if slot.is_none_or(|s: Span| span.start < s.start) {
+                        *slot = Some(span);
+                    }
                 }
-            }
-            Some(NameKind::Evaluation(e)) => {
-                if let Some(slot @ None) = evals.get_mut(e) {
-                    *slot = Some(name.span);
-                }
-            }
-            _ => {}
-        };
-        match c {
-            ast::Cond::Cmp { feature, .. } | ast::Cond::In { feature, .. } => note(feature),
-            ast::Cond::Eval { name, .. } => note(name),
-            ast::Cond::Not(c, _) => walk(c, lib, features, evals),
-            ast::Cond::And(a, b) | ast::Cond::Or(a, b) => {
-                walk(a, lib, features, evals);
-                walk(b, lib, features, evals);
-            }
-            ast::Cond::Bool(..) => {}
-        }
-    }
-    let script = &program.script;
-    let bodies = std::iter::once(&script.statements).chain(script.branches.iter().map(|b| &b.body));
-    for body in bodies {
-        for s in body {
-            let conds = s
-                .condition
-                .iter()
-                .chain(s.priority.iter().filter_map(|p| p.condition.as_ref()));
-            for c in conds {
-                walk(c, lib, &mut features, &mut evals);
-            }
+            });
         }
     }
     (features, evals)

@@ -84,6 +84,46 @@ pub(super) fn literal(l: &Literal) -> TokenStream {
     }
 }
 
+/// `text` as the tail of a Rust identifier: ASCII letters, digits and `_`
+/// (anything else becomes `_`), lower case.
+fn snake(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// The doc comment beside node `n`'s locals in the tick: the statement's
+/// line in the script, what it runs, its condition and its priority chain,
+/// so every branch of the tick maps back to a statement.
+fn node_doc(prog: &Program, n: NodeId) -> TokenStream {
+    let Some(node) = prog.nodes.get(n) else {
+        return quote!();
+    };
+    let mut text = format!(" line {}: `{}`", node.span.line, prog.describe(n));
+    if let Some(p) = node.parent {
+        text.push_str(&format!(" (in `{}`)", prog.describe(p)));
+    }
+    if let Some(c) = &node.condition {
+        text.push_str(&format!(", whenever {}", prog.cond_text(c)));
+    }
+    let static_one = matches!(node.static_priority(), Some(v) if v == 1.0);
+    if !static_one {
+        for p in &node.priority {
+            text.push_str(&format!(", priority of {}", p.value));
+            if let Some(c) = &p.condition {
+                text.push_str(&format!(" if {}", prog.cond_text(c)));
+            }
+        }
+    }
+    quote!(#[doc = #text])
+}
+
 /// `if cond { then } else ...`, chaining `else if` when `rest` is an `if`.
 fn else_if(
     cond: &TokenStream,
@@ -121,7 +161,13 @@ impl Gen<'_> {
             .get(f)
             .copied()
             .unwrap_or_else(PSpan::call_site);
-        let id = format_ident!("f{}", f, span = sp);
+        let name = self
+            .prog
+            .library
+            .features
+            .get(f)
+            .map_or(String::new(), |d| snake(&d.name));
+        let id = format_ident!("f{}_{}", f, name, span = sp);
         quote!(#id)
     }
 
@@ -292,6 +338,8 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     let mut prio: Vec<P> = Vec::with_capacity(n);
     let mut lets: Vec<TokenStream> = Vec::new();
     for (i, node) in prog.nodes.iter().enumerate() {
+        let label = snake(&prog.describe(i));
+        let doc = node_doc(prog, i);
         let parent = match node.parent {
             Some(p) => active.get(p).cloned().unwrap_or(B::Const(false)),
             None => B::Const(true),
@@ -334,14 +382,22 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 if v < 0.0 || gate.is_false() {
                     active.push(B::Const(false));
                 } else if cond_is_true {
-                    // Same activation as the parent: no new local.
-                    active.push(gate);
+                    // Same activation as the parent: a named copy, so the
+                    // winner chains name the statement itself.
+                    match gate {
+                        B::Const(b) => active.push(B::Const(b)),
+                        B::Expr(e) => {
+                            let id = format_ident!("n{}_{}", i, label);
+                            lets.push(quote!(#doc let #id: bool = #e;));
+                            active.push(B::Expr(quote!(#id)));
+                        }
+                    }
                 } else {
                     match gate {
                         B::Const(b) => active.push(B::Const(b)),
                         B::Expr(e) => {
-                            let id = format_ident!("n{}", i);
-                            lets.push(quote!(let #id: bool = #e;));
+                            let id = format_ident!("n{}_{}", i, label);
+                            lets.push(quote!(#doc let #id: bool = #e;));
                             active.push(B::Expr(quote!(#id)));
                         }
                     }
@@ -363,11 +419,12 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                     };
                     is_if = matches!(c, B::Expr(_));
                 }
-                let p = format_ident!("p{}", i);
-                let a = format_ident!("n{}", i);
+                let p = format_ident!("p{}_{}", i, label);
+                let a = format_ident!("n{}_{}", i, label);
                 match gate {
-                    B::Const(_) => lets.push(quote!(let #p: f64 = #value;)),
+                    B::Const(_) => lets.push(quote!(#doc let #p: f64 = #value;)),
                     B::Expr(e) => lets.push(quote!(
+                        #doc
                         let #p: f64 = if #e { #value } else { ::core::primitive::f64::NEG_INFINITY };
                     )),
                 }
@@ -386,7 +443,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     let mut winner_nodes: Vec<TokenStream> = Vec::new();
     for r in 0..lib.resources.len() {
         let ty = names.resource_types[r].id();
-        let local = format_ident!("r{}", r);
+        let local = format_ident!("r{}_{}", r, snake(&lib.resources[r].name));
         let cands: Vec<NodeId> = prog
             .motor_nodes_on(r)
             .into_iter()
@@ -540,11 +597,15 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 })
             }
         };
-        winners.push(quote!(let #local: ::core::option::Option<#ty> = #value;));
+        let rdoc = format!(
+            " Resource `{}`: the command of its highest-priority active statement.",
+            lib.resources[r].name
+        );
+        winners.push(quote!(#[doc = #rdoc] let #local: ::core::option::Option<#ty> = #value;));
     }
     let rfields: Vec<Ident> = names.resource_fields.iter().map(|n| n.id()).collect();
     let rlocals: Vec<Ident> = (0..lib.resources.len())
-        .map(|r| format_ident!("r{}", r))
+        .map(|r| format_ident!("r{}_{}", r, snake(&lib.resources[r].name)))
         .collect();
 
     // Sensors: one flag per (sensor, fed target).

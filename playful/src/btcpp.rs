@@ -200,7 +200,9 @@ impl Ex<'_> {
             return;
         }
         match c {
-            Cond::Eval { eval, target, args } => {
+            Cond::Eval {
+                eval, target, args, ..
+            } => {
                 if positive {
                     self.eval_node(*eval, *target, *args);
                 } else {

@@ -37,6 +37,8 @@ pub enum Cond {
         op: CmpOp,
         /// The bound.
         value: f64,
+        /// The feature's name in the script.
+        span: Span,
     },
     /// `feature in [lo, hi]`.
     In {
@@ -46,6 +48,8 @@ pub enum Cond {
         lo: f64,
         /// Upper bound (included).
         hi: f64,
+        /// The feature's name in the script.
+        span: Span,
     },
     /// A named evaluation of the node's target (for targeted evaluations).
     Eval {
@@ -55,6 +59,8 @@ pub enum Cond {
         target: Option<TargetId>,
         /// Its full argument set (defaults filled in).
         args: ArgSetId,
+        /// The evaluation's name in the script.
+        span: Span,
     },
     /// Negation.
     Not(Box<Cond>),
@@ -149,11 +155,15 @@ impl Cond {
     pub fn definitely<V: Definitely>(&self, want: bool, v: &mut V) -> V::Out {
         match self {
             Cond::Const(b) => v.constant(*b == want),
-            Cond::Cmp { feature, op, value } => {
-                v.compare(*feature, if want { *op } else { op.negate() }, *value)
-            }
-            Cond::In { feature, lo, hi } => v.interval(*feature, *lo, *hi, want),
-            Cond::Eval { eval, target, args } => v.evaluation(*eval, *target, *args, want),
+            Cond::Cmp {
+                feature, op, value, ..
+            } => v.compare(*feature, if want { *op } else { op.negate() }, *value),
+            Cond::In {
+                feature, lo, hi, ..
+            } => v.interval(*feature, *lo, *hi, want),
+            Cond::Eval {
+                eval, target, args, ..
+            } => v.evaluation(*eval, *target, *args, want),
             Cond::Not(c) => c.definitely(!want, v),
             Cond::And(a, b) | Cond::Or(a, b) => {
                 // "True and" / "false or" need both sides.
@@ -192,7 +202,9 @@ impl Cond {
     pub fn for_each_bound(&self, f: &mut impl FnMut(FeatureId, f64)) {
         match self {
             Cond::Cmp { feature, value, .. } => f(*feature, *value),
-            Cond::In { feature, lo, hi } => {
+            Cond::In {
+                feature, lo, hi, ..
+            } => {
                 f(*feature, *lo);
                 f(*feature, *hi);
             }
@@ -205,10 +217,29 @@ impl Cond {
         }
     }
 
+    /// Calls `f` on every feature and evaluation the condition names, with
+    /// the name's span in the script: `Ok(feature)` or `Err(evaluation)`.
+    pub fn for_each_name(&self, f: &mut impl FnMut(Result<FeatureId, EvalId>, Span)) {
+        match self {
+            Cond::Cmp { feature, span, .. } | Cond::In { feature, span, .. } => {
+                f(Ok(*feature), *span)
+            }
+            Cond::Eval { eval, span, .. } => f(Err(*eval), *span),
+            Cond::Not(c) => c.for_each_name(f),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                a.for_each_name(f);
+                b.for_each_name(f);
+            }
+            Cond::Const(_) => {}
+        }
+    }
+
     /// Calls `f` on every evaluation the condition calls.
     pub fn for_each_eval(&self, f: &mut impl FnMut(EvalId, Option<TargetId>, ArgSetId)) {
         match self {
-            Cond::Eval { eval, target, args } => f(*eval, *target, *args),
+            Cond::Eval {
+                eval, target, args, ..
+            } => f(*eval, *target, *args),
             Cond::Not(c) => c.for_each_eval(f),
             Cond::And(a, b) | Cond::Or(a, b) => {
                 a.for_each_eval(f);
@@ -335,6 +366,73 @@ impl Program {
             })
             .map(|(i, _)| i)
             .collect()
+    }
+
+    /// Node `n` as `primitive`, `primitive target` (a targeted primitive)
+    /// or the branch's name.
+    pub fn describe(&self, n: NodeId) -> String {
+        let lib = &self.library;
+        let Some(node) = self.nodes.get(n) else {
+            return String::new();
+        };
+        match node.kind {
+            NodeKind::Motor { motor, .. } => {
+                let name = lib.motors.get(motor).map_or("", |m| m.name.as_str());
+                let targeted = lib.motors.get(motor).is_some_and(|m| m.targeted);
+                match node.target.and_then(|t| lib.targets.get(t)) {
+                    Some(t) if targeted => format!("{name} {}", t.name),
+                    _ => name.to_string(),
+                }
+            }
+            NodeKind::Sensor { sensor, .. } => lib
+                .sensors
+                .get(sensor)
+                .map(|s| s.name.clone())
+                .unwrap_or_default(),
+            NodeKind::Branch(b) => self
+                .branches
+                .get(b)
+                .map(|x| x.name.clone())
+                .unwrap_or_default(),
+        }
+    }
+
+    /// A condition as script text, every operand of `not`, `and` and `or`
+    /// in parentheses: `(d > 4.7) and (not (close(visitor)))`.
+    pub fn cond_text(&self, c: &Cond) -> String {
+        let lib = &self.library;
+        let feature = |f: FeatureId| {
+            lib.features
+                .get(f)
+                .map(|d| d.name.clone())
+                .unwrap_or_else(|| format!("feature{f}"))
+        };
+        match c {
+            Cond::Const(b) => b.to_string(),
+            Cond::Cmp {
+                feature: f,
+                op,
+                value,
+                ..
+            } => format!("{} {} {}", feature(*f), op.as_str(), value),
+            Cond::In {
+                feature: f, lo, hi, ..
+            } => format!("{} in [{lo},{hi}]", feature(*f)),
+            Cond::Eval { eval, target, .. } => {
+                let name = lib
+                    .evaluations
+                    .get(*eval)
+                    .map(|e| e.name.clone())
+                    .unwrap_or_default();
+                match target.and_then(|t| lib.targets.get(t)) {
+                    Some(t) => format!("{name}({})", t.name),
+                    None => name,
+                }
+            }
+            Cond::Not(a) => format!("not ({})", self.cond_text(a)),
+            Cond::And(a, b) => format!("({}) and ({})", self.cond_text(a), self.cond_text(b)),
+            Cond::Or(a, b) => format!("({}) or ({})", self.cond_text(a), self.cond_text(b)),
+        }
     }
 
     /// The features the program's conditions and priority clauses read, in

@@ -630,13 +630,7 @@ fn deep_and_large_branch_structures_are_errors_not_crashes() {
 fn expanded_tree_of_listing2() {
     let p = compile(&script("listing2.pf"), &pepper());
     let rows: Vec<String> = (0..p.nodes.len())
-        .map(|i| {
-            format!(
-                "{}{}",
-                "  ".repeat(p.nodes[i].depth),
-                playful::check::describe_node(&p, i)
-            )
-        })
+        .map(|i| format!("{}{}", "  ".repeat(p.nodes[i].depth), p.describe(i)))
         .collect();
     assert_eq!(
         rows,

@@ -6,6 +6,7 @@
     unused,
     unused_results,
     unused_qualifications,
+    unused_doc_comments,
     unreachable_pub,
     missing_docs,
     missing_copy_implementations,
@@ -414,54 +415,77 @@ impl Behavior {
     /// changed since the last tick are reported as stopped and
     /// started.
     pub fn tick<W: World + ?::core::marker::Sized>(&mut self, world: &W) -> Step {
-        let f0: f64 = world.d();
-        let n0: bool = (2.1f64 <= f0 && f0 <= 2.5f64);
-        let n1: bool = (0.6f64 <= f0 && f0 <= 2f64);
-        let n2: bool = (f0 > 2.7f64);
-        let n5: bool = (f0 > 2.7f64);
-        let n6: bool = (f0 > 4.7f64);
-        let n7: bool = (2.9f64 <= f0 && f0 <= 4.6f64);
-        let n8: bool = (f0 < 2.7f64);
-        let r0: ::core::option::Option<WheelsRotation> = if n2 {
+        let f0_d: f64 = world.d();
+        /// line 2: `go_stop`, whenever d in [2.1,2.5]
+        let n0_go_stop: bool = (2.1f64 <= f0_d && f0_d <= 2.5f64);
+        /// line 3: `go_toward stand`, whenever d in [0.6,2]
+        let n1_go_toward_stand: bool = (0.6f64 <= f0_d && f0_d <= 2f64);
+        /// line 4: `A`, whenever d > 2.7
+        let n2_a: bool = (f0_d > 2.7f64);
+        /// line 11: `turn_toward visitor` (in `A`)
+        let n3_turn_toward_visitor: bool = n2_a;
+        /// line 12: `look_at visitor` (in `A`)
+        let n4_look_at_visitor: bool = n2_a;
+        /// line 5: `go_toward intercept`, whenever d > 2.7
+        let n5_go_toward_intercept: bool = (f0_d > 2.7f64);
+        /// line 6: `arm_freeze`, whenever d > 4.7
+        let n6_arm_freeze: bool = (f0_d > 4.7f64);
+        /// line 7: `waving`, whenever d in [2.9,4.6]
+        let n7_waving: bool = (2.9f64 <= f0_d && f0_d <= 4.6f64);
+        /// line 8: `B`, whenever d < 2.7
+        let n8_b: bool = (f0_d < 2.7f64);
+        /// line 15: `A` (in `B`)
+        let n9_a: bool = n8_b;
+        /// line 11: `turn_toward stand` (in `A`)
+        let n10_turn_toward_stand: bool = n9_a;
+        /// line 12: `look_at stand` (in `A`)
+        let n11_look_at_stand: bool = n9_a;
+        /// line 16: `point_toward stand` (in `B`)
+        let n12_point_toward_stand: bool = n8_b;
+        /// Resource `wheels_rotation`: the command of its highest-priority active statement.
+        let r0_wheels_rotation: ::core::option::Option<WheelsRotation> = if n3_turn_toward_visitor {
             ::core::option::Option::Some(WheelsRotation::TurnToward {
                 target: Target::Visitor,
             })
-        } else if n8 {
+        } else if n10_turn_toward_stand {
             ::core::option::Option::Some(WheelsRotation::TurnToward {
                 target: Target::Stand,
             })
         } else {
             ::core::option::Option::None
         };
-        let r1: ::core::option::Option<WheelsTranslation> = if n0 {
+        /// Resource `wheels_translation`: the command of its highest-priority active statement.
+        let r1_wheels_translation: ::core::option::Option<WheelsTranslation> = if n0_go_stop {
             ::core::option::Option::Some(WheelsTranslation::GoStop)
-        } else if n1 {
+        } else if n1_go_toward_stand {
             ::core::option::Option::Some(WheelsTranslation::GoToward {
                 target: Target::Stand,
             })
-        } else if n5 {
+        } else if n5_go_toward_intercept {
             ::core::option::Option::Some(WheelsTranslation::GoToward {
                 target: Target::Intercept,
             })
         } else {
             ::core::option::Option::None
         };
-        let r2: ::core::option::Option<Head> = if n2 {
+        /// Resource `head`: the command of its highest-priority active statement.
+        let r2_head: ::core::option::Option<Head> = if n4_look_at_visitor {
             ::core::option::Option::Some(Head::LookAt {
                 target: Target::Visitor,
             })
-        } else if n8 {
+        } else if n11_look_at_stand {
             ::core::option::Option::Some(Head::LookAt {
                 target: Target::Stand,
             })
         } else {
             ::core::option::Option::None
         };
-        let r3: ::core::option::Option<Arm> = if n6 {
+        /// Resource `arm`: the command of its highest-priority active statement.
+        let r3_arm: ::core::option::Option<Arm> = if n6_arm_freeze {
             ::core::option::Option::Some(Arm::ArmFreeze)
-        } else if n7 {
+        } else if n7_waving {
             ::core::option::Option::Some(Arm::Waving)
-        } else if n8 {
+        } else if n12_point_toward_stand {
             ::core::option::Option::Some(Arm::PointToward {
                 target: Target::Stand,
             })
@@ -469,10 +493,10 @@ impl Behavior {
             ::core::option::Option::None
         };
         let commands = Commands {
-            wheels_rotation: r0,
-            wheels_translation: r1,
-            head: r2,
-            arm: r3,
+            wheels_rotation: r0_wheels_rotation,
+            wheels_translation: r1_wheels_translation,
+            head: r2_head,
+            arm: r3_arm,
         };
         let sensors = Sensors {
             human_detection: false,
@@ -520,68 +544,91 @@ impl Behavior {
             return self.tick(world);
         }
         tracer.begin();
-        let f0: f64 = world.d();
-        tracer.feature(0usize, f0);
-        let n0: bool = (2.1f64 <= f0 && f0 <= 2.5f64);
-        let n1: bool = (0.6f64 <= f0 && f0 <= 2f64);
-        let n2: bool = (f0 > 2.7f64);
-        let n5: bool = (f0 > 2.7f64);
-        let n6: bool = (f0 > 4.7f64);
-        let n7: bool = (2.9f64 <= f0 && f0 <= 4.6f64);
-        let n8: bool = (f0 < 2.7f64);
-        tracer.activation(0usize, n0);
-        tracer.activation(1usize, n1);
-        tracer.activation(2usize, n2);
-        tracer.activation(3usize, n2);
-        tracer.activation(4usize, n2);
-        tracer.activation(5usize, n5);
-        tracer.activation(6usize, n6);
-        tracer.activation(7usize, n7);
-        tracer.activation(8usize, n8);
-        tracer.activation(9usize, n8);
-        tracer.activation(10usize, n8);
-        tracer.activation(11usize, n8);
-        tracer.activation(12usize, n8);
-        let r0: ::core::option::Option<WheelsRotation> = if n2 {
+        let f0_d: f64 = world.d();
+        tracer.feature(0usize, f0_d);
+        /// line 2: `go_stop`, whenever d in [2.1,2.5]
+        let n0_go_stop: bool = (2.1f64 <= f0_d && f0_d <= 2.5f64);
+        /// line 3: `go_toward stand`, whenever d in [0.6,2]
+        let n1_go_toward_stand: bool = (0.6f64 <= f0_d && f0_d <= 2f64);
+        /// line 4: `A`, whenever d > 2.7
+        let n2_a: bool = (f0_d > 2.7f64);
+        /// line 11: `turn_toward visitor` (in `A`)
+        let n3_turn_toward_visitor: bool = n2_a;
+        /// line 12: `look_at visitor` (in `A`)
+        let n4_look_at_visitor: bool = n2_a;
+        /// line 5: `go_toward intercept`, whenever d > 2.7
+        let n5_go_toward_intercept: bool = (f0_d > 2.7f64);
+        /// line 6: `arm_freeze`, whenever d > 4.7
+        let n6_arm_freeze: bool = (f0_d > 4.7f64);
+        /// line 7: `waving`, whenever d in [2.9,4.6]
+        let n7_waving: bool = (2.9f64 <= f0_d && f0_d <= 4.6f64);
+        /// line 8: `B`, whenever d < 2.7
+        let n8_b: bool = (f0_d < 2.7f64);
+        /// line 15: `A` (in `B`)
+        let n9_a: bool = n8_b;
+        /// line 11: `turn_toward stand` (in `A`)
+        let n10_turn_toward_stand: bool = n9_a;
+        /// line 12: `look_at stand` (in `A`)
+        let n11_look_at_stand: bool = n9_a;
+        /// line 16: `point_toward stand` (in `B`)
+        let n12_point_toward_stand: bool = n8_b;
+        tracer.activation(0usize, n0_go_stop);
+        tracer.activation(1usize, n1_go_toward_stand);
+        tracer.activation(2usize, n2_a);
+        tracer.activation(3usize, n3_turn_toward_visitor);
+        tracer.activation(4usize, n4_look_at_visitor);
+        tracer.activation(5usize, n5_go_toward_intercept);
+        tracer.activation(6usize, n6_arm_freeze);
+        tracer.activation(7usize, n7_waving);
+        tracer.activation(8usize, n8_b);
+        tracer.activation(9usize, n9_a);
+        tracer.activation(10usize, n10_turn_toward_stand);
+        tracer.activation(11usize, n11_look_at_stand);
+        tracer.activation(12usize, n12_point_toward_stand);
+        /// Resource `wheels_rotation`: the command of its highest-priority active statement.
+        let r0_wheels_rotation: ::core::option::Option<WheelsRotation> = if n3_turn_toward_visitor {
             ::core::option::Option::Some(WheelsRotation::TurnToward {
                 target: Target::Visitor,
             })
-        } else if n8 {
+        } else if n10_turn_toward_stand {
             ::core::option::Option::Some(WheelsRotation::TurnToward {
                 target: Target::Stand,
             })
         } else {
             ::core::option::Option::None
         };
-        let r1: ::core::option::Option<WheelsTranslation> = if n0 {
+        /// Resource `wheels_translation`: the command of its highest-priority active statement.
+        let r1_wheels_translation: ::core::option::Option<WheelsTranslation> = if n0_go_stop {
             ::core::option::Option::Some(WheelsTranslation::GoStop)
-        } else if n1 {
+        } else if n1_go_toward_stand {
             ::core::option::Option::Some(WheelsTranslation::GoToward {
                 target: Target::Stand,
             })
-        } else if n5 {
+        } else if n5_go_toward_intercept {
             ::core::option::Option::Some(WheelsTranslation::GoToward {
                 target: Target::Intercept,
             })
         } else {
             ::core::option::Option::None
         };
-        let r2: ::core::option::Option<Head> = if n2 {
+        /// Resource `head`: the command of its highest-priority active statement.
+        let r2_head: ::core::option::Option<Head> = if n4_look_at_visitor {
             ::core::option::Option::Some(Head::LookAt {
                 target: Target::Visitor,
             })
-        } else if n8 {
+        } else if n11_look_at_stand {
             ::core::option::Option::Some(Head::LookAt {
                 target: Target::Stand,
             })
         } else {
             ::core::option::Option::None
         };
-        let r3: ::core::option::Option<Arm> = if n6 {
+        /// Resource `arm`: the command of its highest-priority active statement.
+        let r3_arm: ::core::option::Option<Arm> = if n6_arm_freeze {
             ::core::option::Option::Some(Arm::ArmFreeze)
-        } else if n7 {
+        } else if n7_waving {
             ::core::option::Option::Some(Arm::Waving)
-        } else if n8 {
+        } else if n12_point_toward_stand {
             ::core::option::Option::Some(Arm::PointToward {
                 target: Target::Stand,
             })
@@ -589,10 +636,10 @@ impl Behavior {
             ::core::option::Option::None
         };
         let commands = Commands {
-            wheels_rotation: r0,
-            wheels_translation: r1,
-            head: r2,
-            arm: r3,
+            wheels_rotation: r0_wheels_rotation,
+            wheels_translation: r1_wheels_translation,
+            head: r2_head,
+            arm: r3_arm,
         };
         let sensors = Sensors {
             human_detection: false,
@@ -618,37 +665,37 @@ impl Behavior {
             started.arm = commands.arm;
             stopped.arm = old.arm;
         }
-        let w0: ::core::option::Option<usize> = if n2 {
+        let w0: ::core::option::Option<usize> = if n3_turn_toward_visitor {
             ::core::option::Option::Some(3usize)
-        } else if n8 {
+        } else if n10_turn_toward_stand {
             ::core::option::Option::Some(10usize)
         } else {
             ::core::option::Option::None
         };
         tracer.winner(0usize, w0, commands.wheels_rotation != old.wheels_rotation);
-        let w1: ::core::option::Option<usize> = if n0 {
+        let w1: ::core::option::Option<usize> = if n0_go_stop {
             ::core::option::Option::Some(0usize)
-        } else if n1 {
+        } else if n1_go_toward_stand {
             ::core::option::Option::Some(1usize)
-        } else if n5 {
+        } else if n5_go_toward_intercept {
             ::core::option::Option::Some(5usize)
         } else {
             ::core::option::Option::None
         };
         tracer.winner(1usize, w1, commands.wheels_translation != old.wheels_translation);
-        let w2: ::core::option::Option<usize> = if n2 {
+        let w2: ::core::option::Option<usize> = if n4_look_at_visitor {
             ::core::option::Option::Some(4usize)
-        } else if n8 {
+        } else if n11_look_at_stand {
             ::core::option::Option::Some(11usize)
         } else {
             ::core::option::Option::None
         };
         tracer.winner(2usize, w2, commands.head != old.head);
-        let w3: ::core::option::Option<usize> = if n6 {
+        let w3: ::core::option::Option<usize> = if n6_arm_freeze {
             ::core::option::Option::Some(6usize)
-        } else if n7 {
+        } else if n7_waving {
             ::core::option::Option::Some(7usize)
-        } else if n8 {
+        } else if n12_point_toward_stand {
             ::core::option::Option::Some(12usize)
         } else {
             ::core::option::Option::None

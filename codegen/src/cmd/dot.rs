@@ -27,44 +27,9 @@ pub struct Args {
     pub library: Option<PathBuf>,
 }
 
-/// A condition as script text.
+/// A condition as script text ([`Program::cond_text`]).
 pub fn cond_text(program: &Program, c: &Cond) -> String {
-    let feature = |f: usize| {
-        program
-            .library
-            .features
-            .get(f)
-            .map(|d| d.name.clone())
-            .unwrap_or_else(|| format!("feature{f}"))
-    };
-    match c {
-        Cond::Const(b) => b.to_string(),
-        Cond::Cmp {
-            feature: f,
-            op,
-            value,
-        } => format!("{} {} {}", feature(*f), op.as_str(), value),
-        Cond::In { feature: f, lo, hi } => format!("{} in [{lo},{hi}]", feature(*f)),
-        Cond::Eval { eval, target, .. } => {
-            let name = program
-                .library
-                .evaluations
-                .get(*eval)
-                .map(|e| e.name.clone())
-                .unwrap_or_default();
-            match target.and_then(|t| program.library.targets.get(t)) {
-                Some(t) => format!("{name}({})", t.name),
-                None => name,
-            }
-        }
-        Cond::Not(a) => format!("not ({})", cond_text(program, a)),
-        Cond::And(a, b) => format!(
-            "({}) and ({})",
-            cond_text(program, a),
-            cond_text(program, b)
-        ),
-        Cond::Or(a, b) => format!("({}) or ({})", cond_text(program, a), cond_text(program, b)),
-    }
+    program.cond_text(c)
 }
 
 fn escape(s: &str) -> String {

@@ -28,6 +28,7 @@ impl Checker<'_> {
                     feature: f,
                     op: *op,
                     value: value.value,
+                    span: feature.span,
                 })
             }
             ast::Cond::In {
@@ -59,6 +60,7 @@ impl Checker<'_> {
                     feature: f?,
                     lo: lo.value,
                     hi: hi.value,
+                    span: feature.span,
                 })
             }
             ast::Cond::Eval { name, args } => match self.lib.lookup(&name.name) {
@@ -81,6 +83,7 @@ impl Checker<'_> {
                         eval: e,
                         target: if targeted { target } else { None },
                         args: a,
+                        span: name.span,
                     })
                 }
                 Some(NameKind::Feature(_)) => {

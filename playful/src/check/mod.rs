@@ -59,7 +59,7 @@ use std::collections::HashMap;
 
 use crate::ast::Script;
 use crate::diag::Diagnostic;
-use crate::ir::{BranchInfo, Node, NodeKind, Program};
+use crate::ir::{BranchInfo, Node, Program};
 use crate::library::{literal_of, Library, Literal};
 
 /// The most nodes an expanded program may have (branch reuse can multiply).
@@ -155,28 +155,4 @@ impl Checker<'_> {
 fn list(names: &[&str]) -> String {
     let v: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
     v.join(", ")
-}
-
-/// Renders the checked program's motor node as `primitive` or `target.primitive`.
-pub fn describe_node(p: &Program, n: usize) -> String {
-    let Some(node) = p.nodes.get(n) else {
-        return String::new();
-    };
-    match node.kind {
-        NodeKind::Motor { motor, .. } => match node.target {
-            Some(t) if p.library.motors[motor].targeted => {
-                format!(
-                    "{} {}",
-                    p.library.motors[motor].name, p.library.targets[t].name
-                )
-            }
-            _ => p.library.motors[motor].name.clone(),
-        },
-        NodeKind::Sensor { sensor, .. } => p.library.sensors[sensor].name.clone(),
-        NodeKind::Branch(b) => p
-            .branches
-            .get(b)
-            .map(|x| x.name.clone())
-            .unwrap_or_default(),
-    }
 }
