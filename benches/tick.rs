@@ -306,7 +306,7 @@ fn check_agreement(ds: &[f64]) {
     };
     let mut bonsai = Bonsai::new();
     let mut interp = interpreter();
-    let mut world = playful::interp::SimpleWorld {
+    let mut world = playful::SimpleWorld {
         features: vec![0.0],
         evaluations: Vec::new(),
     };
@@ -388,7 +388,7 @@ fn bench(c: &mut Criterion) {
     }
     {
         let mut interp = interpreter();
-        let mut world = playful::interp::SimpleWorld {
+        let mut world = playful::SimpleWorld {
             features: vec![0.0],
             evaluations: Vec::new(),
         };

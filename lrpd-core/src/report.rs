@@ -7,7 +7,7 @@ use crate::activation::ResourceActivations;
 use crate::demo::Demonstration;
 use crate::factor::{FlatEntry, Group};
 use crate::features::TARGETS;
-use playful::interp::{Interpreter, SimpleWorld};
+use playful::{Interpreter, SimpleWorld};
 use playful::{Library, Program};
 use serde::{Deserialize, Serialize};
 

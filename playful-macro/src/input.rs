@@ -184,7 +184,7 @@ impl Input {
             }
             _ => {
                 let mut msg = format!("unknown setting `{k}`");
-                if let Some(s) = playful::suggest::closest(&k, KEYS) {
+                if let Some(s) = playful::closest(&k, KEYS) {
                     msg.push_str(&format!("\nhelp: did you mean `{s}`?"));
                 } else {
                     msg.push_str("\nhelp: the settings are `library`, `file` and `script`");

@@ -169,7 +169,7 @@ fn load_library(
             if name == "pepper" {
                 Some((Library::pepper(), None))
             } else {
-                let help = match playful::suggest::closest(&name, ["pepper"]) {
+                let help = match playful::closest(&name, ["pepper"]) {
                     Some(s) => format!("did you mean `{s}`?"),
                     None => "the built-in library is `pepper`; for your own robot, give its library file: `library = \"robot.pfl\";`".to_string(),
                 };

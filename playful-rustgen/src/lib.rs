@@ -49,7 +49,7 @@
 //!
 //! # The tick
 //!
-//! [`playful::interp`] is the contract and the generated `tick` reproduces it
+//! [`playful::Interpreter`] is the contract and the generated `tick` reproduces it
 //! exactly, as straight-line code:
 //!
 //! * each feature is read once; each node's activation is a `bool` local
@@ -93,17 +93,17 @@
 
 mod names;
 mod shapes;
-pub(crate) mod tick;
+mod tick;
 
 use std::path::PathBuf;
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use playful::interp::Command;
 use playful::ir::Program;
 use playful::library::{Library, Literal};
-use playful::span::Span;
+use playful::Command;
+use playful::Span;
 
 use names::Names;
 
@@ -312,7 +312,7 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use playful::interp::Command;
+    use playful::Command;
 
     const LISTING2: &str = include_str!("../../examples/scripts/listing2.pf");
 
@@ -395,7 +395,7 @@ mod tests {
         .expect("library");
         let p = playful::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
             .expect("checks");
-        let cmd = playful::interp::command_of(&p, 0).expect("a motor node");
+        let cmd = playful::command_of(&p, 0).expect("a motor node");
         assert_eq!(
             command_debug(&p, &cmd),
             "Grasp { target: Ball, speed: -0.5, path: [1.0, 2.5], how: \"soft\" }"

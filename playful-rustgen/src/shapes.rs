@@ -9,7 +9,7 @@ use super::names::Names;
 use super::Options;
 use playful::ir::{NodeKind, Program};
 use playful::library::{Library, Literal, ParamDecl};
-use playful::span::Span;
+use playful::Span;
 
 fn doc(text: &Option<String>, fallback: String) -> TokenStream {
     let text = match text {

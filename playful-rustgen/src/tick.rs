@@ -10,7 +10,7 @@ use super::names::Names;
 use super::shapes::first_uses;
 use super::Options;
 use playful::ast::CmpOp;
-use playful::interp::command_of;
+use playful::command_of;
 use playful::ir::{linear_order, Cond, Definitely, NodeId, NodeKind, Program};
 use playful::library::{Library, Literal};
 
@@ -298,7 +298,7 @@ impl Definitely for Code<'_, '_> {
 pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> TokenStream {
     let lib = &prog.library;
     let (fs, es) = first_uses(prog);
-    let to_span = |s: Option<playful::span::Span>| match s {
+    let to_span = |s: Option<playful::Span>| match s {
         Some(s) => options.span(s),
         None => PSpan::call_site(),
     };

@@ -9,28 +9,36 @@
 //!                                       └──printer (canonical text)    └─▶ playful-rustgen (Rust tokens)
 //! ```
 
+//! The public API is the model (`ast`, `ir`, `library`), the exporters
+//! and host tools (`btcpp`, `trace`) and the re-exports below; the front
+//! end's stages (lexer, parser, checker, printer, interpreter, diagnostics)
+//! are private modules.
+
 pub mod ast;
 pub mod btcpp;
-pub mod check;
-pub mod diag;
-pub mod interp;
 pub mod ir;
-pub mod lexer;
 pub mod library;
-pub mod parser;
-pub mod printer;
-pub mod span;
-pub mod suggest;
 pub mod trace;
 
-pub use check::check;
-pub use diag::Diagnostic;
-pub use interp::{Interpreter, Step, World};
+mod check;
+mod diag;
+mod interp;
+mod lexer;
+mod parser;
+mod printer;
+mod span;
+mod suggest;
+
+pub use check::{check, MAX_AMBIGUITIES, MAX_BRANCH_DEPTH, MAX_NODES};
+pub use diag::{render_all, Diagnostic};
+pub use interp::{command_of, Command, Interpreter, SimpleWorld, Step, World};
 pub use ir::Program;
+pub use lexer::Keyword;
 pub use library::Library;
-pub use parser::parse;
-pub use printer::print;
+pub use parser::{parse, parse_condition, MAX_NESTING};
+pub use printer::{condition as print_condition, print};
 pub use span::{Source, Span};
+pub use suggest::closest;
 
 /// Parses and checks `text` against `library`; on failure returns every
 /// error rendered rustc-style against `name`.

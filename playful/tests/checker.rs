@@ -598,7 +598,7 @@ fn deep_and_large_branch_structures_are_errors_not_crashes() {
         e[0].message,
         format!(
             "branches are nested more than {} deep here",
-            playful::check::MAX_BRANCH_DEPTH
+            playful::MAX_BRANCH_DEPTH
         )
     );
     // 40 levels are fine.
@@ -687,7 +687,7 @@ fn ambiguities_are_capped() {
     let lib = Library::parse(&lib).unwrap();
     // 190 ambiguous pairs; the first 50 are reported.
     let e = errors(&text, &lib);
-    assert_eq!(e.len(), playful::check::MAX_AMBIGUITIES);
+    assert_eq!(e.len(), playful::MAX_AMBIGUITIES);
     assert!(e.iter().all(|d| d.message.starts_with("ambiguous")));
 }
 

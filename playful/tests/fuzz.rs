@@ -8,7 +8,7 @@
 mod common;
 
 use common::{grasping, script};
-use playful::interp::SimpleWorld;
+use playful::SimpleWorld;
 use playful::{check, parse, print, Interpreter, Library, Source};
 use std::time::Instant;
 

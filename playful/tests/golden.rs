@@ -35,7 +35,7 @@ fn listing(file: &str, lib: &Library, golden_name: &str) {
     let program = check(&ast, lib).unwrap_or_else(|e| {
         panic!(
             "{}",
-            playful::diag::render_all(&e, &Source::new(file, text.as_str()))
+            playful::render_all(&e, &Source::new(file, text.as_str()))
         )
     });
     let printed = print(&program.script);

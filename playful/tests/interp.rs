@@ -5,7 +5,7 @@
 mod common;
 
 use common::{compile, grasping, script, show, test_lib};
-use playful::interp::SimpleWorld;
+use playful::SimpleWorld;
 use playful::{Interpreter, Library, Program};
 
 /// The Pepper resources, by id.
@@ -362,7 +362,7 @@ fn started_and_stopped_transitions() {
         features: vec![x, y],
         evaluations: vec![],
     };
-    let names = |v: &[(usize, playful::interp::Command)]| -> Vec<(usize, String)> {
+    let names = |v: &[(usize, playful::Command)]| -> Vec<(usize, String)> {
         v.iter().map(|(r, c)| (*r, show(&p, &Some(*c)))).collect()
     };
     let s = it.tick(&w(2.0, 1.0)).clone();
@@ -404,7 +404,7 @@ fn changed_arguments_restart_a_command() {
     assert_ne!(a.args, b.args);
     assert_eq!(s.stopped, vec![(0, a)]);
     assert_eq!(s.started, vec![(0, b)]);
-    let speed = |c: playful::interp::Command| p.arg_sets[c.args].clone();
+    let speed = |c: playful::Command| p.arg_sets[c.args].clone();
     assert_eq!(
         speed(a),
         vec![("speed".to_string(), playful::library::Literal::Number(2.0))]
@@ -538,7 +538,7 @@ fn branch_parameters_flow_into_arguments() {
         features: vec![0.0, 0.0],
         evaluations: vec![e],
     };
-    let arg = |c: Option<playful::interp::Command>, k: &str| {
+    let arg = |c: Option<playful::Command>, k: &str| {
         p.arg_sets[c.unwrap().args]
             .iter()
             .find(|(n, _)| n == k)

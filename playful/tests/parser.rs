@@ -2,7 +2,7 @@
 //! conditions and their precedence, spans, and syntax errors.
 
 use playful::ast::{CmpOp, Cond, Script, Value};
-use playful::parser::parse_condition;
+use playful::parse_condition;
 use playful::{parse, print, Diagnostic};
 
 fn ok(src: &str) -> Script {
@@ -215,7 +215,7 @@ fn condition_precedence() {
     // The printer puts back only the parentheses that are needed.
     let c = cond("(a and b) or (not (c or d)) and (e or f)");
     assert_eq!(
-        playful::printer::condition(&c),
+        playful::print_condition(&c),
         "a and b or not (c or d) and (e or f)"
     );
 }
@@ -361,7 +361,7 @@ B:
 
 #[test]
 fn deep_nesting_is_an_error_not_a_crash() {
-    let limit = playful::parser::MAX_NESTING;
+    let limit = playful::MAX_NESTING;
     for n in [limit + 1, 1000, 100_000] {
         for src in [
             format!("x, whenever {}d > 1{}\n", "(".repeat(n), ")".repeat(n)),

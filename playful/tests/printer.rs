@@ -2,7 +2,7 @@
 //! `print(parse(s))` is a fixed point.
 
 use playful::ast::*;
-use playful::lexer::Keyword;
+use playful::Keyword;
 use playful::{parse, print};
 use proptest::prelude::*;
 
@@ -155,8 +155,8 @@ proptest! {
 
     #[test]
     fn conditions_round_trip(c in condition()) {
-        let text = playful::printer::condition(&c);
-        let back = playful::parser::parse_condition(&text);
+        let text = playful::print_condition(&c);
+        let back = playful::parse_condition(&text);
         prop_assert!(back.is_ok(), "{} {:?}", text, back);
         prop_assert_eq!(back.unwrap(), c, "{}", text);
     }
@@ -164,7 +164,7 @@ proptest! {
 
 #[test]
 fn minimal_parentheses() {
-    let c = |s: &str| playful::printer::condition(&playful::parser::parse_condition(s).unwrap());
+    let c = |s: &str| playful::print_condition(&playful::parse_condition(s).unwrap());
     assert_eq!(c("(a and b) or c"), "a and b or c");
     assert_eq!(c("a and (b or c)"), "a and (b or c)");
     assert_eq!(c("(a or b) or c"), "a or b or c");

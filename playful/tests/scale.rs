@@ -87,7 +87,7 @@ fn library_reading_costs_linear_time() {
 fn one_huge_line_with_many_errors_is_quoted_in_a_window() {
     let line = "x ".repeat(50_000);
     let source = Source::new("long.pf", format!("{line}\n"));
-    let d = playful::diag::Diagnostic::error(
+    let d = playful::Diagnostic::error(
         playful::Span {
             start: 60_000,
             end: 60_001,

@@ -4,9 +4,9 @@
 
 use crate::control::{Arm, Head, MotorCommands, Rotation, Target, Translation};
 use crate::sim::{Observation, Policy};
-use playful::interp::{Interpreter, SimpleWorld, Step};
 use playful::trace::Recorder;
 use playful::Program;
+use playful::{Interpreter, SimpleWorld, Step};
 
 /// Errors turning a script into a policy.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use playful::interp::Command;
+use playful::Command;
 use playful::{Diagnostic, Library, Program};
 use std::path::PathBuf;
 

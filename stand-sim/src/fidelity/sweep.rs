@@ -2,8 +2,8 @@
 //! script commands on each resource at each of them (the reference
 //! interpreter ticked once per value, in sweep order).
 
-use playful::interp::{Interpreter, SimpleWorld};
 use playful::Program;
+use playful::{Interpreter, SimpleWorld};
 use serde::{Deserialize, Serialize};
 
 use super::FidelityError;

@@ -12,9 +12,9 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
-use playful::interp::Command;
 use playful::library::Literal;
 pub use playful::trace::{Recorder, TickRecord};
+use playful::Command;
 use playful::{Interpreter, Program};
 
 /// An evaluation argument, as both sides pass it.
