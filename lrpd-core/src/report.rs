@@ -350,15 +350,9 @@ impl Replay {
         };
         let mut bounds = Vec::new();
         let mut piecewise = lib.features.len() == 1 && lib.evaluations.is_empty();
-        for n in &program.nodes {
-            let conds = n
-                .condition
-                .iter()
-                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-            for c in conds {
-                c.for_each_bound(&mut |_, b| bounds.push(b));
-                c.for_each_eval(&mut |_, _, _| piecewise = false);
-            }
+        for c in program.conditions() {
+            c.for_each_bound(&mut |_, b| bounds.push(b));
+            c.for_each_eval(&mut |_, _, _| piecewise = false);
         }
         if !piecewise {
             return Replay::Frames(ds.iter().map(|&d| eval_at(d)).collect());

@@ -221,24 +221,18 @@ pub(super) fn first_uses(program: &Program) -> (Vec<Option<Span>>, Vec<Option<Sp
     let lib = &program.library;
     let mut features = vec![None; lib.features.len()];
     let mut evals = vec![None; lib.evaluations.len()];
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            c.for_each_name(&mut |name, span| {
-                let slot = match name {
-                    Ok(f) => features.get_mut(f),
-                    Err(e) => evals.get_mut(e),
-                };
-                if let Some(slot) = slot {
-                    if slot.is_none_or(|s: Span| span.start < s.start) {
-                        *slot = Some(span);
-                    }
+    for c in program.conditions() {
+        c.for_each_name(&mut |name, span| {
+            let slot = match name {
+                Ok(f) => features.get_mut(f),
+                Err(e) => evals.get_mut(e),
+            };
+            if let Some(slot) = slot {
+                if slot.is_none_or(|s: Span| span.start < s.start) {
+                    *slot = Some(span);
                 }
-            });
-        }
+            }
+        });
     }
     (features, evals)
 }
@@ -248,23 +242,17 @@ pub(super) fn used(program: &Program) -> (Vec<bool>, Vec<bool>) {
     let lib = &program.library;
     let mut features = vec![false; lib.features.len()];
     let mut evals = vec![false; lib.evaluations.len()];
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            c.for_each_feature(&mut |f| {
-                if let Some(u) = features.get_mut(f) {
-                    *u = true;
-                }
-            });
-            c.for_each_eval(&mut |e, _, _| {
-                if let Some(u) = evals.get_mut(e) {
-                    *u = true;
-                }
-            });
-        }
+    for c in program.conditions() {
+        c.for_each_feature(&mut |f| {
+            if let Some(u) = features.get_mut(f) {
+                *u = true;
+            }
+        });
+        c.for_each_eval(&mut |e, _, _| {
+            if let Some(u) = evals.get_mut(e) {
+                *u = true;
+            }
+        });
     }
     (features, evals)
 }

@@ -435,22 +435,26 @@ impl Program {
         }
     }
 
+    /// Every condition of the expanded tree: each node's `whenever`, then
+    /// its priority clauses' `if`s, node by node.
+    pub fn conditions(&self) -> impl Iterator<Item = &Cond> {
+        self.nodes.iter().flat_map(|n| {
+            n.condition
+                .iter()
+                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()))
+        })
+    }
+
     /// The features the program's conditions and priority clauses read, in
     /// library order: what a traced tick reports, once each.
     pub fn used_features(&self) -> Vec<FeatureId> {
         let mut used = vec![false; self.library.features.len()];
-        for n in &self.nodes {
-            let conds = n
-                .condition
-                .iter()
-                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-            for c in conds {
-                c.for_each_feature(&mut |f| {
-                    if let Some(u) = used.get_mut(f) {
-                        *u = true;
-                    }
-                });
-            }
+        for c in self.conditions() {
+            c.for_each_feature(&mut |f| {
+                if let Some(u) = used.get_mut(f) {
+                    *u = true;
+                }
+            });
         }
         used.iter()
             .enumerate()

@@ -56,15 +56,9 @@ fn arg_value(l: &Literal, name: &str) -> String {
 fn glue(m: &str, lib: &Library, program: &playful::Program) -> String {
     let mut used_f = vec![false; lib.features.len()];
     let mut used_e = vec![false; lib.evaluations.len()];
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            c.for_each_feature(&mut |f| used_f[f] = true);
-            c.for_each_eval(&mut |e, _, _| used_e[e] = true);
-        }
+    for c in program.conditions() {
+        c.for_each_feature(&mut |f| used_f[f] = true);
+        c.for_each_eval(&mut |e, _, _| used_e[e] = true);
     }
     let mut s = String::new();
     let _ = writeln!(s, "impl {m}::World for TestWorld {{");

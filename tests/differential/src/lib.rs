@@ -251,14 +251,8 @@ fn next_down(v: f64) -> f64 {
 /// Every bound each feature is compared with anywhere in the program.
 pub fn bounds(program: &Program) -> Vec<Vec<f64>> {
     let mut out = vec![Vec::new(); program.library.features.len()];
-    for n in &program.nodes {
-        for c in n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()))
-        {
-            c.for_each_bound(&mut |f, v| out[f].push(v));
-        }
+    for c in program.conditions() {
+        c.for_each_bound(&mut |f, v| out[f].push(v));
     }
     out
 }
