@@ -63,75 +63,7 @@ impl Checker<'_> {
                     span: feature.span,
                 })
             }
-            ast::Cond::Eval { name, args } => match self.lib.lookup(&name.name) {
-                Some(NameKind::Evaluation(e)) => {
-                    let decl = &self.lib.evaluations[e];
-                    if decl.targeted && target.is_none() {
-                        self.err(
-                            Diagnostic::error(
-                                name.span,
-                                format!("evaluation `{}` needs a target", name.name),
-                            )
-                            .help("use it in a statement with `targeting TARGET:`"),
-                        );
-                        return Err(());
-                    }
-                    let params = decl.params.clone();
-                    let targeted = decl.targeted;
-                    let a = self.args(args, &params, env, &name.name)?;
-                    Ok(Cond::Eval {
-                        eval: e,
-                        target: if targeted { target } else { None },
-                        args: a,
-                        span: name.span,
-                    })
-                }
-                Some(NameKind::Feature(_)) => {
-                    self.err(
-                        Diagnostic::error(
-                            name.span,
-                            format!("`{}` is a numeric feature, not an evaluation", name.name),
-                        )
-                        .help(format!(
-                            "compare it, e.g. `{0} > 1.0` or `{0} in [0.5, 2.0]`",
-                            name.name
-                        )),
-                    );
-                    Err(())
-                }
-                Some(kind) => {
-                    self.err(Diagnostic::error(
-                        name.span,
-                        format!("`{}` is {}, not an evaluation", name.name, kind.describe()),
-                    ));
-                    Err(())
-                }
-                None if self.branch_index.contains_key(&name.name) => {
-                    self.err(
-                        Diagnostic::error(
-                            name.span,
-                            format!("`{}` is a branch, not an evaluation", name.name),
-                        )
-                        .help("a condition names an evaluation or compares a feature"),
-                    );
-                    Err(())
-                }
-                None => {
-                    let mut cands: Vec<&str> = self
-                        .lib
-                        .evaluations
-                        .iter()
-                        .map(|e| e.name.as_str())
-                        .collect();
-                    cands.extend(self.lib.features.iter().map(|f| f.name.as_str()));
-                    let help = suggest::did_you_mean(&name.name, cands);
-                    self.err(
-                        Diagnostic::error(name.span, format!("unknown evaluation `{}`", name.name))
-                            .maybe_help(help),
-                    );
-                    Err(())
-                }
-            },
+            ast::Cond::Eval { name, args } => self.evaluation(name, args, target, env),
             ast::Cond::Not(inner, _) => Ok(Cond::Not(Box::new(self.cond(inner, target, env)?))),
             ast::Cond::And(a, b) => {
                 let a = self.cond(a, target, env);
@@ -142,6 +74,86 @@ impl Checker<'_> {
                 let a = self.cond(a, target, env);
                 let b = self.cond(b, target, env);
                 Ok(Cond::Or(Box::new(a?), Box::new(b?)))
+            }
+        }
+    }
+
+    /// A named evaluation: known, of the right kind, with a target in scope
+    /// when it takes one, and its arguments.
+    fn evaluation(
+        &mut self,
+        name: &ast::Ident,
+        args: &[ast::Arg],
+        target: Option<usize>,
+        env: &[(String, Literal)],
+    ) -> Result<Cond, ()> {
+        match self.lib.lookup(&name.name) {
+            Some(NameKind::Evaluation(e)) => {
+                let decl = &self.lib.evaluations[e];
+                if decl.targeted && target.is_none() {
+                    self.err(
+                        Diagnostic::error(
+                            name.span,
+                            format!("evaluation `{}` needs a target", name.name),
+                        )
+                        .help("use it in a statement with `targeting TARGET:`"),
+                    );
+                    return Err(());
+                }
+                let params = decl.params.clone();
+                let targeted = decl.targeted;
+                let a = self.args(args, &params, env, &name.name)?;
+                Ok(Cond::Eval {
+                    eval: e,
+                    target: if targeted { target } else { None },
+                    args: a,
+                    span: name.span,
+                })
+            }
+            Some(NameKind::Feature(_)) => {
+                self.err(
+                    Diagnostic::error(
+                        name.span,
+                        format!("`{}` is a numeric feature, not an evaluation", name.name),
+                    )
+                    .help(format!(
+                        "compare it, e.g. `{0} > 1.0` or `{0} in [0.5, 2.0]`",
+                        name.name
+                    )),
+                );
+                Err(())
+            }
+            Some(kind) => {
+                self.err(Diagnostic::error(
+                    name.span,
+                    format!("`{}` is {}, not an evaluation", name.name, kind.describe()),
+                ));
+                Err(())
+            }
+            None if self.branch_index.contains_key(&name.name) => {
+                self.err(
+                    Diagnostic::error(
+                        name.span,
+                        format!("`{}` is a branch, not an evaluation", name.name),
+                    )
+                    .help("a condition names an evaluation or compares a feature"),
+                );
+                Err(())
+            }
+            None => {
+                let mut cands: Vec<&str> = self
+                    .lib
+                    .evaluations
+                    .iter()
+                    .map(|e| e.name.as_str())
+                    .collect();
+                cands.extend(self.lib.features.iter().map(|f| f.name.as_str()));
+                let help = suggest::did_you_mean(&name.name, cands);
+                self.err(
+                    Diagnostic::error(name.span, format!("unknown evaluation `{}`", name.name))
+                        .maybe_help(help),
+                );
+                Err(())
             }
         }
     }
