@@ -282,7 +282,7 @@ fn as_commands(program: &playful::Program, step: &playful::Step) -> String {
     let names: Vec<Option<String>> = step
         .commands
         .iter()
-        .map(|c| c.map(|c| playful::rustgen::command_debug(program, &c)))
+        .map(|c| c.map(|c| playful_rustgen::command_debug(program, &c)))
         .collect();
     format!("{names:?}")
 }
@@ -306,7 +306,7 @@ fn check_agreement(ds: &[f64]) {
     };
     let mut bonsai = Bonsai::new();
     let mut interp = interpreter();
-    let mut world = playful::interp::SimpleWorld {
+    let mut world = playful::SimpleWorld {
         features: vec![0.0],
         evaluations: Vec::new(),
     };
@@ -388,7 +388,7 @@ fn bench(c: &mut Criterion) {
     }
     {
         let mut interp = interpreter();
-        let mut world = playful::interp::SimpleWorld {
+        let mut world = playful::SimpleWorld {
             features: vec![0.0],
             evaluations: Vec::new(),
         };

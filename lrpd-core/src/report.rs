@@ -7,7 +7,7 @@ use crate::activation::ResourceActivations;
 use crate::demo::Demonstration;
 use crate::factor::{FlatEntry, Group};
 use crate::features::TARGETS;
-use playful::interp::{Interpreter, SimpleWorld};
+use playful::{Interpreter, SimpleWorld};
 use playful::{Library, Program};
 use serde::{Deserialize, Serialize};
 
@@ -350,14 +350,9 @@ impl Replay {
         };
         let mut bounds = Vec::new();
         let mut piecewise = lib.features.len() == 1 && lib.evaluations.is_empty();
-        for n in &program.nodes {
-            let conds = n
-                .condition
-                .iter()
-                .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-            for c in conds {
-                collect_bounds(c, &mut bounds, &mut piecewise);
-            }
+        for c in program.conditions() {
+            c.for_each_bound(&mut |_, b| bounds.push(b));
+            c.for_each_eval(&mut |_, _, _| piecewise = false);
         }
         if !piecewise {
             return Replay::Frames(ds.iter().map(|&d| eval_at(d)).collect());
@@ -406,24 +401,6 @@ impl Replay {
             Replay::Cells(_, rows) | Replay::Frames(rows) => rows.get(cell),
         };
         row.and_then(|r| r.get(resource)).copied().flatten()
-    }
-}
-
-fn collect_bounds(c: &playful::ir::Cond, out: &mut Vec<f64>, piecewise: &mut bool) {
-    use playful::ir::Cond;
-    match c {
-        Cond::Cmp { value, .. } => out.push(*value),
-        Cond::In { lo, hi, .. } => {
-            out.push(*lo);
-            out.push(*hi);
-        }
-        Cond::Eval { .. } => *piecewise = false,
-        Cond::Not(c) => collect_bounds(c, out, piecewise),
-        Cond::And(a, b) | Cond::Or(a, b) => {
-            collect_bounds(a, out, piecewise);
-            collect_bounds(b, out, piecewise);
-        }
-        Cond::Const(_) => {}
     }
 }
 

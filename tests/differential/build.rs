@@ -1,7 +1,7 @@
 //! Generates the differential test's modules: random well-formed Playful
 //! scripts (a seeded RNG over the Pepper library and a small custom library
 //! with evaluations and parameters), kept when the checker accepts them, each
-//! compiled by `playful::rustgen` into `pub mod mK { ... }`, plus the glue
+//! compiled by `playful_rustgen` into `pub mod mK { ... }`, plus the glue
 //! that lets the test drive each module against the reference interpreter.
 //!
 //! `PLAYFUL_DIFF_SCRIPTS` (default 500) sets how many scripts,
@@ -15,7 +15,7 @@ use playful::library::{Library, Literal};
 #[path = "gen.rs"]
 mod gen;
 use gen::DEFAULT_SEED;
-use playful::rustgen::{self, Options, ScriptSource};
+use playful_rustgen::{self as rustgen, Options, ScriptSource};
 
 /// A Rust identifier for a Playful name, as the generator spells it.
 fn ident(name: &str) -> String {
@@ -56,15 +56,9 @@ fn arg_value(l: &Literal, name: &str) -> String {
 fn glue(m: &str, lib: &Library, program: &playful::Program) -> String {
     let mut used_f = vec![false; lib.features.len()];
     let mut used_e = vec![false; lib.evaluations.len()];
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            c.for_each_feature(&mut |f| used_f[f] = true);
-            c.for_each_eval(&mut |e, _, _| used_e[e] = true);
-        }
+    for c in program.conditions() {
+        c.for_each_feature(&mut |f| used_f[f] = true);
+        c.for_each_eval(&mut |e, _, _| used_e[e] = true);
     }
     let mut s = String::new();
     let _ = writeln!(s, "impl {m}::World for TestWorld {{");

@@ -49,7 +49,7 @@
 //!
 //! # The tick
 //!
-//! [`crate::interp`] is the contract and the generated `tick` reproduces it
+//! [`playful::Interpreter`] is the contract and the generated `tick` reproduces it
 //! exactly, as straight-line code:
 //!
 //! * each feature is read once; each node's activation is a `bool` local
@@ -78,7 +78,7 @@
 //! (`mod behavior;` or `#[path = "..."] mod behavior;`), not `include!`d.
 //!
 //! ```
-//! use playful::rustgen::{generate, Options};
+//! use playful_rustgen::{generate, Options};
 //!
 //! let text = "waving, whenever d in [2.9, 4.6]\narm_freeze, whenever d > 4.7\n";
 //! let program = playful::compile_str("script.pf", text, &playful::Library::pepper()).unwrap();
@@ -93,17 +93,17 @@
 
 mod names;
 mod shapes;
-pub(crate) mod tick;
+mod tick;
 
 use std::path::PathBuf;
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::interp::Command;
-use crate::ir::Program;
-use crate::library::{Library, Literal};
-use crate::span::Span;
+use playful::ir::Program;
+use playful::library::{Library, Literal};
+use playful::Command;
+use playful::Span;
 
 use names::Names;
 
@@ -269,6 +269,7 @@ fn prelude(options: &Options) -> TokenStream {
             unused,
             unused_results,
             unused_qualifications,
+            unused_doc_comments,
             unreachable_pub,
             missing_docs,
             missing_copy_implementations,
@@ -299,7 +300,7 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
             pub const SCRIPT: &str = #t;
         },
         None => {
-            let t = crate::printer::print(&program.script);
+            let t = playful::print(&program.script);
             quote! {
                 /// The script this module was compiled from (canonical print).
                 pub const SCRIPT: &str = #t;
@@ -311,12 +312,12 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::interp::Command;
+    use playful::Command;
 
-    const LISTING2: &str = include_str!("../../../examples/scripts/listing2.pf");
+    const LISTING2: &str = include_str!("../../examples/scripts/listing2.pf");
 
     fn code(script: &str, lib: &Library) -> String {
-        let p = crate::compile_str("test.pf", script, lib).expect("checks");
+        let p = playful::compile_str("test.pf", script, lib).expect("checks");
         generate(&p, &Options::default()).to_string()
     }
 
@@ -336,9 +337,9 @@ mod tests {
         }
         // NaN-safe negation: `not d > 2` is `d <= 2`, never `!(d > 2)`.
         let c = code("waving, whenever not d > 2.0\n", &Library::pepper());
-        assert!(c.contains("(f0 <= 2f64)"), "{c}");
+        assert!(c.contains("(f0_d <= 2f64)"), "{c}");
         let c = code("waving, whenever not d in [1.0, 2.0]\n", &Library::pepper());
-        assert!(c.contains("(f0 < 1f64 || f0 > 2f64)"), "{c}");
+        assert!(c.contains("(f0_d < 1f64 || f0_d > 2f64)"), "{c}");
     }
 
     #[test]
@@ -392,9 +393,9 @@ mod tests {
             "resource arm\ntarget ball\nmotor grasp on arm targeted | speed=0.2 ; path=[1.0, 2.5] ; how=\"soft\"\nmotor rest on arm\n",
         )
         .expect("library");
-        let p = crate::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
+        let p = playful::compile_str("t.pf", "targeting ball: grasp | speed=-0.5\n", &lib)
             .expect("checks");
-        let cmd = crate::interp::command_of(&p, 0).expect("a motor node");
+        let cmd = playful::command_of(&p, 0).expect("a motor node");
         assert_eq!(
             command_debug(&p, &cmd),
             "Grasp { target: Ball, speed: -0.5, path: [1.0, 2.5], how: \"soft\" }"

@@ -7,10 +7,9 @@ use quote::{quote, quote_spanned};
 
 use super::names::Names;
 use super::Options;
-use crate::ast;
-use crate::ir::{NodeKind, Program};
-use crate::library::{Library, Literal, NameKind, ParamDecl};
-use crate::span::Span;
+use playful::ir::{NodeKind, Program};
+use playful::library::{Library, Literal, ParamDecl};
+use playful::Span;
 
 fn doc(text: &Option<String>, fallback: String) -> TokenStream {
     let text = match text {
@@ -216,53 +215,24 @@ pub(super) fn empty_node_table() -> TokenStream {
     }
 }
 
-/// Where each feature and evaluation is first used in the script.
+/// Where each feature and evaluation is first named in the script (the
+/// earliest span among the program's conditions).
 pub(super) fn first_uses(program: &Program) -> (Vec<Option<Span>>, Vec<Option<Span>>) {
     let lib = &program.library;
     let mut features = vec![None; lib.features.len()];
     let mut evals = vec![None; lib.evaluations.len()];
-    fn walk(
-        c: &ast::Cond,
-        lib: &Library,
-        features: &mut [Option<Span>],
-        evals: &mut [Option<Span>],
-    ) {
-        let mut note = |name: &ast::Ident| match lib.lookup(&name.name) {
-            Some(NameKind::Feature(f)) => {
-                if let Some(slot @ None) = features.get_mut(f) {
-                    *slot = Some(name.span);
+    for c in program.conditions() {
+        c.for_each_name(&mut |name, span| {
+            let slot = match name {
+                Ok(f) => features.get_mut(f),
+                Err(e) => evals.get_mut(e),
+            };
+            if let Some(slot) = slot {
+                if slot.is_none_or(|s: Span| span.start < s.start) {
+                    *slot = Some(span);
                 }
             }
-            Some(NameKind::Evaluation(e)) => {
-                if let Some(slot @ None) = evals.get_mut(e) {
-                    *slot = Some(name.span);
-                }
-            }
-            _ => {}
-        };
-        match c {
-            ast::Cond::Cmp { feature, .. } | ast::Cond::In { feature, .. } => note(feature),
-            ast::Cond::Eval { name, .. } => note(name),
-            ast::Cond::Not(c, _) => walk(c, lib, features, evals),
-            ast::Cond::And(a, b) | ast::Cond::Or(a, b) => {
-                walk(a, lib, features, evals);
-                walk(b, lib, features, evals);
-            }
-            ast::Cond::Bool(..) => {}
-        }
-    }
-    let script = &program.script;
-    let bodies = std::iter::once(&script.statements).chain(script.branches.iter().map(|b| &b.body));
-    for body in bodies {
-        for s in body {
-            let conds = s
-                .condition
-                .iter()
-                .chain(s.priority.iter().filter_map(|p| p.condition.as_ref()));
-            for c in conds {
-                walk(c, lib, &mut features, &mut evals);
-            }
-        }
+        });
     }
     (features, evals)
 }
@@ -272,23 +242,17 @@ pub(super) fn used(program: &Program) -> (Vec<bool>, Vec<bool>) {
     let lib = &program.library;
     let mut features = vec![false; lib.features.len()];
     let mut evals = vec![false; lib.evaluations.len()];
-    for n in &program.nodes {
-        let conds = n
-            .condition
-            .iter()
-            .chain(n.priority.iter().filter_map(|p| p.condition.as_ref()));
-        for c in conds {
-            c.for_each_feature(&mut |f| {
-                if let Some(u) = features.get_mut(f) {
-                    *u = true;
-                }
-            });
-            c.for_each_eval(&mut |e, _, _| {
-                if let Some(u) = evals.get_mut(e) {
-                    *u = true;
-                }
-            });
-        }
+    for c in program.conditions() {
+        c.for_each_feature(&mut |f| {
+            if let Some(u) = features.get_mut(f) {
+                *u = true;
+            }
+        });
+        c.for_each_eval(&mut |e, _, _| {
+            if let Some(u) = evals.get_mut(e) {
+                *u = true;
+            }
+        });
     }
     (features, evals)
 }

@@ -3,18 +3,16 @@
 //! locals, and each resource's winner to an `if` chain resolved at build
 //! time or to a fold that reproduces the interpreter's path comparison.
 
-use std::cmp::Ordering;
-
 use proc_macro2::{Ident, Literal as PLiteral, Span as PSpan, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 use super::names::Names;
 use super::shapes::first_uses;
 use super::Options;
-use crate::ast::CmpOp;
-use crate::interp::command_of;
-use crate::ir::{compare_paths, Cond, NodeId, NodeKind, Program};
-use crate::library::{Library, Literal};
+use playful::ast::CmpOp;
+use playful::command_of;
+use playful::ir::{linear_order, Cond, Definitely, NodeId, NodeKind, Program};
+use playful::library::{Library, Literal};
 
 /// A boolean known at build time, or an expression of the tick.
 #[derive(Clone)]
@@ -86,6 +84,46 @@ pub(super) fn literal(l: &Literal) -> TokenStream {
     }
 }
 
+/// `text` as the tail of a Rust identifier: ASCII letters, digits and `_`
+/// (anything else becomes `_`), lower case.
+fn snake(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// The doc comment beside node `n`'s locals in the tick: the statement's
+/// line in the script, what it runs, its condition and its priority chain,
+/// so every branch of the tick maps back to a statement.
+fn node_doc(prog: &Program, n: NodeId) -> TokenStream {
+    let Some(node) = prog.nodes.get(n) else {
+        return quote!();
+    };
+    let mut text = format!(" line {}: `{}`", node.span.line, prog.describe(n));
+    if let Some(p) = node.parent {
+        text.push_str(&format!(" (in `{}`)", prog.describe(p)));
+    }
+    if let Some(c) = &node.condition {
+        text.push_str(&format!(", whenever {}", prog.cond_text(c)));
+    }
+    let static_one = matches!(node.static_priority(), Some(v) if v == 1.0);
+    if !static_one {
+        for p in &node.priority {
+            text.push_str(&format!(", priority of {}", p.value));
+            if let Some(c) = &p.condition {
+                text.push_str(&format!(" if {}", prog.cond_text(c)));
+            }
+        }
+    }
+    quote!(#[doc = #text])
+}
+
 /// `if cond { then } else ...`, chaining `else if` when `rest` is an `if`.
 fn else_if(
     cond: &TokenStream,
@@ -123,54 +161,21 @@ impl Gen<'_> {
             .get(f)
             .copied()
             .unwrap_or_else(PSpan::call_site);
-        let id = format_ident!("f{}", f, span = sp);
+        let name = self
+            .prog
+            .library
+            .features
+            .get(f)
+            .map_or(String::new(), |d| snake(&d.name));
+        let id = format_ident!("f{}_{}", f, name, span = sp);
         quote!(#id)
     }
 
     /// The condition definitely holds (`neg == false`) or definitely fails
-    /// (`neg == true`): the interpreter's `holds` / `fails`.
+    /// (`neg == true`), with the interpreter's semantics
+    /// ([`Cond::definitely`]), constants folded.
     fn cond(&self, c: &Cond, neg: bool) -> B {
-        match c {
-            Cond::Const(b) => B::Const(*b != neg),
-            Cond::Cmp { feature, op, value } => {
-                let op = op_tokens(if neg { op.negate() } else { *op });
-                let f = self.feature(*feature);
-                let v = num(*value);
-                B::Expr(quote!((#f #op #v)))
-            }
-            Cond::In { feature, lo, hi } => {
-                let f = self.feature(*feature);
-                let (lo, hi) = (num(*lo), num(*hi));
-                if neg {
-                    B::Expr(quote!((#f < #lo || #f > #hi)))
-                } else {
-                    B::Expr(quote!((#lo <= #f && #f <= #hi)))
-                }
-            }
-            Cond::Eval { eval, target, args } => {
-                let call = self.eval_call(*eval, *target, *args);
-                if neg {
-                    B::Expr(quote!((!#call)))
-                } else {
-                    B::Expr(call)
-                }
-            }
-            Cond::Not(c) => self.cond(c, !neg),
-            Cond::And(a, b) => {
-                if neg {
-                    or(self.cond(a, true), self.cond(b, true))
-                } else {
-                    and(self.cond(a, false), self.cond(b, false))
-                }
-            }
-            Cond::Or(a, b) => {
-                if neg {
-                    and(self.cond(a, true), self.cond(b, true))
-                } else {
-                    or(self.cond(a, false), self.cond(b, false))
-                }
-            }
-        }
+        c.definitely(!neg, &mut Code(self))
     }
 
     fn eval_call(&self, eval: usize, target: Option<usize>, args: usize) -> TokenStream {
@@ -241,36 +246,59 @@ impl Gen<'_> {
     }
 }
 
-/// The order in which a resource's candidates win when every priority on
-/// their paths is constant: each candidate beats every later one (strictly
-/// greater path, or a tied path and declared earlier). `None` when the
-/// interpreter's rule is not a total order on them (a path tied with two
-/// paths that differ, through the prefix rule).
-pub(crate) fn linear_order(cands: &[NodeId], paths: &[Vec<f64>]) -> Option<Vec<usize>> {
-    if cands.len() > 256 {
-        return None;
+/// [`Definitely`] on code: each leaf an expression of the tick's locals.
+struct Code<'g, 'a>(&'g Gen<'a>);
+
+impl Definitely for Code<'_, '_> {
+    type Out = B;
+
+    fn constant(&mut self, b: bool) -> B {
+        B::Const(b)
     }
-    let dominates = |i: usize, j: usize| match compare_paths(&paths[i], &paths[j]) {
-        Ordering::Greater => true,
-        Ordering::Equal => cands[i] < cands[j],
-        Ordering::Less => false,
-    };
-    let mut remaining: Vec<usize> = (0..cands.len()).collect();
-    let mut order = Vec::with_capacity(cands.len());
-    while !remaining.is_empty() {
-        let pos = remaining
-            .iter()
-            .position(|&k| remaining.iter().all(|&j| j == k || dominates(k, j)))?;
-        order.push(remaining.remove(pos));
+
+    fn compare(&mut self, feature: usize, op: CmpOp, value: f64) -> B {
+        let (f, op, v) = (self.0.feature(feature), op_tokens(op), num(value));
+        B::Expr(quote!((#f #op #v)))
     }
-    Some(order)
+
+    fn interval(&mut self, feature: usize, lo: f64, hi: f64, inside: bool) -> B {
+        let (f, lo, hi) = (self.0.feature(feature), num(lo), num(hi));
+        if inside {
+            B::Expr(quote!((#lo <= #f && #f <= #hi)))
+        } else {
+            B::Expr(quote!((#f < #lo || #f > #hi)))
+        }
+    }
+
+    fn evaluation(&mut self, eval: usize, target: Option<usize>, args: usize, want: bool) -> B {
+        let call = self.0.eval_call(eval, target, args);
+        if want {
+            B::Expr(call)
+        } else {
+            B::Expr(quote!((!#call)))
+        }
+    }
+
+    fn both(&mut self, a: B, b: impl FnOnce(&mut Self) -> B) -> B {
+        if a.is_false() {
+            return a;
+        }
+        and(a, b(self))
+    }
+
+    fn either(&mut self, a: B, b: impl FnOnce(&mut Self) -> B) -> B {
+        if matches!(a, B::Const(true)) {
+            return a;
+        }
+        or(a, b(self))
+    }
 }
 
 /// The `Behavior` type for a checked program.
 pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> TokenStream {
     let lib = &prog.library;
     let (fs, es) = first_uses(prog);
-    let to_span = |s: Option<crate::span::Span>| match s {
+    let to_span = |s: Option<playful::Span>| match s {
         Some(s) => options.span(s),
         None => PSpan::call_site(),
     };
@@ -310,6 +338,8 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     let mut prio: Vec<P> = Vec::with_capacity(n);
     let mut lets: Vec<TokenStream> = Vec::new();
     for (i, node) in prog.nodes.iter().enumerate() {
+        let label = snake(&prog.describe(i));
+        let doc = node_doc(prog, i);
         let parent = match node.parent {
             Some(p) => active.get(p).cloned().unwrap_or(B::Const(false)),
             None => B::Const(true),
@@ -352,14 +382,22 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 if v < 0.0 || gate.is_false() {
                     active.push(B::Const(false));
                 } else if cond_is_true {
-                    // Same activation as the parent: no new local.
-                    active.push(gate);
+                    // Same activation as the parent: a named copy, so the
+                    // winner chains name the statement itself.
+                    match gate {
+                        B::Const(b) => active.push(B::Const(b)),
+                        B::Expr(e) => {
+                            let id = format_ident!("n{}_{}", i, label);
+                            lets.push(quote!(#doc let #id: bool = #e;));
+                            active.push(B::Expr(quote!(#id)));
+                        }
+                    }
                 } else {
                     match gate {
                         B::Const(b) => active.push(B::Const(b)),
                         B::Expr(e) => {
-                            let id = format_ident!("n{}", i);
-                            lets.push(quote!(let #id: bool = #e;));
+                            let id = format_ident!("n{}_{}", i, label);
+                            lets.push(quote!(#doc let #id: bool = #e;));
                             active.push(B::Expr(quote!(#id)));
                         }
                     }
@@ -381,11 +419,12 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                     };
                     is_if = matches!(c, B::Expr(_));
                 }
-                let p = format_ident!("p{}", i);
-                let a = format_ident!("n{}", i);
+                let p = format_ident!("p{}_{}", i, label);
+                let a = format_ident!("n{}_{}", i, label);
                 match gate {
-                    B::Const(_) => lets.push(quote!(let #p: f64 = #value;)),
+                    B::Const(_) => lets.push(quote!(#doc let #p: f64 = #value;)),
                     B::Expr(e) => lets.push(quote!(
+                        #doc
                         let #p: f64 = if #e { #value } else { ::core::primitive::f64::NEG_INFINITY };
                     )),
                 }
@@ -404,7 +443,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
     let mut winner_nodes: Vec<TokenStream> = Vec::new();
     for r in 0..lib.resources.len() {
         let ty = names.resource_types[r].id();
-        let local = format_ident!("r{}", r);
+        let local = format_ident!("r{}_{}", r, snake(&lib.resources[r].name));
         let cands: Vec<NodeId> = prog
             .motor_nodes_on(r)
             .into_iter()
@@ -558,11 +597,15 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
                 })
             }
         };
-        winners.push(quote!(let #local: ::core::option::Option<#ty> = #value;));
+        let rdoc = format!(
+            " Resource `{}`: the command of its highest-priority active statement.",
+            lib.resources[r].name
+        );
+        winners.push(quote!(#[doc = #rdoc] let #local: ::core::option::Option<#ty> = #value;));
     }
     let rfields: Vec<Ident> = names.resource_fields.iter().map(|n| n.id()).collect();
     let rlocals: Vec<Ident> = (0..lib.resources.len())
-        .map(|r| format_ident!("r{}", r))
+        .map(|r| format_ident!("r{}_{}", r, snake(&lib.resources[r].name)))
         .collect();
 
     // Sensors: one flag per (sensor, fed target).
@@ -670,7 +713,7 @@ pub(super) fn behavior(prog: &Program, names: &Names, options: &Options) -> Toke
 /// `TRACE_NAMES`: what a dump of the ring-buffer recorder needs to be read
 /// without the script (`::playful_trace::Ring::write_csv`).
 fn trace_names(prog: &Program, _names: &Names) -> TokenStream {
-    let owned = crate::trace::OwnedNames::new(prog);
+    let owned = playful::trace::OwnedNames::new(prog);
     owned.with(|n| {
         let features = n.features.iter();
         let resources = n.resources.iter();
