@@ -144,7 +144,10 @@ fn write_c3d(path: &Path, rows: &[Row]) {
         .cloned()
         .chain(["LFHD".to_string(), "RFHD".to_string(), map.hand.clone()])
         .chain(map.visitor.iter().cloned())
-        .chain(map.stand.iter().cloned())
+        .chain(match &map.stand {
+            lrpd_core::demo::StandMarkers::Markers(m) => m.clone(),
+            lrpd_core::demo::StandMarkers::Fixed(_) => Vec::new(),
+        })
         .collect();
     let mut c3d = C3d::new();
     for group in [
