@@ -20,7 +20,15 @@
 //! with `mismatch` 0 where the decoded state is the label, `alias_cost`
 //! where the label's association explains the frame within
 //! [`ALIAS_NATS`] of the best one (the emission mask of detection), 1
-//! otherwise, each times the frame's duration; plus `branch_cost` where the
+//! otherwise, and `1 + reject_cost` where the frame rejects the label
+//! outright (its emission more than
+//! [`REJECT_NATS`](crate::activation::REJECT_NATS) below the best; idle
+//! where an association explains the frame clearly, or where the resource
+//! moves: a brief but unmistakable activation such as a short wave
+//! outweighs its segment's price). A frame decoded idle while the resource
+//! moves counts for its best association as an alias
+//! ([`Evidence::fallback`]). Each is times the frame's duration; plus
+//! `branch_cost` where the
 //! label's target is none of the targets the other resources are decoded
 //! with at that frame (body, head and arm usually share one). Segments are
 //! at least `min_width` wide. It is a description-length trade-off: a
@@ -86,8 +94,8 @@ pub struct SegmentParams {
 
 impl Default for SegmentParams {
     /// 0.02 m bins, 0.2 m segments, 0.25 s per segment, 0.5 s per statement,
-    /// aliased frames at 0.15, branch inconsistency 0.15, 0.2 m edges;
-    /// delays 0–0.8 s by 0.05 s around a 0.35 s prior (visual latency
+    /// aliased frames at 0.15, branch inconsistency 0.15, rejected labels
+    /// 2 more, 0.2 m edges; delays 0–0.8 s by 0.05 s around a 0.4 s prior (visual latency
     /// ~0.1 s plus a human's 0.15–0.5 s reaction) weighted 2 s/s².
     fn default() -> Self {
         SegmentParams {
@@ -101,7 +109,7 @@ impl Default for SegmentParams {
             edge_margin: 0.2,
             max_delay_s: 0.8,
             delay_step_s: 0.05,
-            delay_prior_s: 0.35,
+            delay_prior_s: 0.4,
             delay_prior_weight: 2.0,
         }
     }
