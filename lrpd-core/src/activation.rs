@@ -119,18 +119,6 @@ pub fn associations(library: &Library) -> Result<Vec<Vec<(usize, Association)>>,
     Ok(out)
 }
 
-/// Decodes every resource's activations from precomputed features.
-pub fn detect(
-    features: &[FrameFeatures],
-    library: &Library,
-    params: &InverseParams,
-    transitions: &Transitions,
-    merge: &SegmentMerge,
-) -> Result<Vec<ResourceActivations>, ActivationError> {
-    let mut source = Precomputed(features);
-    detect_from(&mut source, library, params, transitions, merge, |_| {})
-}
-
 /// Frames per block when a demonstration is processed block by block.
 pub const BLOCK_FRAMES: usize = 4096;
 
@@ -200,18 +188,6 @@ impl FeatureSource for DemoFeatures<'_> {
     fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures] {
         compute_range_into(self.demo, start, end, &mut self.block, &mut self.scratch);
         &self.block
-    }
-}
-
-/// Features computed beforehand.
-struct Precomputed<'a>(&'a [FrameFeatures]);
-
-impl FeatureSource for Precomputed<'_> {
-    fn frames(&self) -> usize {
-        self.0.len()
-    }
-    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures] {
-        self.0.get(start..end.min(self.0.len())).unwrap_or_default()
     }
 }
 

@@ -192,20 +192,6 @@ pub fn run_robot<V: VisitorMotion + ?Sized, P: Policy + ?Sized>(
     )?)
 }
 
-/// The Pepper robot running `program` (reference interpreter) against a
-/// nominal-speed visitor of `behavior`, for `seconds`.
-pub fn run_script(
-    program: &Program,
-    behavior: Behavior,
-    seed: u64,
-    seconds: f64,
-) -> Result<Trajectory, ScenarioError> {
-    let world = WorldConfig::default();
-    let mut visitor = ScriptedVisitor::sampled(behavior, &world, seed)?;
-    let mut policy = ScriptPolicy::new(program.clone())?;
-    run_robot(&world, &mut visitor, &mut policy, seconds)
-}
-
 /// Which demonstrator model executes the truth script.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -71,24 +71,6 @@ impl Domain {
         out.sort_by(|x, y| x.0.total_cmp(&y.0));
         Domain { intervals: out }
     }
-
-    /// Total finite length covered within `[lo, hi]`.
-    pub fn measure_within(&self, lo: f64, hi: f64) -> f64 {
-        self.intervals
-            .iter()
-            .map(|&(a, b)| (b.min(hi) - a.max(lo)).max(0.0))
-            .sum()
-    }
-}
-
-/// A trained evaluation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Evaluation {
-    /// The condition, as script syntax.
-    pub condition: Option<playful::ast::Cond>,
-    /// Its domain on `d`, when the classifier works on `d` alone
-    /// (factorization groups associations by it).
-    pub domain: Option<Domain>,
 }
 
 /// The training data: feature values per frame, one column per feature.
