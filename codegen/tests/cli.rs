@@ -133,8 +133,18 @@ fn main_job_writes_every_output_and_the_script_checks() {
         &std::fs::read_to_string(out.join("metrics.json")).unwrap_or_default(),
     )
     .expect("metrics.json is JSON");
-    assert!(metrics["report"]["fit"].is_number());
-    assert!(metrics["fidelity"]["structure_match"].is_boolean());
+    // The headline results, pinned: the learned script has Listing 2's
+    // structure (same associations and outermost branch uses) and fits at
+    // least 95 % of the decoded frames (98 % when this was written).
+    let fit = metrics["report"]["fit"].as_f64().expect("fit is a number");
+    assert!(fit >= 0.95, "fit {fit}");
+    assert_eq!(metrics["fidelity"]["structure_match"], true, "{metrics}");
+    assert!(
+        metrics["fidelity"]["max_boundary_error_m"]
+            .as_f64()
+            .is_some_and(|e| e <= 0.3),
+        "{metrics}"
+    );
     // The headline: the strategy is reproduced at the behavior level in the
     // three scenarios, and metrics.json says so per run.
     assert!(

@@ -414,9 +414,11 @@ fn finish(
     let mut groups = factor::group(&flat, options.tolerance, range, options.grid);
     let mut script = factor::build_script(&flat, &mut groups, library);
     let mut text = playful::print(&script);
+    let mut fell_back = false;
     let program = match playful::compile_str("<learned>", &text, library) {
         Ok(p) => p,
         Err(grouped) => {
+            fell_back = true;
             // The flat tree is disjoint per resource by construction: fall
             // back to it rather than fail (and say why, if even it fails).
             groups.clear();
@@ -437,6 +439,7 @@ fn finish(
             .join(" + ");
     }
     report.demonstrations = demos.len();
+    report.grouping_fell_back = fell_back;
     report.delays = p
         .acts
         .iter()

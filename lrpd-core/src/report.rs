@@ -96,6 +96,10 @@ pub struct Report {
     /// How many demonstrations were pooled.
     #[serde(default = "one")]
     pub demonstrations: usize,
+    /// The grouped script did not check, and the learner fell back to the
+    /// flat tree (one statement per association, no branches).
+    #[serde(default)]
+    pub grouping_fell_back: bool,
     /// Per resource, the reaction delay the evaluations used.
     #[serde(default)]
     pub delays: Vec<Delay>,
@@ -303,6 +307,7 @@ pub fn build(
         fit: agree_total as f64 / count_total.max(1) as f64,
         script: text.to_string(),
         demonstrations: 1,
+        grouping_fell_back: false,
         delays: Vec::new(),
         ambiguities: Vec::new(),
     }

@@ -45,9 +45,9 @@ proptest! {
             Ok(l) => l,
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
         };
-        // The printed text checks again, and prints to itself.
-        let program = playful::compile_str("learned.pf", &learned.text, &lib);
-        prop_assert!(program.is_ok(), "{}", learned.text);
+        // Grouping never fell back to the flat tree, and the printed text
+        // prints to itself.
+        prop_assert!(!learned.report.grouping_fell_back, "{}", learned.text);
         let reparsed = playful::parse(&learned.text).map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
         prop_assert_eq!(playful::print(&reparsed), learned.text.clone());
     }

@@ -615,8 +615,14 @@ fn every_pepper_script_demonstrates_and_learns() {
                 "{name} seed {seed}: {duration:.1} s simulated in {took:?}, learn ok: {}",
                 learned.is_ok()
             );
-            if let Err(e) = learned {
-                panic!("{name} seed {seed}: learning failed: {e}");
+            match learned {
+                Err(e) => panic!("{name} seed {seed}: learning failed: {e}"),
+                // The grouped script checks: no fallback to the flat tree.
+                Ok(l) => assert!(
+                    !l.report.grouping_fell_back,
+                    "{name} seed {seed}: grouping fell back:\n{}",
+                    l.text
+                ),
             }
         }
     }
@@ -681,10 +687,13 @@ fn pass_by_and_return_demonstrations_learn_too() {
                         .unwrap_or_else(|e| panic!("{name} {behavior:?} seed {seed}: {e}"));
                 let duration = rec.demonstration.frames.last().unwrap().t;
                 assert!((20.0..=90.0).contains(&duration));
-                if let Err(e) =
-                    lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())
+                match lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())
                 {
-                    panic!("{name} {behavior:?} seed {seed}: learning failed: {e}");
+                    Err(e) => panic!("{name} {behavior:?} seed {seed}: learning failed: {e}"),
+                    Ok(l) => assert!(
+                        !l.report.grouping_fell_back,
+                        "{name} {behavior:?} seed {seed}: grouping fell back"
+                    ),
                 }
             }
         }
