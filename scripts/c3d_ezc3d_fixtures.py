@@ -6,7 +6,7 @@ the tests needs Python). It wrote `lrpd-core/tests/fixtures/c3d/ezc3d.json`
 with ezc3d 1.7.2 (`pip install ezc3d==1.7.2`) from the c3d.org sample
 library:
 
-    python3 scripts/c3d_ezc3d_fixtures.py ../shared/data/c3d-samples \
+    python3 scripts/c3d_ezc3d_fixtures.py SAMPLES_FOLDER \
         > lrpd-core/tests/fixtures/c3d/ezc3d.json
 
 For every file ezc3d reads it records the point count, the frame count, the
