@@ -323,59 +323,6 @@ fn emission_rows(
     }
 }
 
-/// Persistence at the ends of a recording: its first (last) decoded
-/// segment takes the next (previous) segment's association when that one
-/// explains at least [`crate::evaluate::segment::AMBIGUOUS_SHARE`] of its
-/// frames as well ([`ResourceActivations::masks`]). A recording typically
-/// starts with the demonstrator waiting and ends with the visitor lingering
-/// at the stand: motion that several associations explain, where the one
-/// held before is the explanation, not a new one. Only when the switch
-/// itself was not singled out: the `onset_frames` next to it are as
-/// ambiguous as the rest (a switch made while the two differed is real).
-pub fn persist_ends(ra: &mut ResourceActivations, onset_frames: usize) {
-    use crate::evaluate::segment::AMBIGUOUS_SHARE;
-    let n = ra.path.len();
-    let k = ra.states.len();
-    if n == 0 || ra.masks.len() != n {
-        return;
-    }
-    let share = |path: &[usize], masks: &[u32], state: usize| {
-        if state >= k.min(32) || path.is_empty() {
-            return 0.0;
-        }
-        let hits = masks.iter().filter(|m| **m & (1 << state) != 0).count();
-        hits as f64 / path.len() as f64
-    };
-    // The last segment, when the switch into it was not singled out either
-    // (its first `onset` frames are as ambiguous as the rest).
-    let last = ra.path[n - 1];
-    let start = (0..n)
-        .rev()
-        .find(|&i| ra.path[i] != last)
-        .map_or(0, |i| i + 1);
-    if start > 0 && last < k {
-        let before = ra.path[start - 1];
-        let onset = (start + onset_frames).min(n);
-        if share(&ra.path[start..], &ra.masks[start..], before) >= AMBIGUOUS_SHARE
-            && share(&ra.path[start..onset], &ra.masks[start..onset], before) >= AMBIGUOUS_SHARE
-        {
-            ra.path[start..].iter_mut().for_each(|s| *s = before);
-        }
-    }
-    // The first segment, likewise up to the switch out of it.
-    let first = ra.path[0];
-    let end = (0..n).find(|&i| ra.path[i] != first).unwrap_or(n);
-    if end < n && first < k {
-        let after = ra.path[end];
-        let onset = end.saturating_sub(onset_frames);
-        if share(&ra.path[..end], &ra.masks[..end], after) >= AMBIGUOUS_SHARE
-            && share(&ra.path[onset..end], &ra.masks[onset..end], after) >= AMBIGUOUS_SHARE
-        {
-            ra.path[..end].iter_mut().for_each(|s| *s = after);
-        }
-    }
-}
-
 /// Appends, per row of width `k` (the last column idle), the mask of the
 /// association columns within [`ALIAS_NATS`] of the row's best, the
 /// rejected states ([`ResourceActivations::rejected`]) and the fallback

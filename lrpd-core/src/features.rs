@@ -35,12 +35,12 @@ pub const REVERSAL_HYSTERESIS: f64 = 0.15;
 /// ~0.1 m/s and walk at 0.6–1.4; 0.3 is where stepping turns become steering).
 pub const WALKING_SPEED: f64 = 0.3;
 
-/// How long the direction of the last walk is remembered
-/// ([`FrameFeatures::walked_toward`]), seconds.
 /// Cosine of the largest angle between a walk and the bearing to a target
 /// for the walk to count as toward it (40°).
 pub const WALKED_TOWARD_COS: f64 = 0.766;
 
+/// How long the direction of the last walk is remembered
+/// ([`FrameFeatures::walked_toward`]), seconds.
 pub const WALK_MEMORY_S: f64 = 20.0;
 
 /// Wraps an angle to (-π, π].
@@ -109,6 +109,11 @@ pub struct FrameFeatures {
     pub bearings: [f64; 3],
     /// Distance from the body to each target.
     pub distances: [f64; 3],
+    /// Rate at which each target's bearing from the body turns, rad/s
+    /// (the target's velocity relative to the body, across the bearing,
+    /// over the distance): how fast a target runs ahead of a standing
+    /// person's heading (0 for a fixed point and a still body).
+    pub bearing_rates: [f64; 3],
     /// Horizontal bearing from the shoulder to each target.
     pub shoulder_bearings: [f64; 3],
     /// Horizontal direction of the shoulder→hand vector.
@@ -322,11 +327,23 @@ pub fn compute_range_into(
         let mut bearings = [0.0; 3];
         let mut distances = [0.0; 3];
         let mut shoulder_bearings = [0.0; 3];
+        let mut bearing_rates = [0.0; 3];
+        let moved = if b > a {
+            [
+                fb.visitor - fa.visitor,
+                fb.stand - fa.stand,
+                fb.intercept() - fa.intercept(),
+            ]
+        } else {
+            [Vector2::zeros(); 3]
+        };
 
         for (k, t) in targets.iter().enumerate() {
             let v = t - f.body;
             bearings[k] = fast_atan2(v.y, v.x);
             distances[k] = v.norm();
+            let rel = moved[k] / span - velocity;
+            bearing_rates[k] = (v.x * rel.y - v.y * rel.x) / v.norm_squared().max(1e-6);
             let w = t - Point2::new(shoulder.x, shoulder.y);
             shoulder_bearings[k] = fast_atan2(w.y, w.x);
         }
@@ -346,6 +363,7 @@ pub fn compute_range_into(
             hand_motion: 0.0,
             bearings,
             distances,
+            bearing_rates,
             shoulder_bearings,
             arm_azimuth: fast_atan2(arm.y, arm.x),
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),

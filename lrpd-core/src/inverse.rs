@@ -132,6 +132,14 @@ pub struct InverseParams {
     /// pausing between stepping turns, rad (the trunk joins a gaze shift
     /// only beyond ~40°: a person lets a moving target run ahead).
     pub sigma_pause: f64,
+    /// Bearing rate from which a target counts as running ahead of a
+    /// standing person's heading, rad/s (a visitor walking by at 1 m/s,
+    /// 3 m away, turns its bearing by 0.3 rad/s).
+    pub running_ahead: f64,
+    /// σ of the heading error beyond the dead-band of a standing person
+    /// facing a target whose bearing stays put, rad: nothing runs ahead of
+    /// the next step, so the person has turned to it.
+    pub sigma_settled: f64,
     /// Residual of a standing person's stepping turn toward the target at
     /// a rate of their own (steps are minimum-jerk, not proportional).
     pub step_residual: f64,
@@ -173,6 +181,8 @@ impl Default for InverseParams {
             sloppy_stop: 0.3,
             turn_deadband: 0.2,
             sigma_pause: 0.6,
+            running_ahead: 0.1,
+            sigma_settled: 0.15,
             step_residual: 1.4,
             braking_gain: 0.8,
             neck_limit: 1.35,
@@ -278,8 +288,16 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         // own rate (`step_residual`, whatever the rate), or a pause between
         // steps, in which the error beyond the dead-band counts only at
         // σ_pause (a moving target runs ahead of the next step).
+        // The pause's tolerance is for a target that runs ahead: one whose
+        // bearing stays put (a fixed point, a visitor standing still) a
+        // person has long turned to, within the dead-band.
+        let sigma = if f.bearing_rates[t].abs() >= p.running_ahead {
+            p.sigma_pause
+        } else {
+            p.sigma_settled
+        };
         let pause = (f.yaw_rate / p.sigma_yaw_rate).powi(2)
-            + ((e.abs() - p.turn_deadband).max(0.0) / p.sigma_pause).powi(2);
+            + ((e.abs() - p.turn_deadband).max(0.0) / sigma).powi(2);
         let step = if f.yaw_rate * e.signum() >= 2.0 * p.sigma_yaw_rate {
             p.step_residual * p.step_residual
         } else {
@@ -586,14 +604,30 @@ mod tests {
 
     #[test]
     fn a_standing_person_turns_in_steps() {
-        // The visitor is at bearing π (behind-left); the body faces π − 0.5
-        // and does not turn: a pause between steps, not a stop.
+        // The visitor walks by at bearing π (behind-left, 0.5 rad/s); the
+        // body faces π − 0.5 and does not turn: a pause between steps, not
+        // a stop.
         let pause = mid(|t| Frame {
+            body_yaw: std::f64::consts::PI - 0.5,
+            visitor: Point2::new(0.0, 1.5 + (t - 1.0)),
+            ..still(t)
+        });
+        assert!(
+            pause.bearing_rates[0].abs() > 0.4,
+            "{:?}",
+            pause.bearing_rates
+        );
+        let toward = r(Primitive::TurnToward, Some(0), &pause);
+        assert!(toward < 1.0, "{toward}");
+        // A visitor standing there has long been turned to: facing 0.5 rad
+        // off them is not turning toward them (nothing runs ahead).
+        let settled = mid(|t| Frame {
             body_yaw: std::f64::consts::PI - 0.5,
             ..still(t)
         });
-        let toward = r(Primitive::TurnToward, Some(0), &pause);
-        assert!(toward < 1.0, "{toward}");
+        assert_eq!(settled.bearing_rates[0], 0.0);
+        assert!(r(Primitive::TurnToward, Some(0), &settled) > 1.5);
+        assert!(r(Primitive::TurnStop, None, &settled) < 0.5);
         // Walking past with that error and not turning is not turning toward.
         let walking = mid(|t| Frame {
             body: Point2::new(2.0, 1.5 + 0.8 * t),

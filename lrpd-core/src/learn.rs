@@ -3,8 +3,7 @@
 //!
 //! 1. **detect**: per demonstration, features and inverse-model emissions
 //!    for every frame, and per resource, Viterbi over the resource's
-//!    associations ([`activation`]), with persistence at the recording's
-//!    ends ([`activation::persist_ends`]);
+//!    associations ([`activation`]);
 //! 2. **evaluate**: per resource, when each association is active, as
 //!    intervals of `d` — by default the parsimonious segmentation of
 //!    [`segment`](crate::evaluate::segment), which also estimates the
@@ -209,17 +208,13 @@ fn detect_all(
             },
             max_loss: options.merge_max_loss,
         };
-        let mut detected = activation::detect_demo(
+        let detected = activation::detect_demo(
             demo,
             library,
             &options.inverse,
             &options.transitions,
             &merge,
         )?;
-        let onset = (1.0 / step(demo).max(1e-9)).round() as usize;
-        for ra in &mut detected.activations {
-            activation::persist_ends(ra, onset);
-        }
         match &mut pooled {
             None => {
                 pooled = Some(Pooled {

@@ -30,7 +30,11 @@
 //! ([`Evidence::fallback`]). Each is times the frame's duration; plus
 //! `branch_cost` where the
 //! label's target is none of the targets the other resources are decoded
-//! with at that frame (body, head and arm usually share one). Segments are
+//! with at that frame (body, head and arm usually share one), where the
+//! frame is decoded with a stop (or idle) or one of its candidates (the
+//! decoded state and its aliases) has one of those targets: branch
+//! consistency chooses among explanations, and never argues for an aliased
+//! stop against a decoded target no other resource has. Segments are
 //! at least `min_width` wide. It is a description-length trade-off: a
 //! segment or a statement is worth keeping only when it explains more than
 //! its price of demonstration time, so a few mislabelled frames never make
@@ -209,6 +213,17 @@ impl Binning {
     }
 }
 
+/// The union of the target bits of the states in `states` (bit `s`).
+fn targets_of(mut states: u32, target_bits: &[u8]) -> u8 {
+    let mut bits = 0u8;
+    while states != 0 {
+        let j = states.trailing_zeros() as usize;
+        bits |= target_bits.get(j).copied().unwrap_or(0);
+        states &= states - 1;
+    }
+    bits
+}
+
 /// Per-bin label costs (seconds) over the frames of `binning`.
 fn bin_costs(
     ev: &Evidence<'_>,
@@ -277,7 +292,22 @@ fn bin_costs(
             }
             rejected &= rejected - 1;
         }
-        let mut pen = penalised[usize::from(ev.others.get(t).copied().unwrap_or(0))];
+        // Branch consistency chooses among the frame's candidates (the
+        // decoded state and its aliases): against a decoded target, only
+        // for a candidate with a target the other resources have, never for
+        // an aliased stop (standing where a walk ended is not stopping); a
+        // decoded stop keeps its claim against an aliased target no other
+        // resource has (a freeze between two walks).
+        let others = ev.others.get(t).copied().unwrap_or(0);
+        let candidates =
+            ev.masks.get(t).copied().unwrap_or(0) | 1u32.checked_shl(s as u32).unwrap_or(0);
+        let decoded_untargeted = ev.target_bits.get(s).copied().unwrap_or(0) == 0;
+        let mut pen = if decoded_untargeted || targets_of(candidates, ev.target_bits) & others != 0
+        {
+            penalised[usize::from(others)]
+        } else {
+            0
+        };
         while pen != 0 {
             let l = pen.trailing_zeros() as usize;
             if let Some(c) = row.get_mut(l) {
@@ -739,6 +769,78 @@ mod tests {
         let d: Vec<f64> = (0..6000).map(|i| 6.0 - i as f64 * 0.001).collect();
         let path = d.iter().map(|&x| label(x)).collect();
         (d, path)
+    }
+
+    #[test]
+    fn branch_consistency_picks_the_target_the_others_share() {
+        // States: 0 `go_toward visitor`, 1 `go_toward stand`, 2 `go_stop`.
+        // Decoded 1, except 10 s at [2, 3] m decoded 0 with 1 as an alias
+        // (the visitor in line with the stand).
+        let (d, path) = approach(|x| if (2.0..3.0).contains(&x) { 0 } else { 1 });
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 0 { 0b11 } else { 0b10 })
+            .collect();
+        let bits = [1u8, 2, 0];
+        let alone = Evidence {
+            target_bits: &bits,
+            ..evidence(&path, &masks, 3)
+        };
+        let s = segment(&alone, &d, 0.01, &no_delay());
+        assert!(s.domains[0].as_ref().is_some_and(|a| a.contains(2.5)));
+        // The other resources are decoded with the stand there: the aliased
+        // stand is chosen, and the stretch does not split the walk.
+        let others = vec![2u8; path.len()];
+        let shared = Evidence {
+            others: &others,
+            ..alone
+        };
+        let s = segment(&shared, &d, 0.01, &no_delay());
+        assert!(s.domains[0].is_none(), "{:?}", s.domains);
+        assert_eq!(s.domains[1].as_ref().map(|a| a.intervals.len()), Some(1));
+    }
+
+    #[test]
+    fn branch_consistency_never_argues_for_an_aliased_stop() {
+        // States: 0 `go_toward visitor`, 1 `go_toward stand`, 2 `go_stop`;
+        // one frame, one bin, the other resources on the visitor.
+        let bits = [1u8, 2, 0];
+        let others = [1u8];
+        let d = [3.0];
+        let binning = Binning {
+            shift: 0,
+            stride: 1,
+            lo: 2.0,
+            bins: 1,
+            bin: 2.0,
+        };
+        let p = SegmentParams::default();
+        let cost = |decoded: usize, masks: u32| {
+            let path = [decoded];
+            let masks = [masks];
+            let ev = Evidence {
+                target_bits: &bits,
+                others: &others,
+                ..evidence(&path, &masks, 3)
+            };
+            bin_costs(&ev, &d, binning, 1.0, &p)
+        };
+        // Standing where a walk to the stand ended (decoded the stand, the
+        // stop an alias): no candidate has the visitor, so the stand keeps
+        // its claim and the stop pays its alias cost.
+        let c = cost(1, 0b110);
+        assert!(c[1].abs() < 1e-12, "{c:?}");
+        assert!((c[2] - p.alias_cost).abs() < 1e-12, "{c:?}");
+        // With the visitor among the candidates, the stand pays for its
+        // target no other resource has.
+        let c = cost(1, 0b111);
+        assert!((c[1] - p.branch_cost).abs() < 1e-12, "{c:?}");
+        assert!((c[0] - p.alias_cost).abs() < 1e-12, "{c:?}");
+        // A decoded stop (a freeze between two walks) keeps its claim
+        // against an aliased target no other resource has.
+        let c = cost(2, 0b110);
+        assert!(c[2].abs() < 1e-12, "{c:?}");
+        assert!((c[1] - p.alias_cost - p.branch_cost).abs() < 1e-12, "{c:?}");
     }
 
     #[test]
