@@ -13,6 +13,7 @@ use crate::evaluate::segment::ALIAS_NATS;
 use crate::features::{compute_range_into, FeatureScratch, FrameFeatures};
 use crate::hmm::{HmmError, StreamingViterbi, Transitions};
 use crate::inverse::{log_emissions_into, Association, InverseParams, Primitive};
+use crate::vocabulary::Target;
 use playful::Library;
 
 /// The default self-transition probability of the sticky HMM.
@@ -87,7 +88,7 @@ pub enum ActivationError {
 pub fn associations(library: &Library) -> Result<Vec<Vec<(usize, Association)>>, ActivationError> {
     let mut targets = Vec::new();
     for t in &library.targets {
-        match crate::features::TARGETS.iter().position(|n| *n == t.name) {
+        match Target::from_name(&t.name).map(Target::index) {
             Some(i) => targets.push(i),
             None => return Err(ActivationError::UnknownTarget(t.name.clone())),
         }

@@ -6,8 +6,8 @@
 //! holds A in the paper's Listing 2).
 
 use crate::evaluate::Domain;
-use crate::features::TARGETS;
 use crate::inverse::Association;
+use crate::vocabulary::Target;
 use playful::ast::{BranchDef, CmpOp, Cond, Ident, Number, Script, Statement};
 use playful::Library;
 
@@ -29,7 +29,7 @@ pub struct FlatEntry {
 pub struct Group {
     /// The branch name.
     pub name: String,
-    /// Its target (index into [`TARGETS`]).
+    /// Its target ([`Target::index`]).
     pub target: usize,
     /// Indices into the flat tree.
     pub members: Vec<usize>,
@@ -223,7 +223,10 @@ pub fn build_script(entries: &[FlatEntry], groups: &mut [Group], library: &Libra
     for i in flat {
         let e = &entries[i];
         let mut s = Statement::new(library.motors[e.motor].name.clone());
-        s.target = e.association.target.map(|t| Ident::new(TARGETS[t]));
+        s.target = e
+            .association
+            .target
+            .map(|t| Ident::new(Target::ALL[t].name()));
         s.condition = domain_condition(&e.domain, "d");
         script.statements.push(s);
     }
@@ -272,7 +275,7 @@ pub fn build_script(entries: &[FlatEntry], groups: &mut [Group], library: &Libra
     gs.sort_by(|a, b| upper(&b.domain).total_cmp(&upper(&a.domain)));
     for g in gs {
         let mut s = Statement::new(g.name.clone());
-        s.target = Some(Ident::new(TARGETS[g.target]));
+        s.target = Some(Ident::new(Target::ALL[g.target].name()));
         s.condition = domain_condition(&g.domain, "d");
         script.statements.push(s);
     }

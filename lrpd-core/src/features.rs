@@ -9,9 +9,6 @@ use nalgebra::{Point2, Point3, Vector2, Vector3};
 /// Left shoulder position in the body frame (metres: forward, left, up).
 pub const SHOULDER_OFFSET: [f64; 3] = [0.0, 0.2, 1.4];
 
-/// The targets the Pepper library tracks, in library order.
-pub const TARGETS: [&str; 3] = ["visitor", "stand", "intercept"];
-
 /// Half-width of the centred window used to differentiate positions, seconds.
 pub const DERIVATIVE_WINDOW_S: f64 = 0.2;
 

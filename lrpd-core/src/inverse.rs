@@ -9,45 +9,11 @@
 //! `look_at` and `point_toward` with each of visitor, stand and intercept,
 //! plus `turn_stop`, `go_stop`, `waving` and `arm_freeze`.
 
-use crate::features::{wrap, FrameFeatures, TARGETS};
+use crate::features::{wrap, FrameFeatures};
+use crate::vocabulary::Target;
 
 /// The motor primitives an inverse model exists for (the Pepper library's).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-pub enum Primitive {
-    /// Rotates the body to face the target.
-    TurnToward,
-    /// Angular velocity set to 0.
-    TurnStop,
-    /// Moves toward the target, keeping a safety distance.
-    GoToward,
-    /// Linear velocity set to 0.
-    GoStop,
-    /// Keeps the target in the centre of the field of view.
-    LookAt,
-    /// Points the left arm toward the target.
-    PointToward,
-    /// Waves the left arm.
-    Waving,
-    /// Stops moving the left arm.
-    ArmFreeze,
-}
-
-impl Primitive {
-    /// The primitive with this canonical name.
-    pub fn from_name(name: &str) -> Option<Primitive> {
-        Some(match name {
-            "turn_toward" => Primitive::TurnToward,
-            "turn_stop" => Primitive::TurnStop,
-            "go_toward" => Primitive::GoToward,
-            "go_stop" => Primitive::GoStop,
-            "look_at" => Primitive::LookAt,
-            "point_toward" => Primitive::PointToward,
-            "waving" => Primitive::Waving,
-            "arm_freeze" => Primitive::ArmFreeze,
-            _ => return None,
-        })
-    }
-}
+pub use crate::vocabulary::Primitive;
 
 /// The σ_i and thresholds of the inverse models. Defaults suit a walking
 /// human recorded at 100 Hz with ~1 cm / 1° mocap noise.
@@ -194,7 +160,7 @@ impl Default for InverseParams {
     }
 }
 
-/// An association: a primitive, with a target index ([`TARGETS`]) when it takes one.
+/// An association: a primitive, with a target index ([`Target::index`]) when it takes one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub struct Association {
     /// The primitive.
@@ -209,7 +175,7 @@ impl Association {
         match self.target {
             Some(t) => format!(
                 "{primitive_name} {}",
-                TARGETS.get(t).copied().unwrap_or("?")
+                Target::ALL.get(t).map_or("?", |t| t.name())
             ),
             None => primitive_name.to_string(),
         }
@@ -225,7 +191,7 @@ pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// inverse model below (each returns the squared residual, so the emission
 /// needs no square root).
 pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
-    let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);
+    let t = a.target.unwrap_or(0).min(Target::ALL.len() - 1);
     match a.primitive {
         Primitive::TurnToward => turn_toward(f, t, p),
         Primitive::TurnStop => turn_stop(f, p),
@@ -472,7 +438,7 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let still = f.hand_motion / p.sigma_spread;
     let mut aimed = 0.0f64;
     if f.arm_reach >= p.point_reach {
-        for i in 0..TARGETS.len() {
+        for i in 0..Target::ALL.len() {
             let e = wrap(f.shoulder_bearing(i) - f.arm_azimuth) / p.sigma_point;
             aimed = aimed.max((-0.5 * e * e).exp());
         }
@@ -515,7 +481,7 @@ pub fn log_emissions_into<'c>(
             *cell = emission_of(model(f));
         }
     }
-    let t = a.target.unwrap_or(0).min(TARGETS.len() - 1);
+    let t = a.target.unwrap_or(0).min(Target::ALL.len() - 1);
     match a.primitive {
         Primitive::TurnToward => run(frames, cells, |f| turn_toward(f, t, p)),
         Primitive::TurnStop => run(frames, cells, |f| turn_stop(f, p)),

@@ -14,5 +14,6 @@ pub mod hmm;
 pub mod inverse;
 pub mod learn;
 pub mod report;
+pub mod vocabulary;
 
 pub use learn::{learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned};

@@ -6,7 +6,7 @@
 use crate::activation::ResourceActivations;
 use crate::demo::Demonstration;
 use crate::factor::{FlatEntry, Group};
-use crate::features::TARGETS;
+use crate::vocabulary::{Primitive, Target};
 use playful::{Interpreter, SimpleWorld};
 use playful::{Library, Program};
 use serde::{Deserialize, Serialize};
@@ -149,17 +149,17 @@ pub fn separating_demonstration(a: &str, b: &str) -> String {
     let prim = |s: &str| s.split(' ').next().unwrap_or("").to_string();
     let target = |s: &str| s.split(' ').nth(1).map(str::to_string);
     let (pa, pb) = (prim(a), prim(b));
-    let mut pair = [pa.as_str(), pb.as_str()];
+    let mut pair = [Primitive::from_name(&pa), Primitive::from_name(&pb)];
     pair.sort_unstable();
     match pair {
-        ["go_stop", "go_toward"] => {
+        [Some(Primitive::GoToward), Some(Primitive::GoStop)] => {
             let t = target(a).or_else(|| target(b)).unwrap_or_default();
             format!("start farther from the {t}, so that walking there is visible")
         }
-        ["turn_stop", "turn_toward"] => {
+        [Some(Primitive::TurnToward), Some(Primitive::TurnStop)] => {
             "a visitor who moves across the demonstrator's view (a pass-by), so that turning with them shows".into()
         }
-        ["arm_freeze", "point_toward"] => {
+        [Some(Primitive::PointToward), Some(Primitive::ArmFreeze)] => {
             "a target that moves while pointed at (the visitor), or a freeze away from every target".into()
         }
         _ if pa == pb => format!(
@@ -204,11 +204,11 @@ pub fn build(
     text: &str,
 ) -> Report {
     let label = |motor: usize, target: Option<usize>| match target {
-        Some(t) => format!("{} {}", library.motors[motor].name, TARGETS[t]),
+        Some(t) => format!("{} {}", library.motors[motor].name, Target::ALL[t].name()),
         None => library.motors[motor].name.clone(),
     };
     // Replay the script on the demonstration's d: per frame, the command
-    // of each resource as (motor, target index into TARGETS).
+    // of each resource as (motor, target index into Target::ALL).
     let replay = Replay::new(program, ds);
     let cells: Vec<usize> = ds
         .iter()
@@ -282,7 +282,7 @@ pub fn build(
         .iter()
         .map(|g| BranchReport {
             name: g.name.clone(),
-            target: TARGETS[g.target].to_string(),
+            target: Target::ALL[g.target].name().to_string(),
             members: g
                 .members
                 .iter()
@@ -313,7 +313,7 @@ pub fn build(
     }
 }
 
-/// A command as (motor index, target index into [`TARGETS`]).
+/// A command as (motor index, [`Target::index`]).
 type Replayed = Option<(usize, Option<usize>)>;
 
 /// The script's commands as a function of `d`. The learner's scripts read
@@ -337,7 +337,7 @@ impl Replay {
         let target_index = |t: usize| {
             lib.targets
                 .get(t)
-                .and_then(|x| TARGETS.iter().position(|n| *n == x.name))
+                .and_then(|x| Target::from_name(&x.name).map(Target::index))
         };
         let mut interp = Interpreter::new(program.clone());
         let mut world = SimpleWorld {
@@ -454,7 +454,7 @@ mod tests {
                         (
                             c.motor,
                             c.target.and_then(|t| {
-                                TARGETS.iter().position(|n| *n == lib.targets[t].name)
+                                Target::from_name(&lib.targets[t].name).map(Target::index)
                             }),
                         )
                     })

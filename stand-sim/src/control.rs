@@ -1,6 +1,7 @@
 //! Typed motor commands, one per resource (the paper's table "Motor Primitive
 //! descriptions"), and the controller that turns each primitive into a
-//! [`Setpoint`] for the body.
+//! [`Setpoint`] for the body. Resources, primitives and targets, and their
+//! names, are the Pepper vocabulary's ([`lrpd_core::vocabulary`]).
 //!
 //! | resource | primitive | controller |
 //! |---|---|---|
@@ -27,36 +28,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::body::{wrap_angle, BodyParams, BodyState, Setpoint};
 
-/// What a targeted primitive aims at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Target {
-    /// The visitor (a person).
-    Visitor,
-    /// The stand.
-    Stand,
-    /// The fixed point in front of the stand.
-    Intercept,
-}
-
-impl Target {
-    /// Every target, in canonical order.
-    pub const ALL: [Target; 3] = [Target::Visitor, Target::Stand, Target::Intercept];
-
-    /// Canonical name: `visitor`, `stand` or `intercept`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Target::Visitor => "visitor",
-            Target::Stand => "stand",
-            Target::Intercept => "intercept",
-        }
-    }
-
-    /// The target with this canonical name.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|t| t.name() == name)
-    }
-}
+/// The Pepper vocabulary: resources, primitives, targets and their names.
+/// The command enums below carry the controller's meaning;
+/// [`MotorCommands::label`] and [`MotorCommands::set`] map them to and from it.
+pub use lrpd_core::vocabulary::{Primitive, Resource, Target};
 
 /// Wheels-rotation command.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -111,47 +86,12 @@ pub struct MotorCommands {
     pub arm: Option<Arm>,
 }
 
-/// The four resources, each driven by at most one primitive at a time.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Resource {
-    /// The base's rotation.
-    WheelsRotation,
-    /// The base's translation (holonomic: independent of rotation).
-    WheelsTranslation,
-    /// The head's yaw.
-    Head,
-    /// The left arm.
-    Arm,
-}
-
-impl Resource {
-    /// Every resource, in canonical order (the order of label rows).
-    pub const ALL: [Resource; 4] = [
-        Resource::WheelsRotation,
-        Resource::WheelsTranslation,
-        Resource::Head,
-        Resource::Arm,
-    ];
-
-    /// Canonical name: `wheels_rotation`, `wheels_translation`, `head`, `arm`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Resource::WheelsRotation => "wheels_rotation",
-            Resource::WheelsTranslation => "wheels_translation",
-            Resource::Head => "head",
-            Resource::Arm => "arm",
-        }
-    }
-}
-
 /// The ground-truth label of one resource: a primitive and, for targeted
 /// primitives, its target.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Label {
-    /// Canonical primitive name (`turn_toward`, `turn_stop`, `go_toward`,
-    /// `go_stop`, `look_at`, `point_toward`, `waving`, `arm_freeze`).
-    pub primitive: &'static str,
+    /// The primitive.
+    pub primitive: Primitive,
     /// The target, for the four targeted primitives.
     pub target: Option<Target>,
 }
@@ -160,8 +100,8 @@ impl fmt::Display for Label {
     /// `primitive target` (e.g. `turn_toward visitor`) or `primitive`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.target {
-            Some(t) => write!(f, "{} {}", self.primitive, t.name()),
-            None => f.write_str(self.primitive),
+            Some(t) => write!(f, "{} {}", self.primitive.name(), t.name()),
+            None => f.write_str(self.primitive.name()),
         }
     }
 }
@@ -180,22 +120,41 @@ impl MotorCommands {
         let l = |primitive, target| Some(Label { primitive, target });
         match resource {
             Resource::WheelsRotation => match self.rotation? {
-                Rotation::TurnToward(t) => l("turn_toward", Some(t)),
-                Rotation::TurnStop => l("turn_stop", None),
+                Rotation::TurnToward(t) => l(Primitive::TurnToward, Some(t)),
+                Rotation::TurnStop => l(Primitive::TurnStop, None),
             },
             Resource::WheelsTranslation => match self.translation? {
-                Translation::GoToward(t) => l("go_toward", Some(t)),
-                Translation::GoStop => l("go_stop", None),
+                Translation::GoToward(t) => l(Primitive::GoToward, Some(t)),
+                Translation::GoStop => l(Primitive::GoStop, None),
             },
             Resource::Head => match self.head? {
-                Head::LookAt(t) => l("look_at", Some(t)),
+                Head::LookAt(t) => l(Primitive::LookAt, Some(t)),
             },
             Resource::Arm => match self.arm? {
-                Arm::PointToward(t) => l("point_toward", Some(t)),
-                Arm::Waving => l("waving", None),
-                Arm::ArmFreeze => l("arm_freeze", None),
+                Arm::PointToward(t) => l(Primitive::PointToward, Some(t)),
+                Arm::Waving => l(Primitive::Waving, None),
+                Arm::ArmFreeze => l(Primitive::ArmFreeze, None),
             },
         }
+    }
+
+    /// Sets the command of `primitive`'s resource to `primitive` (toward
+    /// `target` when it is targeted; an untargeted one ignores `target`);
+    /// returns false, changing nothing, for a targeted primitive without a
+    /// target. The inverse of [`MotorCommands::label`].
+    pub fn set(&mut self, primitive: Primitive, target: Option<Target>) -> bool {
+        match (primitive, target) {
+            (Primitive::TurnToward, Some(t)) => self.rotation = Some(Rotation::TurnToward(t)),
+            (Primitive::TurnStop, _) => self.rotation = Some(Rotation::TurnStop),
+            (Primitive::GoToward, Some(t)) => self.translation = Some(Translation::GoToward(t)),
+            (Primitive::GoStop, _) => self.translation = Some(Translation::GoStop),
+            (Primitive::LookAt, Some(t)) => self.head = Some(Head::LookAt(t)),
+            (Primitive::PointToward, Some(t)) => self.arm = Some(Arm::PointToward(t)),
+            (Primitive::Waving, _) => self.arm = Some(Arm::Waving),
+            (Primitive::ArmFreeze, _) => self.arm = Some(Arm::ArmFreeze),
+            (_, None) => return false,
+        }
+        true
     }
 
     /// The labels of all resources, in [`Resource::ALL`] order.
@@ -406,6 +365,23 @@ mod tests {
 
     fn bearing(from: Point2<f64>, to: Point2<f64>) -> f64 {
         (to.y - from.y).atan2(to.x - from.x)
+    }
+
+    /// `set` and `label` are inverse, for every primitive on its own resource.
+    #[test]
+    fn set_is_the_inverse_of_label() {
+        for p in Primitive::ALL {
+            let target = p.targeted().then_some(Target::Stand);
+            let mut c = MotorCommands::FREE;
+            assert!(c.set(p, target), "{p:?}");
+            let want = Label {
+                primitive: p,
+                target,
+            };
+            assert_eq!(c.label(p.resource()), Some(want));
+            assert_eq!(c.labels().iter().flatten().count(), 1);
+            assert_eq!(MotorCommands::default().set(p, None), !p.targeted());
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! reference interpreter, or from a compiled module through the same
 //! canonical names) turned into [`MotorCommands`] for the Pepper body.
 
-use crate::control::{Arm, Head, MotorCommands, Rotation, Target, Translation};
+use crate::control::{MotorCommands, Primitive, Target};
 use crate::sim::{Observation, Policy};
 use playful::trace::Recorder;
 use playful::Program;
@@ -21,32 +21,10 @@ pub enum DriveError {
     },
 }
 
-/// The simulator's name for a target.
-pub fn target_by_name(name: &str) -> Option<Target> {
-    match name {
-        "visitor" => Some(Target::Visitor),
-        "stand" => Some(Target::Stand),
-        "intercept" => Some(Target::Intercept),
-        _ => None,
-    }
-}
-
 /// Fills `out` with the command of `resource` given as canonical primitive
 /// and target names; returns false for a combination the body lacks.
 pub fn apply(out: &mut MotorCommands, primitive: &str, target: Option<&str>) -> bool {
-    let t = target.and_then(target_by_name);
-    match (primitive, t) {
-        ("turn_toward", Some(t)) => out.rotation = Some(Rotation::TurnToward(t)),
-        ("turn_stop", _) => out.rotation = Some(Rotation::TurnStop),
-        ("go_toward", Some(t)) => out.translation = Some(Translation::GoToward(t)),
-        ("go_stop", _) => out.translation = Some(Translation::GoStop),
-        ("look_at", Some(t)) => out.head = Some(Head::LookAt(t)),
-        ("point_toward", Some(t)) => out.arm = Some(Arm::PointToward(t)),
-        ("waving", _) => out.arm = Some(Arm::Waving),
-        ("arm_freeze", _) => out.arm = Some(Arm::ArmFreeze),
-        _ => return false,
-    }
-    true
+    Primitive::from_name(primitive).is_some_and(|p| out.set(p, target.and_then(Target::from_name)))
 }
 
 /// Converts one interpreter step into motor commands.
@@ -85,8 +63,7 @@ impl ScriptPolicy {
     pub fn new(program: Program) -> Result<ScriptPolicy, DriveError> {
         let lib = &program.library;
         for m in &lib.motors {
-            let mut probe = MotorCommands::default();
-            if !apply(&mut probe, &m.name, Some("visitor")) {
+            if Primitive::from_name(&m.name).is_none() {
                 return Err(DriveError::Unsupported {
                     kind: "primitive",
                     name: m.name.clone(),
@@ -94,7 +71,7 @@ impl ScriptPolicy {
             }
         }
         for t in &lib.targets {
-            if target_by_name(&t.name).is_none() {
+            if Target::from_name(&t.name).is_none() {
                 return Err(DriveError::Unsupported {
                     kind: "target",
                     name: t.name.clone(),

@@ -7,7 +7,8 @@
 //! * [`visitor`]: the three scripted visitor behaviors.
 //! * [`track`], [`eth_ucy`]: recorded visitor tracks (CSV, ETH/UCY files).
 //! * [`body`]: holonomic base, head and left arm with their limits.
-//! * [`control`]: typed motor commands and one controller per primitive.
+//! * [`control`]: typed motor commands and one controller per primitive
+//!   (resources, primitives and targets from [`lrpd_core::vocabulary`]).
 //! * [`human`]: the ideal human demonstrator's reaction delay and imperfect control.
 //! * [`person`]: the realistic human demonstrator (perception, per-switch
 //!   reactions, human walking, turning, gaze, arm and gait).
@@ -60,7 +61,7 @@ pub mod world;
 
 pub use body::{wrap_angle, BodyParams, BodyState, Pose, Setpoint};
 pub use control::{
-    Arm, Head, Label, MotorCommands, Resource, Rotation, Target, Targets, Translation,
+    Arm, Head, Label, MotorCommands, Primitive, Resource, Rotation, Target, Targets, Translation,
 };
 pub use error::{ConfigError, OutputError, PlotError, TrackError};
 pub use human::{HumanModel, Imperfection};

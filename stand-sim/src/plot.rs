@@ -30,7 +30,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::body::Pose;
-use crate::control::{Resource, Target};
+use crate::control::{Primitive, Resource, Target};
 use crate::error::PlotError;
 use crate::sim::Trajectory;
 use crate::world::WorldConfig;
@@ -135,19 +135,19 @@ fn label_color(label: &str, fallback_index: usize) -> RGBColor {
             Target::Stand => (31, 119, 180),
             Target::Intercept => (44, 160, 44),
         };
-        let amount = match primitive {
-            "turn_toward" => 0.0,
-            "look_at" => -0.35,
-            "go_toward" => 0.3,
-            "point_toward" => 0.55,
+        let amount = match Primitive::from_name(primitive) {
+            Some(Primitive::TurnToward) => 0.0,
+            Some(Primitive::LookAt) => -0.35,
+            Some(Primitive::GoToward) => 0.3,
+            Some(Primitive::PointToward) => 0.55,
             _ => -0.6,
         };
         return shade(base, amount);
     }
-    match primitive {
-        "waving" => RGBColor(148, 103, 189),
-        "arm_freeze" => RGBColor(170, 170, 170),
-        "turn_stop" | "go_stop" => RGBColor(90, 90, 90),
+    match Primitive::from_name(primitive) {
+        Some(Primitive::Waving) => RGBColor(148, 103, 189),
+        Some(Primitive::ArmFreeze) => RGBColor(170, 170, 170),
+        Some(Primitive::TurnStop | Primitive::GoStop) => RGBColor(90, 90, 90),
         _ => {
             const PALETTE: [(u8, u8, u8); 6] = [
                 (255, 127, 14),

@@ -263,7 +263,7 @@ impl Recording {
                 .get(row.frame)
                 .map_or(0.0, |f| f.t);
             let (primitive, target) = match row.label {
-                Some(l) => (l.primitive, l.target.map_or("", |t| t.name())),
+                Some(l) => (l.primitive.name(), l.target.map_or("", |t| t.name())),
                 None => ("", ""),
             };
             out.push_str(&format!(
