@@ -54,6 +54,10 @@ pub struct InverseParams {
     /// Residual of `go_toward` on arrival on top of standing still, so that
     /// standing still is `go_stop` unless the demonstrator just walked there.
     pub arrival_penalty: f64,
+    /// Distance from a person within which a walker toward another target
+    /// waits, m (people keep ~0.5 m clearance from a person's centre and
+    /// do not walk through them).
+    pub blocked_clearance: f64,
     /// Extra arrival band where the last walk went toward the target, m
     /// (a sloppy stop: people stop up to ~0.3 m short of where they usually do).
     pub sloppy_stop: f64,
@@ -145,6 +149,7 @@ impl Default for InverseParams {
             transient_accel: 0.3,
             walk_transient_residual: 1.0,
             sloppy_stop: 0.3,
+            blocked_clearance: 0.6,
             turn_deadband: 0.2,
             sigma_pause: 0.6,
             running_ahead: 0.1,
@@ -328,7 +333,15 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         return standing.min(walking);
     }
     let short = (p.approach_speed - along).max(0.0);
-    let steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
+    let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
+    let person = Target::Visitor.index();
+    if t != person && f.distance(person) <= p.blocked_clearance {
+        // Someone within arm's reach: a walker toward T waits (people do
+        // not walk through a person; a robot's safety stop holds too).
+        let waiting = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
+            + p.arrival_penalty * p.arrival_penalty;
+        steady = steady.min(waiting);
+    }
     if f.acceleration.norm_squared() < p.transient_accel * p.transient_accel {
         return steady;
     }
@@ -613,6 +626,26 @@ mod tests {
             ..still(t)
         });
         assert!(r(Primitive::TurnToward, Some(0), &away) > 3.0);
+    }
+
+    #[test]
+    fn a_walker_waits_for_a_person_in_the_way() {
+        // Standing still 2.7 m from the stand: not going toward it, unless
+        // the visitor stands within arm's reach (then the walk waits).
+        let apart = mid(|t| Frame {
+            body: Point2::new(2.0, 1.5),
+            ..still(t)
+        });
+        assert!(r(Primitive::GoToward, Some(1), &apart) > 2.0);
+        let blocked = mid(|t| Frame {
+            body: Point2::new(2.0, 1.5),
+            visitor: Point2::new(2.4, 1.7),
+            ..still(t)
+        });
+        let waiting = r(Primitive::GoToward, Some(1), &blocked);
+        assert!(waiting < 1.0, "{waiting}");
+        // Still costlier than the stop itself (the arrival penalty).
+        assert!(waiting > r(Primitive::GoStop, None, &blocked));
     }
 
     #[test]
