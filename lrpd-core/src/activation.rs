@@ -122,6 +122,10 @@ pub fn associations(library: &Library) -> Result<Vec<Vec<(usize, Association)>>,
 /// Frames per block when a demonstration is processed block by block.
 pub const BLOCK_FRAMES: usize = 4096;
 
+/// Frames per sub-block whose emission rows are computed and decoded
+/// together (their features, ~300 bytes a frame, fit the L1 cache).
+const SUB_BLOCK_FRAMES: usize = 64;
+
 /// What [`detect_demo`] returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Detected {
@@ -249,18 +253,23 @@ fn detect_from(
     for start in (0..n).step_by(BLOCK_FRAMES) {
         let block = source.range(start, start + BLOCK_FRAMES);
         each_block(block);
-        for (r, (((states, stream), mask), reject)) in assoc
-            .iter()
-            .zip(&mut streams)
-            .zip(&mut masks)
-            .zip(&mut rejected)
-            .enumerate()
-        {
-            if let Some(stream) = stream {
-                emission_rows(states, block, params, idle, &mut rows);
-                let k = states.len() + 1;
-                alias_masks(&rows, k, stops[r], mask, reject, &mut fallback[r]);
-                stream.push(&rows).map_err(decode)?;
+        // Every resource's rows a few frames at a time, so that the
+        // frames' features stay in the L1 cache while each association's
+        // model reads them (the same rows, in the same order).
+        for sub in block.chunks(SUB_BLOCK_FRAMES) {
+            for (r, (((states, stream), mask), reject)) in assoc
+                .iter()
+                .zip(&mut streams)
+                .zip(&mut masks)
+                .zip(&mut rejected)
+                .enumerate()
+            {
+                if let Some(stream) = stream {
+                    emission_rows(states, sub, params, idle, &mut rows);
+                    let k = states.len() + 1;
+                    alias_masks(&rows, k, stops[r], mask, reject, &mut fallback[r]);
+                    stream.push(&rows).map_err(decode)?;
+                }
             }
         }
     }
@@ -389,61 +398,109 @@ fn alias_masks(
     rejected: &mut Vec<u32>,
     fallback: &mut Vec<u8>,
 ) {
-    for row in rows.chunks_exact(k) {
-        let idle = row[k - 1];
-        let mut best = idle;
-        let (mut best_assoc, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
-        for (j, &x) in row[..k - 1].iter().enumerate() {
-            best = best.max(x);
-            if x > best_assoc {
-                best_assoc = x;
-                best_j = j.min(usize::from(NO_FALLBACK)) as u8;
+    let frames = rows.len() / k.max(1);
+    out.reserve(frames);
+    rejected.reserve(frames);
+    fallback.reserve(frames);
+    // A resource's handful of states: the row in registers (the same
+    // comparisons as the general loop, fused into one pass).
+    macro_rules! small {
+        ($($n:literal)*) => {
+            match k {
+                $($n => {
+                    for row in rows.as_chunks::<$n>().0 {
+                        let (m, r, f) = alias_row(row, stops);
+                        out.push(m);
+                        rejected.push(r);
+                        fallback.push(f);
+                    }
+                    return;
+                })*
+                _ => {}
             }
-        }
-        let (mut m, mut r) = (0u32, 0u32);
-        for (j, &x) in row[..k - 1].iter().enumerate().take(32) {
-            if x >= best - ALIAS_NATS {
-                m |= 1 << j;
-            }
-            if x < best - REJECT_NATS {
-                r |= 1 << j;
-            }
-        }
-        // Idle (no statement) is rejected where an association explains
-        // the frame clearly better than the idle state does, and where the
-        // resource moves (a stop state rejected) with an association close
-        // enough to stand in for idle (moving is not being left free).
-        let idle_bit = if k <= 32 { 1u32 << (k - 1) } else { 0 };
-        let moving = r & stops != 0;
-        let f = if moving && best_assoc >= idle - FALLBACK_NATS {
-            r |= idle_bit;
-            best_j
-        } else {
-            NO_FALLBACK
         };
-        if idle < best - IDLE_REJECT_NATS {
-            r |= idle_bit;
-        }
+    }
+    small!(2 3 4 5 6 7 8 9);
+    for row in rows.chunks_exact(k) {
+        let (m, r, f) = alias_row(row, stops);
         out.push(m);
         rejected.push(r);
         fallback.push(f);
     }
 }
 
+/// [`alias_masks`] of one row (the last entry idle): the alias mask, the
+/// rejected states and the fallback.
+#[inline(always)]
+fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
+    let Some((&idle, assoc)) = row.split_last() else {
+        return (0, 0, NO_FALLBACK);
+    };
+    // The best association (the first of equals) and the best state. A
+    // NaN never wins either comparison, as it never wins `f64::max`, and
+    // the sign of a zero best does not matter below (only `best - c` with
+    // c > 0 is read).
+    let (mut best_assoc, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
+    for (j, &x) in assoc.iter().enumerate() {
+        if x > best_assoc {
+            best_assoc = x;
+            best_j = j.min(usize::from(NO_FALLBACK)) as u8;
+        }
+    }
+    let best = if best_assoc > idle { best_assoc } else { idle };
+    let (alias, reject) = (best - ALIAS_NATS, best - REJECT_NATS);
+    let (mut m, mut r) = (0u32, 0u32);
+    for (j, &x) in assoc.iter().enumerate().take(32) {
+        m |= u32::from(x >= alias) << j;
+        r |= u32::from(x < reject) << j;
+    }
+    // Idle (no statement) is rejected where an association explains
+    // the frame clearly better than the idle state does, and where the
+    // resource moves (a stop state rejected) with an association close
+    // enough to stand in for idle (moving is not being left free).
+    let k = row.len();
+    let idle_bit = if k <= 32 { 1u32 << (k - 1) } else { 0 };
+    let moving = r & stops != 0;
+    let f = if moving && best_assoc >= idle - FALLBACK_NATS {
+        r |= idle_bit;
+        best_j
+    } else {
+        NO_FALLBACK
+    };
+    if idle < best - IDLE_REJECT_NATS {
+        r |= idle_bit;
+    }
+    (m, r, f)
+}
+
 /// The `[start, end)` frame ranges of the segments of `path` shorter than
 /// `min_frames`.
 fn short_segments(path: &[usize], min_frames: usize) -> Vec<(usize, usize)> {
-    let mut out = Vec::new();
+    runs(path).filter(|(a, b)| b - a < min_frames).collect()
+}
+
+/// The `[start, end)` frame ranges of the constant runs of `path` (its
+/// segments), in order.
+pub(crate) fn runs(path: &[usize]) -> impl Iterator<Item = (usize, usize)> + '_ {
     let mut start = 0;
-    for i in 1..=path.len() {
-        if i == path.len() || path[i] != path[start] {
-            if i - start < min_frames {
-                out.push((start, i));
+    std::iter::from_fn(move || {
+        let &label = path.get(start)?;
+        let mut end = start + 1;
+        // Eight frames at a time while they all hold the label (branch-free
+        // within the eight, so it vectorizes): segments are long.
+        while let Some(chunk) = path.get(end..end + 8) {
+            if chunk.iter().fold(0, |acc, &s| acc | (s ^ label)) != 0 {
+                break;
             }
-            start = i;
+            end += 8;
         }
-    }
-    out
+        while path.get(end) == Some(&label) {
+            end += 1;
+        }
+        let run = (start, end);
+        start = end;
+        Some(run)
+    })
 }
 
 /// Emission rows of some frame ranges (ascending, disjoint).
@@ -517,14 +574,7 @@ pub fn merge_short_segments_with<'r>(
         return;
     }
     // Segments as (start, end exclusive, label).
-    let mut segs: Vec<(usize, usize, usize)> = Vec::new();
-    let mut start = 0;
-    for i in 1..=path.len() {
-        if i == path.len() || path[i] != path[start] {
-            segs.push((start, i, path[start]));
-            start = i;
-        }
-    }
+    let mut segs: Vec<(usize, usize, usize)> = runs(path).map(|(a, b)| (a, b, path[a])).collect();
     let loss_of = |a: usize, b: usize, from: usize, to: usize| -> f64 {
         (a..b)
             .map(|t| {

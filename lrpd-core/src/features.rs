@@ -192,6 +192,13 @@ pub struct FeatureScratch {
     /// it with its target bit.
     walk: Option<(usize, Option<(usize, u8)>)>,
     vel: Vec<Vector2<f64>>,
+    /// Per frame from the recording's first, the target bit its walk aims
+    /// at (0: none), as far as blocks were computed in order: a later range
+    /// (the detection's clean-up) reads its walk memory from here instead
+    /// of recomputing up to [`WALK_MEMORY_S`] of velocities. Tagged with the
+    /// recording (its first frame's address and length).
+    aims: Vec<u8>,
+    aims_of: (usize, usize),
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -233,7 +240,14 @@ pub fn compute_range_into(
         next_event,
         walk,
         vel,
+        aims,
+        aims_of,
     } = scratch;
+    let this = (frames.as_ptr() as usize, n);
+    if *aims_of != this {
+        aims.clear();
+        *aims_of = this;
+    }
     let velocity_of = |i: usize| -> Vector2<f64> {
         let a = i.saturating_sub(half);
         let b = (i + half).min(n - 1);
@@ -267,6 +281,9 @@ pub fn compute_range_into(
     // previous block, or found by scanning the memory window.
     let mut last_aim = match *walk {
         Some((next, last)) if next == start => last,
+        _ if start <= aims.len() => (start.saturating_sub(memory)..start)
+            .rev()
+            .find_map(|j| (aims[j] != 0).then(|| (j, aims[j]))),
         _ => (start.saturating_sub(memory)..start)
             .rev()
             .find_map(|j| aimed(j).map(|bit| (j, bit))),
@@ -296,8 +313,12 @@ pub fn compute_range_into(
         } else {
             Vector2::zeros()
         };
-        if let Some(bit) = aimed_at(i, velocity) {
+        let aim = aimed_at(i, velocity);
+        if let Some(bit) = aim {
             last_aim = Some((i, bit));
+        }
+        if i == aims.len() {
+            aims.push(aim.unwrap_or(0));
         }
         let walked_toward = match last_aim {
             Some((j, bit)) if i - j <= memory => bit,

@@ -11,6 +11,11 @@ pub const MAX_STATES: usize = u32::MAX as usize;
 
 /// Checks a slice of log-probabilities: no NaN and no +∞.
 pub(crate) fn check_log_probs(what: &'static str, values: &[f64]) -> Result<(), HmmError> {
+    // The common case, all valid, in one branch-free pass (NaN and +∞ are
+    // exactly the values not below +∞).
+    if values.iter().fold(true, |ok, v| ok & (*v < f64::INFINITY)) {
+        return Ok(());
+    }
     match values
         .iter()
         .position(|v| v.is_nan() || *v == f64::INFINITY)
