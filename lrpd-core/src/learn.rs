@@ -273,18 +273,31 @@ fn clear_targets(ra: &ResourceActivations) -> Vec<u8> {
     let bits: Vec<u8> = (0..ra.states.len().min(32))
         .map(|s| target_bit(ra, s))
         .collect();
+    let rivals_of = |mask: u32| {
+        let mut rivals = 0u8;
+        let mut m = mask;
+        while m != 0 {
+            let j = m.trailing_zeros() as usize;
+            rivals |= bits.get(j).copied().unwrap_or(0);
+            m &= m - 1;
+        }
+        rivals
+    };
+    // The rivals of every mask of a resource's handful of states, once.
+    let table: Vec<u8> = if bits.len() <= 8 {
+        (0..1u32 << bits.len()).map(rivals_of).collect()
+    } else {
+        Vec::new()
+    };
     ra.path
         .iter()
         .zip(&ra.masks)
         .map(|(&s, &mask)| {
             let bit = bits.get(s).copied().unwrap_or(0);
-            let mut rivals = 0u8;
-            let mut m = mask;
-            while m != 0 {
-                let j = m.trailing_zeros() as usize;
-                rivals |= bits.get(j).copied().unwrap_or(0);
-                m &= m - 1;
-            }
+            let rivals = match table.get(mask as usize) {
+                Some(&r) => r,
+                None => rivals_of(mask),
+            };
             if rivals & !bit == 0 {
                 bit
             } else {
@@ -303,15 +316,12 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let clear: Vec<Vec<u8>> = p.acts.iter().map(clear_targets).collect();
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
-        let others: Vec<u8> = (0..n)
-            .map(|t| {
-                clear
-                    .iter()
-                    .enumerate()
-                    .filter(|(o, _)| *o != r)
-                    .fold(0u8, |acc, (_, c)| acc | c[t])
-            })
-            .collect();
+        let mut others = vec![0u8; n];
+        for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
+            for (x, y) in others.iter_mut().zip(c) {
+                *x |= y;
+            }
+        }
         let ev = Evidence {
             path: &ra.path,
             masks: &ra.masks,
@@ -385,9 +395,9 @@ fn finish(
     let mut flat = Vec::new();
     for (ra, domains) in p.acts.iter().zip(evaluated.domains.iter().cloned()) {
         let mut counts = vec![0usize; ra.states.len() + 1];
-        for &s in &ra.path {
-            if let Some(c) = counts.get_mut(s) {
-                *c += 1;
+        for (a, b) in activation::runs(&ra.path) {
+            if let Some(c) = counts.get_mut(ra.path[a]) {
+                *c += b - a;
             }
         }
         for (si, ((motor, assoc), domain)) in ra.states.iter().zip(domains).enumerate() {

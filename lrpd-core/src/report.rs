@@ -210,10 +210,11 @@ pub fn build(
     // Replay the script on the demonstration's d: per frame, the command
     // of each resource as (motor, target index into TARGETS).
     let replay = Replay::new(program, ds);
+    let mut hint = 0;
     let cells: Vec<usize> = ds
         .iter()
         .enumerate()
-        .map(|(i, &d)| replay.cell(i, d))
+        .map(|(i, &d)| replay.cell_near(i, d, &mut hint))
         .collect();
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
@@ -222,35 +223,55 @@ pub fn build(
         let mut names: Vec<String> = ra.states.iter().map(|(m, a)| label(*m, a.target)).collect();
         names.push(IDLE.to_string());
         let mut segments = Vec::new();
-        let mut start = 0;
-        for i in 1..=ra.path.len() {
-            if i == ra.path.len() || ra.path[i] != ra.path[start] {
-                let end = i - 1;
-                segments.push(Segment {
-                    start,
-                    end,
-                    t: [ts[start], ts[end]],
-                    d: [ds[start], ds[end]],
-                    association: names.get(ra.path[start]).cloned().unwrap_or_default(),
-                });
-                start = i;
-            }
+        for (start, i) in crate::activation::runs(&ra.path) {
+            let end = i - 1;
+            segments.push(Segment {
+                start,
+                end,
+                t: [ts[start], ts[end]],
+                d: [ds[start], ds[end]],
+                association: names.get(ra.path[start]).cloned().unwrap_or_default(),
+            });
         }
-        let agree = ra
-            .path
-            .iter()
-            .zip(&cells)
-            .filter(|(s, cell)| {
-                let commanded = replay.at(**cell, ra.resource);
-                match commanded {
-                    Some((m, t)) => ra
-                        .states
-                        .get(**s)
-                        .is_some_and(|(sm, a)| *sm == m && a.target == t),
-                    None => **s == ra.states.len(),
-                }
-            })
-            .count();
+        let agrees = |s: usize, cell: usize| {
+            let commanded = replay.at(cell, ra.resource);
+            match commanded {
+                Some((m, t)) => ra
+                    .states
+                    .get(s)
+                    .is_some_and(|(sm, a)| *sm == m && a.target == t),
+                None => s == ra.states.len(),
+            }
+        };
+        // Few cells (a piecewise replay): whether each state agrees with
+        // each cell's command, once.
+        let width = ra.states.len() + 1;
+        let table: Vec<bool> = match replay.cells() {
+            Some(c) if c.saturating_mul(width) <= 1 << 16 => (0..c)
+                .flat_map(|cell| (0..width).map(move |s| (s, cell)))
+                .map(|(s, cell)| agrees(s, cell))
+                .collect(),
+            _ => Vec::new(),
+        };
+        let agree = if table.is_empty() {
+            ra.path
+                .iter()
+                .zip(&cells)
+                .filter(|(s, cell)| agrees(**s, **cell))
+                .count()
+        } else {
+            ra.path
+                .iter()
+                .zip(&cells)
+                .filter(|(&s, &cell)| {
+                    if s < width {
+                        table[cell * width + s]
+                    } else {
+                        agrees(s, cell)
+                    }
+                })
+                .count()
+        };
         agree_total += agree;
         count_total += ra.path.len();
         resources.push(ResourceReport {
@@ -397,6 +418,45 @@ impl Replay {
                 }
             }
             Replay::Frames(_) => frame,
+        }
+    }
+
+    /// [`Replay::cell`], first trying the bound interval `*hint` held the
+    /// previous frame's `d` in (`d` changes little from frame to frame),
+    /// then updating it.
+    fn cell_near(&self, frame: usize, d: f64, hint: &mut usize) -> usize {
+        if let Replay::Cells(bounds, _) = self {
+            if !d.is_nan() {
+                // The first bound not below `d`: `*hint` when `d` lies in
+                // (bounds[hint − 1], bounds[hint]], else a binary search.
+                let i = *hint;
+                let above = i
+                    .checked_sub(1)
+                    .is_none_or(|j| bounds.get(j).is_some_and(|b| *b < d));
+                let below = bounds
+                    .get(i)
+                    .is_none_or(|b| b.partial_cmp(&d) != Some(std::cmp::Ordering::Less));
+                let i = if i <= bounds.len() && above && below {
+                    i
+                } else {
+                    bounds.partition_point(|b| *b < d)
+                };
+                *hint = i;
+                return if bounds.get(i) == Some(&d) {
+                    2 * i + 1
+                } else {
+                    2 * i
+                };
+            }
+        }
+        self.cell(frame, d)
+    }
+
+    /// The number of cells of a piecewise replay (`None`: one per frame).
+    fn cells(&self) -> Option<usize> {
+        match self {
+            Replay::Cells(_, rows) => Some(rows.len()),
+            Replay::Frames(_) => None,
         }
     }
 

@@ -183,10 +183,14 @@ struct Binning {
     lo: f64,
     bins: usize,
     bin: f64,
+    /// The evidence holds the read frames only (see [`Strided`]): its
+    /// entry `i` is frame `i · stride`.
+    gathered: bool,
 }
 
 impl Binning {
-    /// `(frame, bin)` of every read frame with a finite delayed `d`.
+    /// `(index into the evidence, bin)` of every read frame with a finite
+    /// delayed `d` (the index is the frame unless the evidence is gathered).
     fn frames<'a>(
         &self,
         ev: &'a Evidence<'_>,
@@ -195,17 +199,64 @@ impl Binning {
         let b = *self;
         let mut next_start = 0;
         let mut start = 0;
-        (0..ev.path.len())
-            .step_by(b.stride.max(1))
-            .filter_map(move |t| {
-                while next_start < ev.starts.len() && ev.starts[next_start] <= t {
-                    start = ev.starts[next_start];
-                    next_start += 1;
-                }
-                let x = d[t.saturating_sub(b.shift).max(start)];
-                x.is_finite()
-                    .then(|| (t, (((x - b.lo) / b.bin) as usize).min(b.bins - 1)))
-            })
+        let (step, scale) = if b.gathered {
+            (1, b.stride.max(1))
+        } else {
+            (b.stride.max(1), 1)
+        };
+        (0..ev.path.len()).step_by(step).filter_map(move |i| {
+            let t = i * scale;
+            while next_start < ev.starts.len() && ev.starts[next_start] <= t {
+                start = ev.starts[next_start];
+                next_start += 1;
+            }
+            let x = d[t.saturating_sub(b.shift).max(start)];
+            x.is_finite()
+                .then(|| (i, (((x - b.lo) / b.bin) as usize).min(b.bins - 1)))
+        })
+    }
+}
+
+/// A resource's evidence at every `stride`-th frame only, contiguous: the
+/// delay search reads the same frames for every lag it tries, so they are
+/// gathered once instead of being fetched from all over the recording
+/// each time (only the delayed `d` differs between lags).
+struct Strided {
+    path: Vec<usize>,
+    masks: Vec<u32>,
+    rejected: Vec<u32>,
+    fallback: Vec<u8>,
+    others: Vec<u8>,
+}
+
+impl Strided {
+    fn new(ev: &Evidence<'_>, stride: usize) -> Strided {
+        fn gather<T: Copy>(v: &[T], n: usize, stride: usize) -> Vec<T> {
+            (0..n)
+                .step_by(stride.max(1))
+                .map_while(|t| v.get(t).copied())
+                .collect()
+        }
+        let n = ev.path.len();
+        Strided {
+            path: gather(ev.path, n, stride),
+            masks: gather(ev.masks, n, stride),
+            rejected: gather(ev.rejected, n, stride),
+            fallback: gather(ev.fallback, n, stride),
+            others: gather(ev.others, n, stride),
+        }
+    }
+
+    /// `ev` with these frames' evidence.
+    fn evidence<'a>(&'a self, ev: &Evidence<'a>) -> Evidence<'a> {
+        Evidence {
+            path: &self.path,
+            masks: &self.masks,
+            rejected: &self.rejected,
+            fallback: &self.fallback,
+            others: &self.others,
+            ..*ev
+        }
     }
 }
 
@@ -473,9 +524,17 @@ fn parsimonious(
 /// and turns it into a domain per association state.
 pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segmentation {
     let labels = ev.k + 1;
-    let finite = d.iter().filter(|x| x.is_finite());
-    let lo = finite.clone().fold(f64::INFINITY, |a, &b| a.min(b));
-    let hi = finite.fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+    // The finite range of `d` (a distance, never −0, so the comparisons
+    // give `f64::min` and `f64::max`'s values), in one branch-free pass.
+    let (lo, hi) = d
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, z), &b| {
+            let finite = b.is_finite();
+            (
+                if finite && b < a { b } else { a },
+                if finite && b > z { b } else { z },
+            )
+        });
     if !(lo.is_finite() && hi.is_finite()) || ev.path.is_empty() || dt.is_nan() || dt <= 0.0 {
         return Segmentation {
             delay_s: 0.0,
@@ -499,6 +558,8 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     };
     let allowed = vec![true; labels];
     let mut tried = vec![f64::NAN; steps + 1];
+    let strided = Strided::new(ev, stride);
+    let coarse = strided.evidence(ev);
     let mut try_lag = |i: usize| -> f64 {
         if tried[i].is_nan() {
             let lag = i as f64 * p.delay_step_s;
@@ -509,8 +570,9 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
                 lo,
                 bins,
                 bin,
+                gathered: true,
             };
-            let cost = bin_costs(ev, d, binning, dt, p);
+            let cost = bin_costs(&coarse, d, binning, dt, p);
             let (c, _) = best_labelling(&cost, labels, bins, width, p.switch_cost_s, &allowed);
             tried[i] = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
         }
@@ -540,6 +602,7 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
         lo,
         bins,
         bin,
+        gathered: false,
     };
     let cost = bin_costs(ev, d, binning, dt, p);
     let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
