@@ -344,13 +344,20 @@ pub fn compute_range_into(
         let mut distances = [0.0; 3];
         let mut shoulder_bearings = [0.0; 3];
 
+        // The frame's seven angles (bearings, shoulder bearings, arm
+        // azimuth) in one pass over lanes, which the compiler vectorizes.
+        let (mut ys, mut xs) = ([0.0; 8], [1.0; 8]);
         for (k, t) in targets.iter().enumerate() {
             let v = t - f.body;
-            bearings[k] = fast_atan2(v.y, v.x);
+            (ys[k], xs[k]) = (v.y, v.x);
             distances[k] = v.norm();
             let w = t - Point2::new(shoulder.x, shoulder.y);
-            shoulder_bearings[k] = fast_atan2(w.y, w.x);
+            (ys[3 + k], xs[3 + k]) = (w.y, w.x);
         }
+        (ys[6], xs[6]) = (arm.y, arm.x);
+        let angles = fast_atan2_lanes(ys, xs);
+        bearings.copy_from_slice(&angles[..3]);
+        shoulder_bearings.copy_from_slice(&angles[3..6]);
         out.push(FrameFeatures {
             t: f.t,
             d: f.d(),
@@ -368,7 +375,7 @@ pub fn compute_range_into(
             bearings,
             distances,
             shoulder_bearings,
-            arm_azimuth: fast_atan2(arm.y, arm.x),
+            arm_azimuth: angles[6],
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
             walked_toward,
             arm_velocity,
@@ -382,9 +389,14 @@ pub fn compute_range_into(
     pos.resize(m + 1, Vector3::zeros());
     pos_sq.clear();
     pos_sq.resize(m + 1, 0.0);
+    // The running sums in registers (the same additions as
+    // `pos[i] + r`, without a round trip through memory per frame).
+    let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
     for (i, r) in rel.iter().enumerate() {
-        pos[i + 1] = pos[i] + r;
-        pos_sq[i + 1] = pos_sq[i] + r.norm_squared();
+        sum += r;
+        sum_sq += r.norm_squared();
+        pos[i + 1] = sum;
+        pos_sq[i + 1] = sum_sq;
     }
     // Reversals of the sideways hand velocity: crossings of +h (from below)
     // and of −h (from above) are events; an event of the other sign than
@@ -464,7 +476,7 @@ pub fn compute_range_into(
 /// models' σ are a hundred times coarser.
 #[inline]
 pub fn fast_atan2(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, PI};
+    use std::f64::consts::PI;
     let (ax, ay) = (x.abs(), y.abs());
     let (num, den) = if ax >= ay { (ay, ax) } else { (ax, ay) };
     if den == 0.0 {
@@ -477,20 +489,50 @@ pub fn fast_atan2(y: f64, x: f64) -> f64 {
     if !(num.is_finite() && den.is_finite()) {
         return y.atan2(x);
     }
-    let z = num / den;
+    atan2_reduced(y, x, num / den, ay > ax)
+}
+
+/// The end of [`fast_atan2`] once the octant is reduced: `z` = the smaller
+/// of |x| and |y| over the larger, `steep` when |y| > |x|.
+#[inline(always)]
+fn atan2_reduced(y: f64, x: f64, z: f64, steep: bool) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
     let z2 = z * z;
     // atan(z) on [0, 1] (Abramowitz & Stegun 4.4.49), error <= 1e-5.
     let a = z
         * (0.999_866_0
             + z2 * (-0.330_299_5 + z2 * (0.180_141_0 + z2 * (-0.085_133_0 + z2 * 0.020_835_1))));
     let mut a = a;
-    if ay > ax {
+    if steep {
         a = FRAC_PI_2 - a;
     }
     if x < 0.0 {
         a = PI - a;
     }
     a.copysign(y)
+}
+
+/// [`fast_atan2`] of every lane, bit for bit: the common case branch-free
+/// over all lanes (so it vectorizes), and the lanes again one by one when
+/// one of them is a special case (a zero or non-finite operand).
+#[inline]
+pub fn fast_atan2_lanes<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut special = false;
+    for ((o, &y), &x) in out.iter_mut().zip(&y).zip(&x) {
+        let (ax, ay) = (x.abs(), y.abs());
+        let flat = ax >= ay;
+        let num = if flat { ay } else { ax };
+        let den = if flat { ax } else { ay };
+        special |= den == 0.0 || !(num.is_finite() && den.is_finite());
+        *o = atan2_reduced(y, x, num / den, ay > ax);
+    }
+    if special {
+        for ((o, &y), &x) in out.iter_mut().zip(&y).zip(&x) {
+            *o = fast_atan2(y, x);
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -549,6 +591,49 @@ mod tests {
         assert!(worst < 2e-5, "{worst}");
         assert_eq!(fast_atan2(0.0, -1.0), std::f64::consts::PI);
         assert_eq!(fast_atan2(0.0, 0.0), 0.0);
+    }
+
+    #[test]
+    fn fast_atan2_lanes_match_one_by_one() {
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.3,
+            -2.5,
+            1e-300,
+            7.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut pairs = Vec::new();
+        for &y in &values {
+            for &x in &values {
+                pairs.push((y, x));
+            }
+        }
+        for i in 0..2000 {
+            let a = i as f64 * 0.0137;
+            pairs.push(((3.0 * a).sin() * a, (1.7 * a).cos()));
+        }
+        for chunk in pairs.chunks(8) {
+            let (mut ys, mut xs) = ([0.0; 8], [1.0; 8]);
+            for (i, &(y, x)) in chunk.iter().enumerate() {
+                (ys[i], xs[i]) = (y, x);
+            }
+            let lanes = fast_atan2_lanes(ys, xs);
+            for i in 0..8 {
+                assert_eq!(
+                    lanes[i].to_bits(),
+                    fast_atan2(ys[i], xs[i]).to_bits(),
+                    "{} {}",
+                    ys[i],
+                    xs[i]
+                );
+            }
+        }
     }
 
     #[test]
