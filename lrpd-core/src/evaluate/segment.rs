@@ -876,6 +876,7 @@ mod tests {
             lo: 2.0,
             bins: 1,
             bin: 2.0,
+            gathered: false,
         };
         let p = SegmentParams::default();
         let cost = |decoded: usize, masks: u32| {
