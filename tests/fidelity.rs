@@ -387,7 +387,7 @@ fn tree_classifier_plugs_in() {
 /// recordings: mean frame accuracy over resources and scripts.
 #[test]
 fn activation_accuracy_uniform_vs_sticky() {
-    use lrpd_core::hmm::Transitions;
+    use lrpd_core::activation::Switching;
     let mut totals = [0.0f64; 2];
     let mut n = 0.0;
     for (path, seed) in [
@@ -400,8 +400,8 @@ fn activation_accuracy_uniform_vs_sticky() {
             scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
                 .expect("demonstration");
         for (i, transitions) in [
-            Transitions::Uniform,
-            Transitions::Sticky {
+            Switching::Uniform,
+            Switching::Sticky {
                 stay: lrpd_core::activation::DEFAULT_STAY,
             },
         ]

@@ -16,10 +16,10 @@
 //!   (`/dev/null`, a pipe: written through, never replaced). Directories,
 //!   block devices and sockets are refused.
 //!
-//! Standard output goes through [`print`]: a closed pipe (`codegen trace ...
+//! Standard output goes through [`print()`]: a closed pipe (`codegen trace ...
 //! | head`) ends the output quietly, any other write error (a full disk)
 //! is remembered and turns the exit status into 1 ([`stdout_error`]).
-//! Standard error goes through [`eprint`], which never panics.
+//! Standard error goes through [`eprint()`], which never panics.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -19,6 +19,38 @@ use playful::Library;
 /// The default self-transition probability of the sticky HMM.
 pub const DEFAULT_STAY: f64 = 0.998;
 
+/// The transitions of the learner's per-resource HMMs: the structured
+/// matrices the streaming decoder runs in O(T·K) memory-light passes (an
+/// arbitrary dense matrix, [`Transitions::Dense`], would need the O(T·K²)
+/// whole-recording decoder and is not offered).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Switching {
+    /// Every transition has probability 1/K (the paper's choice).
+    Uniform,
+    /// Self-transition probability `stay` (in [0, 1]); the rest spread
+    /// uniformly over the other states.
+    Sticky {
+        /// Probability of staying in the same state.
+        stay: f64,
+    },
+}
+
+impl Default for Switching {
+    /// Sticky, `stay` = [`DEFAULT_STAY`].
+    fn default() -> Self {
+        Switching::Sticky { stay: DEFAULT_STAY }
+    }
+}
+
+impl From<Switching> for Transitions {
+    fn from(s: Switching) -> Self {
+        match s {
+            Switching::Uniform => Transitions::Uniform,
+            Switching::Sticky { stay } => Transitions::Sticky { stay },
+        }
+    }
+}
+
 /// One resource's associations (the HMM states) and its decoded activations.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResourceActivations {
@@ -149,9 +181,10 @@ pub fn detect_demo(
     demo: &crate::demo::Demonstration,
     library: &Library,
     params: &InverseParams,
-    transitions: &Transitions,
+    switching: Switching,
     merge: &SegmentMerge,
 ) -> Result<Detected, ActivationError> {
+    let transitions = Transitions::from(switching);
     let n = demo.frames.len();
     let mut ts = Vec::with_capacity(n);
     let mut ds = Vec::with_capacity(n);
@@ -160,7 +193,7 @@ pub fn detect_demo(
         block: Vec::with_capacity(BLOCK_FRAMES),
         scratch: FeatureScratch::default(),
     };
-    let activations = detect_from(&mut source, library, params, transitions, merge, |block| {
+    let activations = detect_from(&mut source, library, params, &transitions, merge, |block| {
         ts.extend(block.iter().map(|f| f.t));
         ds.extend(block.iter().map(|f| f.d));
     })?;

@@ -6,7 +6,7 @@
 //!    associations ([`activation`]);
 //! 2. **evaluate**: per resource, when each association is active, as
 //!    intervals of `d` — by default the parsimonious segmentation of
-//!    [`segment`](crate::evaluate::segment), which also estimates the
+//!    [`segment`], which also estimates the
 //!    resource's reaction delay; or any [`Classifier`] with the constant
 //!    delay prior ([`learn_with`]);
 //! 3. **flat tree**: rounded to the printing grid and made disjoint per
@@ -19,12 +19,11 @@
 //! own, and the evaluations are learned from all their frames together, so
 //! that one demonstration's evidence resolves another's ambiguities.
 
-use crate::activation::{self, ActivationError, ResourceActivations, SegmentMerge, DEFAULT_STAY};
+use crate::activation::{self, ActivationError, ResourceActivations, SegmentMerge, Switching};
 use crate::demo::Demonstration;
 use crate::evaluate::segment::{self, Evidence, SegmentParams};
 use crate::evaluate::{Classifier, Domain, IntervalClassifier, Samples};
 use crate::factor::{self, FlatEntry};
-use crate::hmm::Transitions;
 use crate::inverse::InverseParams;
 use crate::report::{self, Report};
 use playful::ast::Script;
@@ -52,8 +51,10 @@ impl Default for Evaluator {
 pub struct LearnOptions {
     /// The inverse models' σ_i and thresholds.
     pub inverse: InverseParams,
-    /// HMM transitions (default: sticky, stay = [`DEFAULT_STAY`]).
-    pub transitions: Transitions,
+    /// HMM transitions (default: sticky, stay =
+    /// [`DEFAULT_STAY`](crate::activation::DEFAULT_STAY); only the
+    /// structured ones the streaming decoder runs).
+    pub transitions: Switching,
     /// How the evaluations are learned.
     pub evaluator: Evaluator,
     /// Δ: domains matching within this many metres are grouped (paper: 0.3).
@@ -78,7 +79,7 @@ impl Default for LearnOptions {
     fn default() -> Self {
         LearnOptions {
             inverse: InverseParams::default(),
-            transitions: Transitions::Sticky { stay: DEFAULT_STAY },
+            transitions: Switching::default(),
             evaluator: Evaluator::default(),
             tolerance: 0.3,
             grid: 0.1,
@@ -208,13 +209,8 @@ fn detect_all(
             },
             max_loss: options.merge_max_loss,
         };
-        let detected = activation::detect_demo(
-            demo,
-            library,
-            &options.inverse,
-            &options.transitions,
-            &merge,
-        )?;
+        let detected =
+            activation::detect_demo(demo, library, &options.inverse, options.transitions, &merge)?;
         match &mut pooled {
             None => {
                 pooled = Some(Pooled {

@@ -6,7 +6,7 @@
 //! executes the truth (one approach demonstration, or several pooled), the
 //! learner learns a script from the recordings, and the learned script is
 //! scored:
-//! * open loop over the demonstrated range of `d` ([`fidelity::open_loop`]):
+//! * open loop over the demonstrated range of `d` ([`fidelity::open_loop()`]):
 //!   structure, largest boundary error, per-resource agreement (its worst
 //!   resource is the case's *worst-resource open-loop agreement*);
 //! * closed loop in every run of [`Grid::runs`] (by default approach,

@@ -38,8 +38,8 @@ const MAX_RECORD: usize = 64 << 10;
 /// documentation). `size_hint` (the file's length, if known) sizes the
 /// frames once. C3D always gives `Ok(None)`.
 ///
-/// The demonstration's `source` is the file's, possibly empty: [`load`]
-/// (super::load) and [`load_streaming`] put the path there.
+/// The demonstration's `source` is the file's, possibly empty:
+/// [`load`](super::load) and [`load_streaming`] put the path there.
 pub fn read_fast<R: Read>(
     reader: R,
     format: Format,

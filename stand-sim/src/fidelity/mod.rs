@@ -7,7 +7,7 @@
 //! |---|---|---|
 //! | structure match | [`structure`] | same associations (resource, canonical primitive, target) and the same outermost branch uses (target and the associations below) |
 //! | boundary error | [`boundary`] | per shared association, the Hausdorff distance between the `d` values where each script switches it on or off over the sweep; the largest over the associations |
-//! | open-loop agreement | [`open_loop`] | per resource, the share of the sweep on which both command the same primitive and target, or both leave it free |
+//! | open-loop agreement | [`open_loop()`] | per resource, the share of the sweep on which both command the same primitive and target, or both leave it free |
 //! | behavior agreement | [`behavior`] | closed loop: the share of ticks on which the two Pepper robots are within 0.25 m, 30° heading, 30° gaze and 0.25 m hand; reproduced at ≥ 90 % |
 //! | command agreement | [`behavior`] | closed loop: per resource, the share of ticks with the same command or one that moves the robot identically |
 //!
@@ -138,7 +138,7 @@ pub struct Fidelity {
     pub strategy_reproduced: bool,
 }
 
-/// [`open_loop`] over `sweep` and [`closed_loop`] in every run of `runs`.
+/// [`open_loop()`] over `sweep` and [`closed_loop`] in every run of `runs`.
 pub fn fidelity(
     learned: &Program,
     truth: &Program,
