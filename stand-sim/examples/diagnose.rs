@@ -5,9 +5,20 @@
 //! ```text
 //! cargo run --release -p stand-sim --example diagnose -- SCRIPT.pf [realistic|ideal] [SEED]
 //! ```
+//!
+//! Environment:
+//! * `DIAGNOSE_VISITOR=approach|pass-by|return` (default approach);
+//! * `DIAGNOSE_SEGMENTS=RESOURCE`: that resource's decoded segments;
+//! * `DIAGNOSE_FRAMES=RESOURCE[:STEP]`: every STEP-th frame (default 10) of
+//!   that resource: time, `d`, body position and speed, distances to the
+//!   targets, the walk memory, every association's squared residual r²
+//!   (capped at 99.9), the label and the decoded association: what each
+//!   inverse model makes of the motion, frame by frame.
 
 use std::collections::BTreeMap;
 
+use lrpd_core::inverse::{residual_sq, Association, InverseParams};
+use lrpd_core::vocabulary::{Primitive, Resource, Target};
 use playful::Library;
 use stand_sim::scenario::{self, HumanKind};
 use stand_sim::visitor::Behavior;
@@ -27,7 +38,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let text = std::fs::read_to_string(path)?;
     let truth = playful::compile_str(path, &text, &Library::pepper())?;
     let world = WorldConfig::default();
-    let mut visitor = scenario::visitor_for(kind, Behavior::Approach, &world, seed)?;
+    let behavior = match std::env::var("DIAGNOSE_VISITOR").as_deref() {
+        Err(_) | Ok("approach") => Behavior::Approach,
+        Ok("pass-by") => Behavior::PassBy,
+        Ok("return") => Behavior::Return,
+        Ok(other) => {
+            return Err(format!("DIAGNOSE_VISITOR={other}: approach, pass-by or return").into())
+        }
+    };
+    let mut visitor = scenario::visitor_for(kind, behavior, &world, seed)?;
     let rec = scenario::demonstrate_as(kind, &truth, &world, &mut *visitor, None, seed)?;
     let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())?;
     for r in &learned.report.resources {
@@ -78,9 +97,85 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
     }
+    if let Ok(spec) = std::env::var("DIAGNOSE_FRAMES") {
+        frames(&rec, &learned, &spec)?;
+    }
     println!("{}", learned.text);
     for d in &learned.report.delays {
         println!("delay {}: {:.2} s", d.resource, d.delay_s);
+    }
+    Ok(())
+}
+
+/// The `DIAGNOSE_FRAMES` table of one resource.
+fn frames(
+    rec: &stand_sim::record::Recording,
+    learned: &lrpd_core::Learned,
+    spec: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (name, step) = spec.split_once(':').unwrap_or((spec, "10"));
+    let resource =
+        Resource::from_name(name).ok_or(format!("DIAGNOSE_FRAMES: no resource {name}"))?;
+    let step: usize = step.parse::<usize>()?.max(1);
+    let report = learned
+        .report
+        .resources
+        .iter()
+        .find(|r| r.resource == name)
+        .ok_or(format!("DIAGNOSE_FRAMES: {name} was not decoded"))?;
+    let features = lrpd_core::features::compute(&rec.demonstration);
+    let mut decoded = vec![String::new(); features.len()];
+    for s in &report.segments {
+        for d in decoded.iter_mut().take(s.end + 1).skip(s.start) {
+            *d = s.association.clone();
+        }
+    }
+    let labels: Vec<String> = rec
+        .labels
+        .iter()
+        .filter(|l| l.resource == resource)
+        .map(|l| l.label.map_or("free".to_string(), |l| l.to_string()))
+        .collect();
+    let associations: Vec<Association> = Primitive::ALL
+        .into_iter()
+        .filter(|p| p.resource() == resource)
+        .flat_map(|p| {
+            let targets: Vec<Option<usize>> = if p.targeted() {
+                Target::ALL.iter().map(|t| Some(t.index())).collect()
+            } else {
+                vec![None]
+            };
+            targets.into_iter().map(move |target| Association {
+                primitive: p,
+                target,
+            })
+        })
+        .collect();
+    let head: Vec<String> = associations
+        .iter()
+        .map(|a| a.label(a.primitive.name()))
+        .collect();
+    println!("{name}: r² of {}", head.join(" | "));
+    let params = InverseParams::default();
+    for (i, f) in features.iter().enumerate().step_by(step) {
+        let r2: String = associations
+            .iter()
+            .map(|a| format!(" {:5.1}", residual_sq(*a, f, &params).min(99.9)))
+            .collect();
+        println!(
+            "{:7.2} d {:5.2} body ({:5.2}, {:5.2}) v {:4.2} dist {:4.2} {:4.2} {:4.2} walked {} |{r2} | {:<22} {}",
+            f.t,
+            f.d,
+            f.body.x,
+            f.body.y,
+            f.velocity.norm(),
+            f.distances[0],
+            f.distances[1],
+            f.distances[2],
+            f.walked_toward,
+            labels.get(i).map_or("", String::as_str),
+            decoded[i]
+        );
     }
     Ok(())
 }
