@@ -149,25 +149,11 @@ fn write_c3d(path: &Path, rows: &[Row]) {
             lrpd_core::demo::StandMarkers::Fixed(_) => Vec::new(),
         })
         .collect();
-    let mut c3d = C3d::new();
-    for group in [
-        "POINT",
-        "ANALOG",
-        "EVENT",
-        "EVENT_CONTEXT",
-        "FORCE_PLATFORM",
-        "MANUFACTURER",
-        "SEG",
-    ] {
-        c3d.parameters.insert_group(group, String::new());
-    }
-    c3d.points.labels = labels.clone();
-    c3d.points.descriptions = labels.iter().map(|_| String::new()).collect();
-    c3d.points.units = ['m', 'm', ' ', ' '];
-    c3d.points.frame_rate = 100.0;
-    c3d.points.scale_factor = 1.0;
-    c3d.points.first_frame = 1;
-    c3d.points.last_frame = u16::try_from(rows.len()).expect("at most 65535 frames");
+    let mut c3d = lrpd_core::demo::empty_c3d(
+        &labels,
+        100.0,
+        u16::try_from(rows.len()).expect("at most 65535 frames"),
+    );
     let point = |p: Option<[f64; 3]>| match p {
         Some([x, y, z]) => {
             let mut m = MarkerPoint::new(

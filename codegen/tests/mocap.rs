@@ -301,26 +301,9 @@ fn two_subjects(path: &Path) {
         "Visitor:RFHD",
         "STAND",
     ];
-    let mut c3d = C3d::new();
-    for group in [
-        "POINT",
-        "ANALOG",
-        "EVENT",
-        "EVENT_CONTEXT",
-        "FORCE_PLATFORM",
-        "MANUFACTURER",
-        "SEG",
-    ] {
-        c3d.parameters.insert_group(group, String::new());
-    }
-    c3d.points.labels = labels.iter().map(|l| l.to_string()).collect();
-    c3d.points.descriptions = labels.iter().map(|_| String::new()).collect();
-    c3d.points.units = ['m', 'm', ' ', ' '];
-    c3d.points.frame_rate = 50.0;
-    c3d.points.scale_factor = 1.0;
-    c3d.points.first_frame = 1;
     let frames = 200u16;
-    c3d.points.last_frame = frames;
+    let names: Vec<String> = labels.iter().map(|l| l.to_string()).collect();
+    let mut c3d = lrpd_core::demo::empty_c3d(&names, 50.0, frames);
     for f in 0..frames {
         let t = f32::from(f) / 50.0;
         let x = 500.0 * t;

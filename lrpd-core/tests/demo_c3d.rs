@@ -13,29 +13,13 @@ type Sample = Option<[f32; 3]>;
 
 /// Writes a float-format C3D file with `labels` and `frames[f][marker]`.
 fn write_c3d(path: &Path, labels: &[&str], frames: &[Vec<Sample>], rate: f32, units: &str) {
-    let mut c3d = C3d::new();
-    for group in [
-        "POINT",
-        "ANALOG",
-        "EVENT",
-        "EVENT_CONTEXT",
-        "FORCE_PLATFORM",
-        "MANUFACTURER",
-        "SEG",
-    ] {
-        c3d.parameters.insert_group(group, String::new());
-    }
-    c3d.points.labels = labels.iter().map(|l| l.to_string()).collect();
-    c3d.points.descriptions = labels.iter().map(|_| String::new()).collect();
+    let names: Vec<String> = labels.iter().map(|l| l.to_string()).collect();
+    let mut c3d = lrpd_core::demo::empty_c3d(&names, rate, frames.len() as u16);
     let mut u = [' '; 4];
     for (slot, c) in u.iter_mut().zip(units.chars()) {
         *slot = c;
     }
     c3d.points.units = u;
-    c3d.points.frame_rate = rate;
-    c3d.points.scale_factor = 1.0;
-    c3d.points.first_frame = 1;
-    c3d.points.last_frame = frames.len() as u16;
     for frame in frames {
         let row: Vec<MarkerPoint> = frame
             .iter()

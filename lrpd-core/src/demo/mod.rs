@@ -26,4 +26,4 @@ pub use load::{
 pub use marker_map::{edit_distance, find_marker, read_c3d, MarkerMap, StandMarkers, YawMarkers};
 pub use plausible::{check_plausible, check_plausible_with, Plausibility};
 pub use stream::{load_streaming, read_fast, Counted};
-pub use synth::write_c3d;
+pub use synth::{empty_c3d, write_c3d};

@@ -28,6 +28,33 @@ fn error(message: impl Into<String>) -> DemoError {
     }
 }
 
+/// An empty float-format C3D recording in millimetres of the markers
+/// `labels`, at `rate` Hz, frames 1 to `frames`, with the parameter groups
+/// readers expect; its points are for the caller to push, one row of
+/// `labels.len()` per frame.
+pub fn empty_c3d(labels: &[String], rate: f32, frames: u16) -> C3d {
+    let mut c3d = C3d::new();
+    for group in [
+        "POINT",
+        "ANALOG",
+        "EVENT",
+        "EVENT_CONTEXT",
+        "FORCE_PLATFORM",
+        "MANUFACTURER",
+        "SEG",
+    ] {
+        c3d.parameters.insert_group(group, String::new());
+    }
+    c3d.points.labels = labels.to_vec();
+    c3d.points.descriptions = labels.iter().map(|_| String::new()).collect();
+    c3d.points.units = ['m', 'm', ' ', ' '];
+    c3d.points.frame_rate = rate;
+    c3d.points.scale_factor = 1.0;
+    c3d.points.first_frame = 1;
+    c3d.points.last_frame = frames;
+    c3d
+}
+
 /// Offsets (metres, in the heading frame: along, across) of `n` markers
 /// placed symmetrically around a point (their mean is 0).
 fn symmetric(n: usize, radius: f64) -> Vec<[f64; 2]> {
@@ -233,25 +260,7 @@ pub fn write_c3d(rows: &[RawRow], map: &MarkerMap) -> Result<Vec<u8>, DemoError>
         }
         frames.push(placed);
     }
-    let mut c3d = C3d::new();
-    for group in [
-        "POINT",
-        "ANALOG",
-        "EVENT",
-        "EVENT_CONTEXT",
-        "FORCE_PLATFORM",
-        "MANUFACTURER",
-        "SEG",
-    ] {
-        c3d.parameters.insert_group(group, String::new());
-    }
-    c3d.points.labels = labels.clone();
-    c3d.points.descriptions = labels.iter().map(|_| String::new()).collect();
-    c3d.points.units = ['m', 'm', ' ', ' '];
-    c3d.points.frame_rate = rate as f32;
-    c3d.points.scale_factor = 1.0;
-    c3d.points.first_frame = 1;
-    c3d.points.last_frame = rows.len() as u16;
+    let mut c3d = empty_c3d(&labels, rate as f32, rows.len() as u16);
     for placed in &frames {
         let row = labels
             .iter()
