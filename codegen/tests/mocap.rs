@@ -3,18 +3,13 @@
 //! c3d.org recordings (copied into `lrpd-core/tests/fixtures/c3d/samples`)
 //! and on files written here with subject-prefixed names.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+use common::{assert_status, root, run, s, stderr, stdout, tmp};
 
 use c3dio::prelude::*;
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_codegen"))
-}
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn sample(name: &str) -> PathBuf {
     root()
@@ -28,40 +23,6 @@ fn walk() -> PathBuf {
 
 fn walk_map() -> PathBuf {
     root().join("docs/marker-maps/admarche2.json")
-}
-
-fn run(args: &[&str]) -> Output {
-    match bin().args(args).output() {
-        Ok(o) => o,
-        Err(e) => panic!("cannot run codegen: {e}"),
-    }
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn assert_status(o: &Output, code: i32) {
-    assert_eq!(
-        o.status.code(),
-        Some(code),
-        "stdout:\n{}\nstderr:\n{}",
-        stdout(o),
-        stderr(o)
-    );
-    assert!(!stderr(o).contains("panicked"), "{}", stderr(o));
-}
-
-fn tmp() -> tempfile::TempDir {
-    tempfile::tempdir().expect("temp dir")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
 }
 
 #[test]
