@@ -165,6 +165,12 @@ pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64), grid: f64
     groups
 }
 
+/// A bound as the printed script has it: the printer writes the shortest
+/// decimal that reads back to the same value, and -0 as 0.
+fn bound(v: f64) -> Number {
+    Number::new(if v == 0.0 { 0.0 } else { v })
+}
+
 /// The condition of a domain: `d in [a, b]`, `d > a`, `d < b`, joined by `or`.
 pub fn domain_condition(domain: &Domain, feature: &str) -> Option<Cond> {
     let f = || Ident::new(feature);
@@ -177,17 +183,17 @@ pub fn domain_condition(domain: &Domain, feature: &str) -> Option<Cond> {
                 (true, false) => Some(Cond::Cmp {
                     feature: f(),
                     op: CmpOp::Gt,
-                    value: Number::new(lo),
+                    value: bound(lo),
                 }),
                 (false, true) => Some(Cond::Cmp {
                     feature: f(),
                     op: CmpOp::Lt,
-                    value: Number::new(hi),
+                    value: bound(hi),
                 }),
                 (true, true) => Some(Cond::In {
                     feature: f(),
-                    lo: Number::new(lo),
-                    hi: Number::new(hi),
+                    lo: bound(lo),
+                    hi: bound(hi),
                     span: Default::default(),
                 }),
             });

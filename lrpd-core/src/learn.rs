@@ -12,7 +12,9 @@
 //! 3. **flat tree**: rounded to the printing grid and made disjoint per
 //!    resource;
 //! 4. **groups**: factorization into branches (tolerance Δ);
-//! 5. **script**: printed by the language's canonical printer and checked.
+//! 5. **script**: printed by the language's canonical printer (which sets
+//!    the script's spans to the text) and checked, with structured
+//!    diagnostics on failure ([`LearnError::Check`]).
 //!
 //! Several demonstrations of one strategy (different visitors, start
 //! poses, people) are **pooled** ([`learn_pooled`]): each is decoded on its
@@ -27,7 +29,7 @@ use crate::factor::{self, FlatEntry};
 use crate::inverse::InverseParams;
 use crate::report::{self, Report};
 use playful::ast::Script;
-use playful::{Library, Program};
+use playful::{Diagnostic, Library, Program, Source};
 
 /// How the evaluations (the `whenever` conditions) are learned.
 #[derive(Debug, Clone, PartialEq)]
@@ -103,15 +105,50 @@ pub enum LearnError {
     /// Nothing to learn from.
     #[error("no demonstration given")]
     NoDemonstration,
-    /// The learned script did not pass the checker (a learner bug).
-    #[error("the learned script does not check:\n{0}")]
-    Check(String),
+    /// The learned script did not pass the checker (a learner bug): the
+    /// grouped script and, after the fallback, the flat tree.
+    #[error("the learned script does not check:\n{grouped}\n{flat}")]
+    Check {
+        /// The grouped script's text and diagnostics.
+        grouped: Rejected,
+        /// The flat tree's.
+        flat: Rejected,
+    },
+}
+
+/// A learned script the checker rejected: its canonical text and the
+/// checker's diagnostics, whose spans point into that text (displayed
+/// rustc-style against it, as `<learned>`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rejected {
+    /// The script's canonical text.
+    pub text: String,
+    /// Every error the checker found.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl std::fmt::Display for Rejected {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let source = Source::new("<learned>", self.text.as_str());
+        f.write_str(&playful::render_all(&self.diagnostics, &source))
+    }
+}
+
+/// Prints `script` with its spans set to the text ([`playful::print_spanned`])
+/// and checks it: the program is the one compiling the text gives, and the
+/// diagnostics point into the text.
+fn check_printed(script: &mut Script, library: &Library) -> Result<(String, Program), Rejected> {
+    let text = playful::print_spanned(script);
+    match playful::check(script, library) {
+        Ok(program) => Ok((text, program)),
+        Err(diagnostics) => Err(Rejected { text, diagnostics }),
+    }
 }
 
 /// The learner's output.
 #[derive(Debug, Clone)]
 pub struct Learned {
-    /// The script.
+    /// The script, its spans pointing into [`text`](Self::text).
     pub script: Script,
     /// Its canonical text.
     pub text: String,
@@ -414,19 +451,17 @@ fn finish(
             });
     let mut groups = factor::group(&flat, options.tolerance, range, options.grid);
     let mut script = factor::build_script(&flat, &mut groups, library);
-    let mut text = playful::print(&script);
     let mut fell_back = false;
-    let program = match playful::compile_str("<learned>", &text, library) {
-        Ok(p) => p,
+    let (text, program) = match check_printed(&mut script, library) {
+        Ok(checked) => checked,
         Err(grouped) => {
             fell_back = true;
             // The flat tree is disjoint per resource by construction: fall
             // back to it rather than fail (and say why, if even it fails).
             groups.clear();
             script = factor::build_script(&flat, &mut groups, library);
-            text = playful::print(&script);
-            playful::compile_str("<learned>", &text, library)
-                .map_err(|flat| LearnError::Check(format!("{grouped}\n{flat}")))?
+            check_printed(&mut script, library)
+                .map_err(|flat| LearnError::Check { grouped, flat })?
         }
     };
     let mut report = report::build(

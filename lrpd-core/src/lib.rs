@@ -16,4 +16,6 @@ pub mod learn;
 pub mod report;
 pub mod vocabulary;
 
-pub use learn::{learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned};
+pub use learn::{
+    learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned, Rejected,
+};

@@ -1,5 +1,6 @@
-//! Every learned script passes the checker: property test over random
-//! demonstrations (random smooth motions of the demonstrator's body, head and
+//! Every learned script passes the checker, without falling back to the flat
+//! tree, and checking the built script gives exactly the program compiling
+//! its printed text gives: property test over random demonstrations (random smooth motions of the demonstrator's body, head and
 //! hand, and a random visitor path), learned against the Pepper library.
 
 use lrpd_core::demo::{Demonstration, Frame, SCHEMA_VERSION};
@@ -50,5 +51,13 @@ proptest! {
         prop_assert!(!learned.report.grouping_fell_back, "{}", learned.text);
         let reparsed = playful::parse(&learned.text).map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
         prop_assert_eq!(playful::print(&reparsed), learned.text.clone());
+        // The checked script is the parsed text, spans included, and so is
+        // its program: checking the built script gives what compiling the
+        // text would.
+        prop_assert_eq!(format!("{reparsed:?}"), format!("{:?}", learned.script));
+        let compiled = playful::compile_str("<learned>", &learned.text, &lib)
+            .map_err(TestCaseError::fail)?;
+        prop_assert_eq!(&compiled, &learned.program);
+        prop_assert_eq!(format!("{compiled:?}"), format!("{:?}", learned.program));
     }
 }

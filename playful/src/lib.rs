@@ -36,7 +36,7 @@ pub use ir::Program;
 pub use lexer::Keyword;
 pub use library::Library;
 pub use parser::{parse, parse_condition, MAX_NESTING};
-pub use printer::{condition as print_condition, print};
+pub use printer::{condition as print_condition, print, print_spanned};
 pub use span::{Source, Span};
 pub use suggest::closest;
 

@@ -1,6 +1,7 @@
 //! The canonical printer: a [`Script`] back to text. `print(parse(s))` is a
 //! fixed point and `parse(print(ast)) == ast`. The learner writes its scripts
-//! through it.
+//! through [`print_spanned`], which also sets every span of the script to
+//! where the text puts it, exactly as parsing the text would.
 //!
 //! Layout: root statements first, one per line; then each branch after a
 //! blank line, its body indented by four spaces. `while` is printed as
@@ -8,93 +9,48 @@
 //! parentheses appear only where precedence needs them.
 
 use crate::ast::*;
+use crate::span::Span;
 
 /// Prints a whole script.
 pub fn print(script: &Script) -> String {
-    let mut out = String::new();
-    for s in &script.statements {
-        out.push_str(&statement(s));
-        out.push('\n');
+    print_spanned(&mut script.clone())
+}
+
+/// Prints a whole script and sets every span in it (names, numbers,
+/// values, conditions, statements) to where the text puts it: the spans
+/// [`parse`](crate::parse) gives the text, so that checking the script
+/// reports, and compiles to, exactly what compiling the text does.
+pub fn print_spanned(script: &mut Script) -> String {
+    let mut w = Writer::default();
+    for s in &mut script.statements {
+        w.statement(s);
+        w.raw("\n");
     }
-    for b in &script.branches {
-        if !out.is_empty() {
-            out.push('\n');
+    for b in &mut script.branches {
+        if !w.out.is_empty() {
+            w.raw("\n");
         }
-        out.push_str(&b.name.name);
+        b.name.span = w.token(&b.name.name);
         if !b.params.is_empty() {
-            out.push_str(" | ");
-            out.push_str(&args(&b.params));
-            out.push(' ');
+            w.raw(" | ");
+            w.args(&mut b.params, "; ");
+            w.raw(" ");
         }
-        out.push_str(":\n");
-        for s in &b.body {
-            out.push_str("    ");
-            out.push_str(&statement(s));
-            out.push('\n');
+        w.raw(":\n");
+        for s in &mut b.body {
+            w.raw("    ");
+            w.statement(s);
+            w.raw("\n");
         }
     }
-    out
+    w.out
 }
 
-/// Prints one statement (no line break).
-pub fn statement(s: &Statement) -> String {
-    let mut out = String::new();
-    if let Some(t) = &s.target {
-        out.push_str("targeting ");
-        out.push_str(&t.name);
-        out.push_str(": ");
-    }
-    out.push_str(&s.name.name);
-    if let Some(c) = &s.condition {
-        out.push_str(", whenever ");
-        out.push_str(&condition(c));
-    }
-    for p in &s.priority {
-        out.push_str(", priority of ");
-        out.push_str(&plain_number(p.value.value));
-        if let Some(c) = &p.condition {
-            out.push_str(" if ");
-            out.push_str(&condition(c));
-        }
-    }
-    if !s.args.is_empty() {
-        out.push_str(" | ");
-        out.push_str(&args(&s.args));
-    }
-    out
-}
-
-fn args(a: &[Arg]) -> String {
-    a.iter()
-        .map(|a| format!("{}={}", a.name.name, value(&a.value)))
-        .collect::<Vec<_>>()
-        .join("; ")
-}
-
-fn value(v: &Value) -> String {
-    match v {
-        Value::Number(n) => plain_number(n.value),
-        Value::Str(s, _) => {
-            let mut o = String::from("\"");
-            for c in s.chars() {
-                match c {
-                    '"' => o.push_str("\\\""),
-                    '\\' => o.push_str("\\\\"),
-                    '\n' => o.push_str("\\n"),
-                    '\t' => o.push_str("\\t"),
-                    c => o.push(c),
-                }
-            }
-            o.push('"');
-            o
-        }
-        Value::Bool(b, _) => b.to_string(),
-        Value::List(items, _) => format!(
-            "[{}]",
-            items.iter().map(value).collect::<Vec<_>>().join(", ")
-        ),
-        Value::Name(i) => i.name.clone(),
-    }
+/// Prints a condition with minimal parentheses.
+pub fn condition(c: &Cond) -> String {
+    let mut w = Writer::default();
+    w.cond(&mut c.clone(), 0);
+    w.out
 }
 
 /// A number as Rust's shortest round-trip form (`2`, `0.6`, `-1`).
@@ -115,50 +71,199 @@ pub fn bound(v: f64) -> String {
     }
 }
 
-/// Prints a condition with minimal parentheses.
-pub fn condition(c: &Cond) -> String {
-    cond_prec(c, 0)
+/// The text printed so far and where its current line starts.
+#[derive(Default)]
+struct Writer {
+    out: String,
+    /// 1-based line of the end of `out` minus one (0 before any line break).
+    breaks: usize,
+    /// Byte offset of the current line's start.
+    line_start: usize,
+    /// The span of the last token written.
+    last: Span,
 }
 
-// Precedence: or = 1, and = 2, not = 3, atoms = 4.
-fn cond_prec(c: &Cond, min: u8) -> String {
-    let (p, s) = match c {
-        Cond::Bool(b, _) => (4, b.to_string()),
-        Cond::Cmp { feature, op, value } => (
-            4,
-            format!("{} {} {}", feature.name, op.as_str(), bound(value.value)),
-        ),
-        Cond::In {
-            feature, lo, hi, ..
-        } => (
-            4,
-            format!(
-                "{} in [{}, {}]",
-                feature.name,
-                bound(lo.value),
-                bound(hi.value)
-            ),
-        ),
-        Cond::Eval { name, args } => {
-            if args.is_empty() {
-                (4, name.name.clone())
-            } else {
-                let a = args
-                    .iter()
-                    .map(|a| format!("{}={}", a.name.name, value(&a.value)))
-                    .collect::<Vec<_>>()
-                    .join(", ");
-                (4, format!("{}({a})", name.name))
+impl Writer {
+    /// Appends text that is not a token (blanks, separators, line breaks).
+    fn raw(&mut self, s: &str) {
+        self.out.push_str(s);
+        if let Some(i) = s.rfind('\n') {
+            self.breaks += s.matches('\n').count();
+            self.line_start = self.out.len() - s.len() + i + 1;
+        }
+    }
+
+    /// Appends one token (no line break in it) and returns its span.
+    fn token(&mut self, s: &str) -> Span {
+        let start = self.out.len();
+        let col = self.out[self.line_start..].chars().count() + 1;
+        self.out.push_str(s);
+        self.last = Span {
+            start,
+            end: self.out.len(),
+            line: self.breaks + 1,
+            col,
+        };
+        self.last
+    }
+
+    fn statement(&mut self, s: &mut Statement) {
+        let first = if let Some(t) = &mut s.target {
+            let kw = self.token("targeting");
+            self.raw(" ");
+            t.span = self.token(&t.name);
+            self.token(":");
+            self.raw(" ");
+            s.name.span = self.token(&s.name.name);
+            kw
+        } else {
+            s.name.span = self.token(&s.name.name);
+            s.name.span
+        };
+        if let Some(c) = &mut s.condition {
+            self.token(",");
+            self.raw(" ");
+            self.token("whenever");
+            self.raw(" ");
+            self.cond(c, 0);
+        }
+        for p in &mut s.priority {
+            self.token(",");
+            self.raw(" ");
+            self.token("priority");
+            self.raw(" ");
+            self.token("of");
+            self.raw(" ");
+            p.value.span = self.token(&plain_number(p.value.value));
+            if let Some(c) = &mut p.condition {
+                self.raw(" ");
+                self.token("if");
+                self.raw(" ");
+                self.cond(c, 0);
             }
         }
-        Cond::Not(inner, _) => (3, format!("not {}", cond_prec(inner, 3))),
-        // Left-associative: the right operand needs parentheses at equal precedence.
-        Cond::And(a, b) => (2, format!("{} and {}", cond_prec(a, 2), cond_prec(b, 3))),
-        Cond::Or(a, b) => (1, format!("{} or {}", cond_prec(a, 1), cond_prec(b, 2))),
-    };
-    if p < min {
-        format!("({s})")
-    } else {
-        s
+        if !s.args.is_empty() {
+            self.raw(" ");
+            self.token("|");
+            self.raw(" ");
+            self.args(&mut s.args, "; ");
+        }
+        s.span = first.to(self.last);
+    }
+
+    /// `k=v` joined by `sep`.
+    fn args(&mut self, a: &mut [Arg], sep: &str) {
+        for (i, a) in a.iter_mut().enumerate() {
+            if i > 0 {
+                self.raw(sep);
+            }
+            a.name.span = self.token(&a.name.name);
+            self.token("=");
+            self.value(&mut a.value);
+        }
+    }
+
+    fn value(&mut self, v: &mut Value) {
+        match v {
+            Value::Number(n) => n.span = self.token(&plain_number(n.value)),
+            Value::Str(s, span) => {
+                let mut o = String::from("\"");
+                for c in s.chars() {
+                    match c {
+                        '"' => o.push_str("\\\""),
+                        '\\' => o.push_str("\\\\"),
+                        '\n' => o.push_str("\\n"),
+                        '\t' => o.push_str("\\t"),
+                        c => o.push(c),
+                    }
+                }
+                o.push('"');
+                *span = self.token(&o);
+            }
+            Value::Bool(b, span) => *span = self.token(if *b { "true" } else { "false" }),
+            Value::List(items, span) => {
+                let open = self.token("[");
+                for (i, item) in items.iter_mut().enumerate() {
+                    if i > 0 {
+                        self.raw(", ");
+                    }
+                    self.value(item);
+                }
+                *span = open.to(self.token("]"));
+            }
+            Value::Name(i) => i.span = self.token(&i.name),
+        }
+    }
+
+    // Precedence: or = 1, and = 2, not = 3, atoms = 4.
+    fn cond(&mut self, c: &mut Cond, min: u8) {
+        let p = match c {
+            Cond::Bool(..) | Cond::Cmp { .. } | Cond::In { .. } | Cond::Eval { .. } => 4,
+            Cond::Not(..) => 3,
+            Cond::And(..) => 2,
+            Cond::Or(..) => 1,
+        };
+        let parens = p < min;
+        if parens {
+            self.token("(");
+        }
+        match c {
+            Cond::Bool(b, span) => *span = self.token(if *b { "true" } else { "false" }),
+            Cond::Cmp { feature, op, value } => {
+                feature.span = self.token(&feature.name);
+                self.raw(" ");
+                self.token(op.as_str());
+                self.raw(" ");
+                value.span = self.token(&bound(value.value));
+            }
+            Cond::In {
+                feature,
+                lo,
+                hi,
+                span,
+            } => {
+                feature.span = self.token(&feature.name);
+                self.raw(" ");
+                self.token("in");
+                self.raw(" ");
+                let open = self.token("[");
+                lo.span = self.token(&bound(lo.value));
+                self.token(",");
+                self.raw(" ");
+                hi.span = self.token(&bound(hi.value));
+                *span = open.to(self.token("]"));
+            }
+            Cond::Eval { name, args } => {
+                name.span = self.token(&name.name);
+                if !args.is_empty() {
+                    self.token("(");
+                    self.args(args, ", ");
+                    self.token(")");
+                }
+            }
+            Cond::Not(inner, span) => {
+                *span = self.token("not");
+                self.raw(" ");
+                self.cond(inner, 3);
+            }
+            // Left-associative: the right operand needs parentheses at equal precedence.
+            Cond::And(a, b) => {
+                self.cond(a, 2);
+                self.raw(" ");
+                self.token("and");
+                self.raw(" ");
+                self.cond(b, 3);
+            }
+            Cond::Or(a, b) => {
+                self.cond(a, 1);
+                self.raw(" ");
+                self.token("or");
+                self.raw(" ");
+                self.cond(b, 2);
+            }
+        }
+        if parens {
+            self.token(")");
+        }
     }
 }

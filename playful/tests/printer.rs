@@ -3,7 +3,8 @@
 
 use playful::ast::*;
 use playful::Keyword;
-use playful::{parse, print};
+use playful::Span;
+use playful::{parse, print, print_spanned};
 use proptest::prelude::*;
 
 fn ident() -> impl Strategy<Value = Ident> {
@@ -139,6 +140,87 @@ fn script() -> impl Strategy<Value = Script> {
         })
 }
 
+/// Every span of a script, in a fixed order, with its byte range, line and
+/// column (spans take no part in the AST's equality).
+fn spans(s: &Script) -> Vec<(usize, usize, usize, usize)> {
+    fn push(out: &mut Vec<(usize, usize, usize, usize)>, s: Span) {
+        out.push((s.start, s.end, s.line, s.col));
+    }
+    fn value(out: &mut Vec<(usize, usize, usize, usize)>, v: &Value) {
+        push(out, v.span());
+        if let Value::List(items, _) = v {
+            for i in items {
+                value(out, i);
+            }
+        }
+    }
+    fn args(out: &mut Vec<(usize, usize, usize, usize)>, a: &[Arg]) {
+        for a in a {
+            push(out, a.name.span);
+            value(out, &a.value);
+        }
+    }
+    fn cond(out: &mut Vec<(usize, usize, usize, usize)>, c: &Cond) {
+        push(out, c.span());
+        match c {
+            Cond::Bool(..) => {}
+            Cond::Cmp { feature, value, .. } => {
+                push(out, feature.span);
+                push(out, value.span);
+            }
+            Cond::In {
+                feature,
+                lo,
+                hi,
+                span,
+            } => {
+                push(out, feature.span);
+                push(out, lo.span);
+                push(out, hi.span);
+                push(out, *span);
+            }
+            Cond::Eval { name, args: a } => {
+                push(out, name.span);
+                args(out, a);
+            }
+            Cond::Not(inner, _) => cond(out, inner),
+            Cond::And(a, b) | Cond::Or(a, b) => {
+                cond(out, a);
+                cond(out, b);
+            }
+        }
+    }
+    fn statement(out: &mut Vec<(usize, usize, usize, usize)>, s: &Statement) {
+        push(out, s.span);
+        if let Some(t) = &s.target {
+            push(out, t.span);
+        }
+        push(out, s.name.span);
+        if let Some(c) = &s.condition {
+            cond(out, c);
+        }
+        for p in &s.priority {
+            push(out, p.value.span);
+            if let Some(c) = &p.condition {
+                cond(out, c);
+            }
+        }
+        args(out, &s.args);
+    }
+    let mut out = Vec::new();
+    for st in &s.statements {
+        statement(&mut out, st);
+    }
+    for b in &s.branches {
+        push(&mut out, b.name.span);
+        args(&mut out, &b.params);
+        for st in &b.body {
+            statement(&mut out, st);
+        }
+    }
+    out
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
 
@@ -151,6 +233,15 @@ proptest! {
         };
         prop_assert_eq!(&back, &s, "{}", text);
         prop_assert_eq!(print(&back), text);
+    }
+
+    #[test]
+    fn print_spanned_gives_the_parser_spans(s in script()) {
+        let mut placed = s.clone();
+        let text = print_spanned(&mut placed);
+        prop_assert_eq!(&text, &print(&s));
+        let back = parse(&text).map_err(|e| TestCaseError::fail(format!("{text}\n{e:#?}")))?;
+        prop_assert_eq!(spans(&placed), spans(&back), "{}", text);
     }
 
     #[test]
