@@ -11,7 +11,7 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use lrpd_core::demo::Demonstration;
 use playful::Library;
-use stand_sim::{record::MocapNoise, scenario, visitor::Behavior};
+use stand_sim::{scenario, Behavior, MocapNoise};
 
 fn tiled(base: &Demonstration, minutes: f64) -> Demonstration {
     let period = base.frames.len();

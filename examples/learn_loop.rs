@@ -2,7 +2,7 @@
 //! the recording, and print the learned script next to the truth.
 //!
 //! `cargo run --example learn_loop -- examples/scripts/listing2.pf [seed]`
-use stand_sim::{record::MocapNoise, scenario, visitor::Behavior};
+use stand_sim::{scenario, Behavior, MocapNoise};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -22,15 +22,15 @@
 use std::error::Error;
 use std::path::{Path, PathBuf};
 
-use lrpd_core::learn::Learned;
+use lrpd_core::Learned;
 use playful::{Library, Program};
 use playful_macro::playful;
-use stand_sim::drive::ScriptPolicy;
 use stand_sim::eth_ucy::{self, LongEnough};
 use stand_sim::fidelity::{self, compare_runs, ClosedLoop, Scenario, Sweep};
-use stand_sim::record::MocapNoise;
 use stand_sim::scenario::demonstrate;
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
+use stand_sim::MocapNoise;
+use stand_sim::ScriptPolicy;
 use stand_sim::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown, WorldConfig};
 
 playful! {

@@ -4,8 +4,8 @@
 //! demonstrator 2's strategy (and Listing 2's, whose branches differ).
 
 use playful_macro::playful;
-use stand_sim::drive::ScriptPolicy;
 use stand_sim::fidelity::Scenario;
+use stand_sim::ScriptPolicy;
 use stand_sim::Trajectory;
 
 playful! {
@@ -21,7 +21,7 @@ playful! {
 }
 
 // Each resource's command goes through the canonical names, the same path
-// the interpreter's commands take (`stand_sim::drive::apply`).
+// the interpreter's commands take (`stand_sim::apply`).
 stand_sim::compiled_policy!(Demonstrator2, demonstrator2);
 stand_sim::compiled_policy!(Listing2, listing2);
 

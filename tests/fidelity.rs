@@ -7,9 +7,9 @@
 
 use playful::{Library, Program};
 use stand_sim::fidelity::{self, Sweep};
-use stand_sim::record::{MocapNoise, Recording};
 use stand_sim::scenario::{self, DemonstratorSetup};
-use stand_sim::{visitor::Behavior, WorldConfig};
+use stand_sim::{Behavior, WorldConfig};
+use stand_sim::{MocapNoise, Recording};
 
 struct Outcome {
     comparison: fidelity::OpenLoop,
@@ -362,7 +362,7 @@ fn tree_classifier_plugs_in() {
         let rec =
             scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
                 .expect("demonstration");
-        let tree = lrpd_core::evaluate::TreeClassifier::default();
+        let tree = lrpd_core::TreeClassifier::default();
         let learned = lrpd_core::learn_with(
             &rec.demonstration,
             &Library::pepper(),
@@ -387,7 +387,7 @@ fn tree_classifier_plugs_in() {
 /// recordings: mean frame accuracy over resources and scripts.
 #[test]
 fn activation_accuracy_uniform_vs_sticky() {
-    use lrpd_core::activation::Switching;
+    use lrpd_core::Switching;
     let mut totals = [0.0f64; 2];
     let mut n = 0.0;
     for (path, seed) in [
@@ -402,7 +402,7 @@ fn activation_accuracy_uniform_vs_sticky() {
         for (i, transitions) in [
             Switching::Uniform,
             Switching::Sticky {
-                stay: lrpd_core::activation::DEFAULT_STAY,
+                stay: lrpd_core::DEFAULT_STAY,
             },
         ]
         .into_iter()

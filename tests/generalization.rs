@@ -9,12 +9,12 @@
 use std::path::{Path, PathBuf};
 
 use playful_macro::playful;
-use stand_sim::drive::ScriptPolicy;
 use stand_sim::eth_ucy::{self, LongEnough};
 use stand_sim::fidelity::{compare_runs, ClosedLoop, Scenario};
-use stand_sim::record::MocapNoise;
 use stand_sim::scenario::demonstrate;
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
+use stand_sim::MocapNoise;
+use stand_sim::ScriptPolicy;
 use stand_sim::WorldConfig;
 
 playful! {

@@ -19,7 +19,7 @@ use std::process::Command;
 use c3dio::prelude::*;
 use lrpd_core::demo::{MarkerMap, COLUMNS};
 use playful::Library;
-use stand_sim::{record::MocapNoise, scenario, visitor::Behavior};
+use stand_sim::{scenario, Behavior, MocapNoise};
 
 type Row = [Option<f64>; 12];
 

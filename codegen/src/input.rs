@@ -19,7 +19,7 @@ use std::sync::Mutex;
 
 use lrpd_core::demo::{self, Demonstration, LoadOptions, MarkerMap, Recording};
 use playful::{Library, Program, Source};
-use stand_sim::visitor::{Behavior, ScriptedVisitor, VisitorMotion};
+use stand_sim::{Behavior, ScriptedVisitor, VisitorMotion};
 use stand_sim::{Track, TrackVisitor, WorldConfig};
 
 use crate::error::{CliError, Result};

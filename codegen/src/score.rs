@@ -4,9 +4,9 @@
 //! plus the robot runs and sweeps the other subcommands share.
 
 use playful::Program;
-use stand_sim::drive::ScriptPolicy;
 use stand_sim::fidelity::{self, BehaviorThresholds, Fidelity, Scenario, Sweep};
 use stand_sim::scenario::run_robot;
+use stand_sim::ScriptPolicy;
 use stand_sim::{Track, WorldConfig};
 
 use crate::error::{CliError, Result};

@@ -63,19 +63,19 @@ pub struct ResourceActivations {
     /// The path's log-probability.
     pub log_prob: f64,
     /// Per frame, the association states whose log emission is within
-    /// [`ALIAS_NATS`] of the frame's best state (bit `s` for state `s`;
+    /// `ALIAS_NATS` of the frame's best state (bit `s` for state `s`;
     /// states past 31 are never marked): which associations explain the
     /// frame as well as the decoded one, for the evaluation's aliasing cost.
     pub masks: Vec<u32>,
     /// Per frame, the association states the frame's evidence rejects
-    /// outright: their log emission is more than [`REJECT_NATS`] below the
+    /// outright: their log emission is more than `REJECT_NATS` below the
     /// best state's (bit `s`, as [`Self::masks`]). Labelling such a frame
     /// with one costs the evaluation more than an ordinary mismatch, so a
     /// brief but unmistakable activation (a short wave) is kept.
     pub rejected: Vec<u32>,
     /// Per frame decoded idle while the resource moves (its stop
     /// primitive rejected), the association explaining the frame best, if
-    /// within [`FALLBACK_NATS`] of idle; [`NO_FALLBACK`] otherwise. Moving
+    /// within `FALLBACK_NATS` of idle; `NO_FALLBACK` otherwise. Moving
     /// is not being left free (a free resource holds still), so the
     /// evaluation counts such a frame for its best association, as an
     /// alias, and against leaving the resource free: a brief raise-and-wave
@@ -328,7 +328,7 @@ fn detect_from(
             emission_rows(&states, block, params, idle, &mut rows);
             short.add(a, b, &rows);
         }
-        merge_short_segments_with(
+        merge_short_segments(
             &mut states_path,
             |t| short.row(t, k),
             merge.min_frames,
@@ -367,7 +367,7 @@ fn emission_rows(
 }
 
 /// Appends, per row of width `k` (the last column idle), the mask of the
-/// association columns within [`ALIAS_NATS`] of the row's best, the
+/// association columns within `ALIAS_NATS` of the row's best, the
 /// rejected states ([`ResourceActivations::rejected`]) and the fallback
 /// ([`ResourceActivations::fallback`]); `stops` marks the resource's stop
 /// states.
@@ -526,26 +526,11 @@ pub struct SegmentMerge {
 }
 
 /// Relabels short segments (see [`SegmentMerge`]) to their cheaper
-/// neighbour until no short segment can be relabelled within the loss bound.
-///
-/// `log_b` is the T × K emission matrix (row-major).
-pub fn merge_short_segments(
-    path: &mut [usize],
-    log_b: &[f64],
-    k: usize,
-    min_frames: usize,
-    max_loss: f64,
-) {
-    if k == 0 {
-        return;
-    }
-    merge_short_segments_with(path, |t| log_b.get(t * k..t * k + k), min_frames, max_loss);
-}
-
-/// [`merge_short_segments`] with the emission row of frame `t` given by
-/// `row(t)`. Only frames of segments shorter than `min_frames` (in the
-/// path as given) are ever asked for; a missing row counts as zeros.
-pub fn merge_short_segments_with<'r>(
+/// neighbour until no short segment can be relabelled within the loss
+/// bound, with the emission row of frame `t` given by `row(t)`. Only frames
+/// of segments shorter than `min_frames` (in the path as given) are ever
+/// asked for; a missing row counts as zeros.
+pub fn merge_short_segments<'r>(
     path: &mut [usize],
     row: impl Fn(usize) -> Option<&'r [f64]>,
     min_frames: usize,
@@ -636,7 +621,7 @@ mod tests {
             log_b[t * k] = -8.0;
             path[t] = 1;
         }
-        merge_short_segments(&mut path, &log_b, k, 10, 1.0);
+        merge_short_segments(&mut path, |t| log_b.get(t * k..t * k + k), 10, 1.0);
         assert!(path[10..14].iter().all(|&s| s == 0));
         assert!(path[30..34].iter().all(|&s| s == 1));
     }

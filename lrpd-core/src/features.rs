@@ -78,7 +78,7 @@ pub struct FrameFeatures {
     /// Body velocity (world frame), m/s.
     pub velocity: Vector2<f64>,
     /// Body acceleration (world frame), m/s²: the velocity's centred
-    /// difference over ±[`DERIVATIVE_WINDOW_S`].
+    /// difference over ±`DERIVATIVE_WINDOW_S`.
     pub acceleration: Vector2<f64>,
     /// Body yaw rate, rad/s.
     pub yaw_rate: f64,
@@ -89,8 +89,8 @@ pub struct FrameFeatures {
     /// Shoulder-to-hand vector, world frame.
     pub arm: Vector3<f64>,
     /// Reversals of the hand's sideways (body-frame) velocity over the
-    /// drift window ([`DRIFT_WINDOW_S`], centred), with a hysteresis of
-    /// [`REVERSAL_HYSTERESIS`]: a wave at `f` Hz gives about `2·f·1.4`
+    /// drift window (`DRIFT_WINDOW_S`, centred), with a hysteresis of
+    /// `REVERSAL_HYSTERESIS`: a wave at `f` Hz gives about `2·f·1.4`
     /// (3.4 at 1.2 Hz, 5.6 at 2 Hz), raising, lowering or holding the arm
     /// at most one.
     pub hand_reversals: f64,
@@ -98,7 +98,7 @@ pub struct FrameFeatures {
     /// the waving window, m: ~1.5 cm of mocap noise for a still hand, about
     /// amplitude/√2 for a waving one.
     pub hand_spread: f64,
-    /// The same over the short window [`MOTION_WINDOW_S`]: whether the hand
+    /// The same over the short window `MOTION_WINDOW_S`: whether the hand
     /// moves *now* (a wave's end shows here 0.15 s after it, in the waving
     /// window 0.3 s and in the reversal count 0.4–0.7 s after).
     pub hand_motion: f64,
@@ -122,8 +122,8 @@ pub struct FrameFeatures {
     pub arm_velocity: Vector3<f64>,
 
     /// The target the last walk went toward (bit `k` for target `k`): at
-    /// the last frame (this one or earlier, at most [`WALK_MEMORY_S`] back)
-    /// where the body walked at [`WALKING_SPEED`] or more with some target
+    /// the last frame (this one or earlier, at most `WALK_MEMORY_S` back)
+    /// where the body walked at `WALKING_SPEED` or more with some target
     /// within 40° of its velocity, the best aligned one. Standing where a
     /// walk toward a target ended is still going toward it, even once a
     /// visitor walks on or past (the last steps, at a bearing that swings,
@@ -162,7 +162,7 @@ fn hand_in_body(f: &Frame, (s, c): (f64, f64)) -> Vector3<f64> {
 }
 
 /// Computes the features of every frame. Derivatives use a centred
-/// difference over ±[`DERIVATIVE_WINDOW_S`] (one-sided at the ends).
+/// difference over ±`DERIVATIVE_WINDOW_S` (one-sided at the ends).
 pub fn compute(demo: &Demonstration) -> Vec<FrameFeatures> {
     compute_range(demo, 0, demo.frames.len())
 }
@@ -197,7 +197,7 @@ pub struct FeatureScratch {
     /// Per frame from the recording's first, the target bit its walk aims
     /// at (0: none), as far as blocks were computed in order: a later range
     /// (the detection's clean-up) reads its walk memory from here instead
-    /// of recomputing up to [`WALK_MEMORY_S`] of velocities. Tagged with the
+    /// of recomputing up to `WALK_MEMORY_S` of velocities. Tagged with the
     /// recording (its first frame's address and length).
     aims: Vec<u8>,
     aims_of: (usize, usize),

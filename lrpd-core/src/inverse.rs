@@ -197,11 +197,6 @@ impl Association {
     }
 }
 
-/// The normalised residual r_i of association `a` at frame `f`.
-pub fn residual(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
-    residual_sq(a, f, p).sqrt()
-}
-
 /// r_i² of association `a` at frame `f`: dispatches to the primitive's
 /// inverse model below (each returns the squared residual, so the emission
 /// needs no square root).
@@ -477,11 +472,6 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     still * still + (p.freeze_aimed_penalty * aimed).powi(2)
 }
 
-/// The log emission density `-r²/2` of association `a` at frame `f`.
-pub fn log_emission(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 {
-    emission_of(residual_sq(a, f, p))
-}
-
 /// `-r²/2`, or a large finite penalty when the residual is not finite (a
 /// degenerate frame), so emission tables stay finite.
 #[inline(always)]
@@ -493,7 +483,7 @@ fn emission_of(r2: f64) -> f64 {
     }
 }
 
-/// [`log_emission`] of `a` for every frame of `frames`, written into
+/// The log emission density `-r²/2` of `a` for every frame of `frames`, written into
 /// `cells` in order (as many as both have). The primitive's model is chosen
 /// once, outside the loop, so each model runs in a loop of its own.
 pub fn log_emissions_into<'c>(
@@ -556,8 +546,9 @@ mod tests {
     /// Below it a body counts as standing.
     const WALKING_SPEED_FOR_TESTS: f64 = crate::features::WALKING_SPEED;
 
+    /// The normalised residual r_i.
     fn r(p: Primitive, t: Option<usize>, f: &FrameFeatures) -> f64 {
-        residual(
+        residual_sq(
             Association {
                 primitive: p,
                 target: t,
@@ -565,6 +556,7 @@ mod tests {
             f,
             &InverseParams::default(),
         )
+        .sqrt()
     }
 
     #[test]

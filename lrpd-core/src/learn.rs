@@ -71,7 +71,8 @@ pub struct LearnOptions {
     /// segmentation estimates its own per resource.
     pub reaction_delay_s: f64,
     /// Decoded segments shorter than this are relabelled to a neighbour
-    /// when it explains them almost as well (see [`SegmentMerge`]), s.
+    /// when it explains them almost as well (a mean loss per frame of at most
+    /// [`merge_max_loss`](Self::merge_max_loss)), s.
     pub merge_below_s: f64,
     /// The largest mean loss per frame accepted for that, nats.
     pub merge_max_loss: f64,

@@ -4,18 +4,37 @@
 //! demonstration ─▶ features ─▶ inverse (φ_i) ─▶ activation (HMM/Viterbi per resource)
 //!               ─▶ evaluate (intervals of d) ─▶ factor (flat tree, branches) ─▶ script
 //! ```
+//!
+//! The public API: [`learn`], [`learn_pooled`] and [`learn_with`] with their
+//! [`LearnOptions`] and [`Learned`] result; the modules [`demo`]
+//! (demonstrations and their file formats), [`report`] (the learning
+//! report), [`vocabulary`] (Pepper's resources, primitives and targets) and
+//! [`hmm`] (the Viterbi decoders); and, re-exported below, the types the
+//! options and the result are made of, and the per-frame features and
+//! inverse-model residuals for diagnostics. The stages themselves
+//! (features, inverse models, activation, evaluation, factorization) are
+//! private modules.
 
-pub mod activation;
 pub mod demo;
-pub mod evaluate;
-pub mod factor;
-pub mod features;
 pub mod hmm;
-pub mod inverse;
-pub mod learn;
 pub mod report;
 pub mod vocabulary;
 
+mod activation;
+mod evaluate;
+mod factor;
+mod features;
+mod inverse;
+mod learn;
+
+pub use activation::{ActivationError, ResourceActivations, Switching, DEFAULT_STAY};
+pub use evaluate::{
+    Classifier, Domain, IntervalClassifier, Samples, SegmentParams, TreeClassifier,
+};
+pub use factor::{FlatEntry, Group};
+pub use features::{compute as frame_features, FrameFeatures};
+pub use inverse::{residual_sq, Association, InverseParams};
 pub use learn::{
     learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned, Rejected,
 };
+pub use report::Report;

@@ -145,7 +145,7 @@ impl Ambiguity {
 
 /// Which demonstration would separate association `a` from `b` (names as
 /// `primitive [target]`).
-pub fn separating_demonstration(a: &str, b: &str) -> String {
+pub(crate) fn separating_demonstration(a: &str, b: &str) -> String {
     let prim = |s: &str| s.split(' ').next().unwrap_or("").to_string();
     let target = |s: &str| s.split(' ').nth(1).map(str::to_string);
     let (pa, pb) = (prim(a), prim(b));
@@ -192,7 +192,7 @@ fn finite(x: f64) -> Option<f64> {
 
 /// Builds the report.
 #[allow(clippy::too_many_arguments)]
-pub fn build(
+pub(crate) fn build(
     demo: &Demonstration,
     ts: &[f64],
     ds: &[f64],

@@ -2,7 +2,7 @@
 //! primitive and target names of the Pepper library
 //! (`playful/libraries/pepper.pfl`, [`playful::Library::pepper`]).
 //!
-//! The inverse models ([`crate::inverse`]), the learner and the simulator's
+//! The inverse models (`inverse`), the learner and the simulator's
 //! controllers (`stand-sim`) match on these enums instead of spelling names
 //! as strings; [`Resource::name`], [`Primitive::from_name`], ... are the only
 //! name tables. The library stays the source of truth: a unit test checks

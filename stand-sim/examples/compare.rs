@@ -7,9 +7,9 @@
 //! ```
 
 use playful::Library;
-use stand_sim::drive::ScriptPolicy;
 use stand_sim::fidelity::Scenario;
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
+use stand_sim::ScriptPolicy;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let stand = a.world.stand();
     for (x, y) in a.ticks.iter().zip(&b.ticks).step_by(50) {
         let d = nalgebra::distance(&x.visitor, &stand);
-        let fmt = |l: [Option<stand_sim::control::Label>; 4]| {
+        let fmt = |l: [Option<stand_sim::Label>; 4]| {
             l.iter()
                 .map(|l| l.map_or("-".to_string(), |l| l.to_string()))
                 .collect::<Vec<_>>()

@@ -17,11 +17,11 @@
 
 use std::collections::BTreeMap;
 
-use lrpd_core::inverse::{residual_sq, Association, InverseParams};
 use lrpd_core::vocabulary::{Primitive, Resource, Target};
+use lrpd_core::{residual_sq, Association, InverseParams};
 use playful::Library;
 use stand_sim::scenario::{self, HumanKind};
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
 use stand_sim::WorldConfig;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -109,7 +109,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
 /// The `DIAGNOSE_FRAMES` table of one resource.
 fn frames(
-    rec: &stand_sim::record::Recording,
+    rec: &stand_sim::Recording,
     learned: &lrpd_core::Learned,
     spec: &str,
 ) -> Result<(), Box<dyn std::error::Error>> {
@@ -123,7 +123,7 @@ fn frames(
         .iter()
         .find(|r| r.resource == name)
         .ok_or(format!("DIAGNOSE_FRAMES: {name} was not decoded"))?;
-    let features = lrpd_core::features::compute(&rec.demonstration);
+    let features = lrpd_core::frame_features(&rec.demonstration);
     let mut decoded = vec![String::new(); features.len()];
     for s in &report.segments {
         for d in decoded.iter_mut().take(s.end + 1).skip(s.start) {

@@ -28,7 +28,7 @@ use lrpd_core::demo::Demonstration;
 use playful::{Library, Program};
 use stand_sim::harness::{self, Case, Grid, Summary};
 use stand_sim::scenario::{self, first_walk, DemonstratorSetup, HumanKind};
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
 use stand_sim::{Target, WorldConfig};
 
 /// The truth scripts: the paper's two strategies and six of the project's.

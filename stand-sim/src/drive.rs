@@ -137,7 +137,7 @@ impl Policy for ScriptPolicy {
 #[macro_export]
 macro_rules! compiled_policy {
     ($vis:vis $policy:ident, $module:ident) => {
-        impl $module::World for $crate::sim::Observation {
+        impl $module::World for $crate::Observation {
             fn d(&self) -> f64 {
                 self.d
             }
@@ -159,21 +159,21 @@ macro_rules! compiled_policy {
             }
         }
 
-        impl $crate::sim::Policy for $policy {
-            fn decide(&mut self, obs: &$crate::sim::Observation) -> $crate::control::MotorCommands {
+        impl $crate::Policy for $policy {
+            fn decide(&mut self, obs: &$crate::Observation) -> $crate::MotorCommands {
                 let c = self.0.tick(obs).commands;
-                let mut out = $crate::control::MotorCommands::FREE;
+                let mut out = $crate::MotorCommands::FREE;
                 if let Some(x) = c.wheels_rotation {
-                    $crate::drive::apply(&mut out, x.name(), x.target().map(|t| t.name()));
+                    $crate::apply(&mut out, x.name(), x.target().map(|t| t.name()));
                 }
                 if let Some(x) = c.wheels_translation {
-                    $crate::drive::apply(&mut out, x.name(), x.target().map(|t| t.name()));
+                    $crate::apply(&mut out, x.name(), x.target().map(|t| t.name()));
                 }
                 if let Some(x) = c.head {
-                    $crate::drive::apply(&mut out, x.name(), x.target().map(|t| t.name()));
+                    $crate::apply(&mut out, x.name(), x.target().map(|t| t.name()));
                 }
                 if let Some(x) = c.arm {
-                    $crate::drive::apply(&mut out, x.name(), x.target().map(|t| t.name()));
+                    $crate::apply(&mut out, x.name(), x.target().map(|t| t.name()));
                 }
                 out
             }

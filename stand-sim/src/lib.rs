@@ -3,25 +3,39 @@
 //! comes back, and an agent (a human demonstrator or the Pepper robot) driven
 //! through the paper's eight motor primitives on four resources.
 //!
-//! * [`world`]: corridor, stand, intercept point, time step.
-//! * [`visitor`]: the three scripted visitor behaviors.
-//! * [`track`], [`eth_ucy`]: recorded visitor tracks (CSV, ETH/UCY files).
-//! * [`body`]: holonomic base, head and left arm with their limits.
-//! * [`control`]: typed motor commands and one controller per primitive
-//!   (resources, primitives and targets from [`lrpd_core::vocabulary`]).
-//! * [`human`]: the ideal human demonstrator's reaction delay and imperfect control.
-//! * [`person`]: the realistic human demonstrator (perception, per-switch
-//!   reactions, human walking, turning, gaze, arm and gait).
-//! * [`pedestrian`]: a realistic pedestrian visitor.
-//! * [`sim`]: the loop, [`sim::Policy`], [`sim::Trajectory`].
-//! * [`drive`]: Playful scripts (reference interpreter) as policies.
-//! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts.
+//! The public API is the re-exports below and four modules:
+//!
+//! * [`scenario`]: end-to-end runs (a demonstration, the robot) from scripts;
 //! * [`fidelity`]: how well a learned script reproduces the truth: structure,
-//!   boundaries, open-loop agreement, closed-loop behavior and command agreement.
-//! * [`nodes`]: the paper's added safety and default nodes around any policy.
-//! * [`strategy`]: the paper's two demonstrators as hand-written policies.
-//! * [`record`](mod@record): motion capture (noise, dropouts), mocap and label CSVs.
-//! * [`plot`]: the "states" and "generalization" figures (SVG and PNG).
+//!   boundaries, open-loop agreement, closed-loop behavior and command agreement;
+//! * [`harness`]: the robustness grid (demonstrate, learn, score) over
+//!   scripts, visitors and seeds;
+//! * [`eth_ucy`]: recorded pedestrian tracks of the ETH/UCY data sets.
+//!
+//! The private modules and what they own:
+//!
+//! * `world`: corridor, stand, intercept point, time step ([`WorldConfig`]);
+//! * `visitor`: the three scripted visitor behaviors ([`ScriptedVisitor`]);
+//! * `track`: recorded visitor tracks as visitors ([`Track`], [`TrackVisitor`]);
+//! * `body`: holonomic base, head and left arm with their limits ([`BodyParams`]);
+//! * `control`: typed motor commands and one controller per primitive
+//!   ([`MotorCommands`]; resources, primitives and targets from
+//!   [`lrpd_core::vocabulary`]);
+//! * `human`: the ideal human demonstrator's reaction delay and imperfect
+//!   control ([`HumanModel`]);
+//! * `person`: the realistic human demonstrator (perception, per-switch
+//!   reactions, human walking, turning, gaze, arm and gait; [`PersonTraits`]);
+//! * `pedestrian`: a realistic pedestrian visitor ([`Pedestrian`]);
+//! * `sim`: the loop ([`simulate`], [`Policy`], [`Trajectory`]);
+//! * `drive`: Playful scripts (reference interpreter) and compiled modules
+//!   ([`compiled_policy!`]) as policies ([`ScriptPolicy`]);
+//! * `nodes`: the paper's added safety and default nodes around any policy
+//!   ([`ExtraNodes`]);
+//! * `strategy`: the paper's two demonstrators as policies ([`Demonstrator1`]);
+//! * `record`: motion capture (noise, dropouts), mocap and label CSVs ([`record()`]);
+//! * `plot`: the "states" and "generalization" figures, SVG and PNG
+//!   ([`plot_timeline`], [`plot_top_down`]);
+//! * `error`: the error types.
 //!
 //! Everything random is seeded (ChaCha8): one seed, one run.
 //!
@@ -39,41 +53,51 @@
 //! # Ok::<(), stand_sim::ConfigError>(())
 //! ```
 
-pub mod body;
-pub mod control;
-pub mod drive;
-pub mod error;
 pub mod eth_ucy;
 pub mod fidelity;
 pub mod harness;
-pub mod human;
-pub mod nodes;
-pub mod pedestrian;
-pub mod person;
-pub mod plot;
-pub mod record;
 pub mod scenario;
-pub mod sim;
-pub mod strategy;
-pub mod track;
-pub mod visitor;
-pub mod world;
+
+mod body;
+mod control;
+mod drive;
+mod error;
+mod human;
+mod nodes;
+mod pedestrian;
+mod person;
+mod plot;
+mod record;
+mod sim;
+mod strategy;
+mod track;
+mod visitor;
+mod world;
 
 pub use body::{wrap_angle, BodyParams, BodyState, Pose, Setpoint};
 pub use control::{
     Arm, Head, Label, MotorCommands, Primitive, Resource, Rotation, Target, Targets, Translation,
 };
+pub use drive::{apply, ScriptPolicy};
 pub use error::{ConfigError, OutputError, PlotError, TrackError};
-pub use human::{HumanModel, Imperfection};
+pub use human::{HumanModel, Imperfection, MAX_REACTION_DELAY};
+pub use nodes::{ActiveNode, DefaultNode, ExtraNodes, FlagSource, Flags, Schedule};
 pub use pedestrian::{Pedestrian, PedestrianParams};
 pub use person::{PersonRun, PersonTraits};
-pub use plot::{plot_timeline, plot_top_down, Timeline, TimelineSample, TopDown};
+pub use plot::{
+    plot_timeline, plot_top_down, top_down_size, Timeline, TimelineSample, TopDown, TIMELINE_SIZE,
+};
 pub use record::{
     record, LabelRow, MocapNoise, MocapTable, Recording, LABEL_COLUMNS, MOCAP_COLUMNS,
 };
 pub use scenario::HumanKind;
-pub use sim::{simulate, AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory};
+pub use sim::{
+    simulate, AgentConfig, Observation, Policy, StopReason, StopRule, Tick, Trajectory, MAX_TICKS,
+};
 pub use strategy::{Demonstrator1, Demonstrator2};
-pub use track::{Placement, Track, TrackSample, TrackVisitor};
+pub use track::{
+    Placement, Track, TrackSample, TrackVisitor, MAX_RESAMPLED, MAX_TRACK_COORDINATE,
+    MAX_TRACK_TIME,
+};
 pub use visitor::{Behavior, ScriptedVisitor, VisitorMotion, VisitorParams, VisitorVariation};
-pub use world::WorldConfig;
+pub use world::{WorldConfig, MAX_DT, MIN_DT};

@@ -4,10 +4,10 @@
 //! a script for any visitor.
 //!
 //! Two demonstrator models ([`HumanKind`]): the realistic person of
-//! [`crate::person`] with a realistic pedestrian visitor
-//! ([`crate::pedestrian`]) and the human mocap preset
+//! [`PersonTraits`] with a realistic pedestrian visitor
+//! ([`Pedestrian`]) and the human mocap preset
 //! ([`MocapNoise::human`]), and the ideal demonstrator (the robot's
-//! controllers plus a constant delay, [`crate::human`]) with today's slow
+//! controllers plus a constant delay, [`HumanModel`](crate::HumanModel)) with today's slow
 //! scripted visitor. [`demonstrate_as`] runs either.
 //!
 //! Stop rule of a realistic demonstration ([`realistic_limits`]): 4 s after
@@ -196,11 +196,11 @@ pub fn run_robot<V: VisitorMotion + ?Sized, P: Policy + ?Sized>(
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum HumanKind {
-    /// The realistic person of [`crate::person`] (the default).
+    /// The realistic person of [`PersonTraits`] (the default).
     #[default]
     Realistic,
     /// The ideal demonstrator: the robot's controllers plus a constant
-    /// reaction delay and velocity noise ([`crate::human`]).
+    /// reaction delay and velocity noise ([`HumanModel`](crate::HumanModel)).
     Ideal,
 }
 

@@ -2,12 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use stand_sim::plot::{top_down_size, TIMELINE_SIZE};
 use stand_sim::{
     plot_timeline, plot_top_down, record, simulate, AgentConfig, Behavior, Demonstrator1,
     MocapNoise, PlotError, ScriptedVisitor, StopRule, Timeline, TimelineSample, TopDown,
     Trajectory, VisitorParams, VisitorVariation, WorldConfig,
 };
+use stand_sim::{top_down_size, TIMELINE_SIZE};
 
 /// A fresh output folder for one test.
 fn out_dir(name: &str) -> PathBuf {

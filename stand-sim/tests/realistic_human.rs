@@ -1,13 +1,13 @@
 //! The realistic demonstrator and visitor: measured properties of generated
-//! runs fall in the ranges documented in `stand_sim::person` and
-//! `stand_sim::pedestrian`, runs are seeded, and every Pepper truth script
+//! runs fall in the ranges documented in `stand-sim/src/person/` and
+//! `stand-sim/src/pedestrian.rs`, runs are seeded, and every Pepper truth script
 //! in `examples/scripts/` demonstrates and learns without error.
 
 use std::f64::consts::PI;
 
 use playful::{compile_str, Library, Program};
-use stand_sim::control::Resource;
 use stand_sim::scenario::{self, DemonstratorSetup, HumanKind};
+use stand_sim::Resource;
 use stand_sim::{
     record, wrap_angle, Arm, Behavior, MocapNoise, Pedestrian, PersonRun, Pose, Trajectory,
     VisitorMotion, WorldConfig,

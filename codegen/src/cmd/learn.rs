@@ -5,8 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use lrpd_core::demo::Demonstration;
-use lrpd_core::evaluate::{IntervalClassifier, TreeClassifier};
-use lrpd_core::{LearnOptions, Learned};
+use lrpd_core::{IntervalClassifier, LearnOptions, Learned, TreeClassifier};
 use playful::Library;
 
 use crate::error::{CliError, Result};
@@ -60,11 +59,11 @@ pub struct Args {
 /// Which evaluation classifier learns the `whenever` conditions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ClassifierKind {
-    /// `lrpd_core::evaluate::segment` (default).
+    /// `lrpd_core::Evaluator::Segments`, the segmentation of `d` (default).
     Segment,
-    /// `lrpd_core::evaluate::IntervalClassifier`.
+    /// `lrpd_core::IntervalClassifier`.
     Interval,
-    /// `lrpd_core::evaluate::TreeClassifier`, depth 3.
+    /// `lrpd_core::TreeClassifier`, depth 3.
     Tree,
 }
 

@@ -34,7 +34,7 @@ use lrpd_core::demo::{read_csv, LoadOptions};
 use lrpd_core::report::Report;
 use playful::Library;
 use serde::Serialize;
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
 use stand_sim::{Timeline, TopDown};
 
 use crate::cmd::{learn, plot, rust, score as score_cmd};

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::Parser;
 use stand_sim::fidelity::{BehaviorThresholds, Fidelity, Sweep};
-use stand_sim::visitor::Behavior;
+use stand_sim::Behavior;
 
 use crate::error::{CliError, Result};
 use crate::input::{self, parse_visitor, VisitorSpec};

@@ -492,7 +492,7 @@ impl Recording {
     }
 
     /// The map's quantities per frame before dropouts are filled (a missing
-    /// value is `None`), as [`validate`] takes them, rows being frames.
+    /// value is `None`), as the gap check takes them, rows being frames.
     pub fn table(&self, map: &MarkerMap) -> Result<RawTable, DemoError> {
         let (entities, rows) = self.mapped(map)?;
         let mut table = RawTable::new(String::new());

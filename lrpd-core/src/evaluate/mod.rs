@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 pub mod segment;
 mod tree;
 
-pub use segment::{SegmentParams, Segmentation};
+pub use segment::SegmentParams;
 pub use tree::TreeClassifier;
 
 /// Where an evaluation is true, on one feature: a sorted list of disjoint

@@ -45,11 +45,6 @@ impl Perception {
         }
     }
 
-    /// The latency in whole ticks.
-    pub fn latency_ticks(&self) -> usize {
-        self.latency_ticks
-    }
-
     /// Takes in the visitor's true position now; returns the perceived
     /// visitor position and the judged `d` (never negative).
     pub fn observe(
