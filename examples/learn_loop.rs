@@ -22,7 +22,7 @@ fn main() {
         rec.demonstration.frames.last().map(|f| f.t).unwrap_or(0.0)
     );
     let learned = lrpd_core::learn(&rec.demonstration, &lib, &Default::default()).expect("learn");
-    println!("--- truth\n{}", playful::print(&truth.script));
+    println!("--- truth\n{}", text.trim_end());
     println!("--- learned\n{}", learned.text);
     for r in &learned.report.resources {
         println!("{}: agreement {:.3}", r.resource, r.agreement);

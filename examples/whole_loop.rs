@@ -166,11 +166,7 @@ fn run() -> Result<(), Box<dyn Error>> {
 
     // 2. Learn.
     let learned = lrpd_core::learn(demo, &lib, &Default::default())?;
-    println!(
-        "--- truth ({})\n{}",
-        args.truth.display(),
-        playful::print(&truth.script)
-    );
+    println!("--- truth ({})\n{}", args.truth.display(), text.trim_end());
     println!("--- learned\n{}", learned.text);
     let same_as_compiled = compiled::SCRIPT.ends_with(&learned.text);
     println!(

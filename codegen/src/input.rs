@@ -201,6 +201,20 @@ pub fn compile(name: &str, text: &str, library: &Library) -> Result<Program> {
     playful::compile_str(name, text, library).map_err(|e| CliError::input(e.trim_end().to_string()))
 }
 
+/// Reads and checks the script in `path`; also its canonical print (the
+/// checked program keeps no copy of the script).
+pub fn script_printed(path: &Path, library: &Library) -> Result<(Program, String)> {
+    let text = read_text(path)?;
+    let name = path.display().to_string();
+    let source = playful::Source::new(&name, &text);
+    let render = |d: Vec<playful::Diagnostic>| {
+        CliError::input(playful::render_all(&d, &source).trim_end().to_string())
+    };
+    let script = playful::parse(&text).map_err(render)?;
+    let program = playful::check(&script, library).map_err(render)?;
+    Ok((program, playful::print(&script)))
+}
+
 /// Reads and checks the script in `path`.
 pub fn script(path: &Path, library: &Library) -> Result<Program> {
     let text = read_text(path)?;

@@ -124,7 +124,10 @@ pub struct Options<'a> {
     /// (`//! ...` once pretty-printed). Only valid where inner attributes
     /// are: a file used as a module, or the inside of `mod x { ... }`.
     pub header: Option<String>,
-    /// The `SCRIPT` constant; by default the canonical print of the script.
+    /// The `SCRIPT` constant: the script the program was checked from
+    /// (e.g. [`ScriptSource::Text`] of `playful::print(&script)`, its
+    /// canonical print); `None`: the module has no `SCRIPT` constant (the
+    /// checked program keeps no copy of the script it came from).
     pub script: Option<ScriptSource>,
     /// Further files the module depends on (e.g. a library file), tracked
     /// with `include_bytes!` so editing them rebuilds the crate.
@@ -161,7 +164,7 @@ impl std::fmt::Debug for Options<'_> {
 pub fn generate(program: &Program, options: &Options) -> TokenStream {
     let names = Names::new(&program.library);
     let prelude = prelude(options);
-    let script = script_const(program, options);
+    let script = script_const(options);
     let shapes = shapes::library_items(&program.library, &names);
     let world = shapes::world_trait(Some(program), &program.library, &names, options);
     let nodes = shapes::node_table(program, &names);
@@ -286,7 +289,7 @@ fn prelude(options: &Options) -> TokenStream {
     }
 }
 
-fn script_const(program: &Program, options: &Options) -> TokenStream {
+fn script_const(options: &Options) -> TokenStream {
     match &options.script {
         Some(ScriptSource::File(p)) => {
             let p = p.to_string_lossy().into_owned();
@@ -299,13 +302,7 @@ fn script_const(program: &Program, options: &Options) -> TokenStream {
             /// The script this module was compiled from.
             pub const SCRIPT: &str = #t;
         },
-        None => {
-            let t = playful::print(&program.script);
-            quote! {
-                /// The script this module was compiled from (canonical print).
-                pub const SCRIPT: &str = #t;
-            }
-        }
+        None => TokenStream::new(),
     }
 }
 
@@ -319,6 +316,25 @@ mod tests {
     fn code(script: &str, lib: &Library) -> String {
         let p = playful::compile_str("test.pf", script, lib).expect("checks");
         generate(&p, &Options::default()).to_string()
+    }
+
+    #[test]
+    fn the_script_constant_is_the_text_given() {
+        let p = playful::compile_str("test.pf", LISTING2, &Library::pepper()).expect("checks");
+        let with = generate(
+            &p,
+            &Options {
+                script: Some(ScriptSource::Text("go_stop\n".into())),
+                ..Options::default()
+            },
+        )
+        .to_string();
+        assert!(
+            with.contains("pub const SCRIPT : & str = \"go_stop\\n\""),
+            "{with}"
+        );
+        let without = generate(&p, &Options::default()).to_string();
+        assert!(!without.contains("SCRIPT"), "{without}");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! order), every argument resolved to a constant. The interpreter and the Rust
 //! code generator both run on this one representation.
 
-use crate::ast::{CmpOp, Script};
+use crate::ast::CmpOp;
 use crate::library::{Library, Literal};
 use crate::span::Span;
 
@@ -330,8 +330,6 @@ pub struct BranchInfo {
 pub struct Program {
     /// The library it was checked against.
     pub library: Library,
-    /// The script as written.
-    pub script: Script,
     /// Named branches, in definition order.
     pub branches: Vec<BranchInfo>,
     /// The expanded tree, depth-first in declaration order.

@@ -32,13 +32,13 @@ fn golden(name: &str, actual: &str) {
 fn listing(file: &str, lib: &Library, golden_name: &str) {
     let text = script(file);
     let ast = parse(&text).unwrap_or_else(|e| panic!("{file}: {e:?}"));
-    let program = check(&ast, lib).unwrap_or_else(|e| {
+    check(&ast, lib).unwrap_or_else(|e| {
         panic!(
             "{}",
             playful::render_all(&e, &Source::new(file, text.as_str()))
         )
     });
-    let printed = print(&program.script);
+    let printed = print(&ast);
     golden(golden_name, &printed);
     assert_eq!(print(&parse(&printed).unwrap()), printed, "fixed point");
     assert_eq!(parse(&printed).unwrap(), ast, "same tree");

@@ -26,7 +26,7 @@ use std::path::{Path, PathBuf};
 
 use lrpd_core::demo::Demonstration;
 use playful::{Library, Program};
-use stand_sim::harness::{self, Case, Grid, Summary};
+use stand_sim::harness::{self, Case, Grid, Summary, Truth};
 use stand_sim::scenario::{self, first_walk, DemonstratorSetup, HumanKind};
 use stand_sim::Behavior;
 use stand_sim::{Target, WorldConfig};
@@ -94,12 +94,14 @@ fn args() -> Result<Args, String> {
     Ok(a)
 }
 
-fn load(name: &str) -> Result<Program, String> {
+fn load(name: &str) -> Result<Truth, String> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../examples/scripts")
         .join(format!("{name}.pf"));
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    playful::compile_str(&path.display().to_string(), &text, &Library::pepper())
+    let mut truth = Truth::compile(&path.display().to_string(), &text, &Library::pepper())?;
+    truth.name = name.to_string();
+    Ok(truth)
 }
 
 /// The set-up of a case: the kind's default; for the ideal demonstrator,
@@ -131,7 +133,7 @@ fn run() -> Result<(), Box<dyn Error>> {
     let scripts = args
         .scripts
         .iter()
-        .map(|s| Ok((s.clone(), load(s)?)))
+        .map(|s| load(s))
         .collect::<Result<Vec<_>, String>>()?;
     let runs = harness::default_runs(args.tracks)?;
     let learn = |demos: &[Demonstration]| {

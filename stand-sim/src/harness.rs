@@ -59,6 +59,33 @@ pub fn script_size(script: &Script) -> usize {
         .sum()
 }
 
+/// A truth script of the grid.
+#[derive(Debug, Clone)]
+pub struct Truth {
+    /// Its name in the tables.
+    pub name: String,
+    /// The checked program the demonstrator executes.
+    pub program: Program,
+    /// Its length as written ([`script_size`]).
+    pub size: usize,
+}
+
+impl Truth {
+    /// Parses and checks `text` against `library` (`name` in messages and
+    /// tables).
+    pub fn compile(name: &str, text: &str, library: &playful::Library) -> Result<Truth, String> {
+        let source = playful::Source::new(name, text);
+        let script = playful::parse(text).map_err(|d| playful::render_all(&d, &source))?;
+        let program =
+            playful::check(&script, library).map_err(|d| playful::render_all(&d, &source))?;
+        Ok(Truth {
+            name: name.to_string(),
+            program,
+            size: script_size(&script),
+        })
+    }
+}
+
 /// Makes the recordings of one case: truth and seed in, recordings out.
 pub type Demonstrate<'a> = dyn Fn(&Program, u64) -> Result<Vec<Recording>, String> + Sync + 'a;
 
@@ -69,8 +96,8 @@ pub type Learn<'a> = dyn Fn(&[Demonstration]) -> Result<Learned, String> + Sync 
 pub struct Grid<'a> {
     /// The demonstrator's name in the tables (`realistic`, `ideal`, ...).
     pub demonstrator: String,
-    /// Truth scripts, by name.
-    pub scripts: Vec<(String, Program)>,
+    /// Truth scripts.
+    pub scripts: Vec<Truth>,
     /// Demonstrator seeds.
     pub seeds: Vec<u64>,
     /// The closed-loop runs each learned script is scored in.
@@ -173,8 +200,9 @@ fn failed(script: &str, seed: u64, truth_size: usize, error: String) -> Case {
 }
 
 /// Runs one case.
-pub fn run_case(grid: &Grid<'_>, name: &str, truth: &Program, seed: u64) -> Case {
-    let truth_size = script_size(&truth.script);
+pub fn run_case(grid: &Grid<'_>, truth: &Truth, seed: u64) -> Case {
+    let (name, truth_size) = (truth.name.as_str(), truth.size);
+    let truth = &truth.program;
     let recordings = match (grid.demonstrate)(truth, seed) {
         Ok(r) => r,
         Err(e) => return failed(name, seed, truth_size, format!("demonstration: {e}")),
@@ -233,8 +261,7 @@ pub fn run_grid(grid: &Grid<'_>) -> Vec<Case> {
                 let Some(&(s, seed)) = jobs.get(i) else {
                     break;
                 };
-                let (name, truth) = &grid.scripts[s];
-                let case = run_case(grid, name, truth, seed);
+                let case = run_case(grid, &grid.scripts[s], seed);
                 if let Ok(mut r) = results.lock() {
                     r[i] = Some(case);
                 }
@@ -313,9 +340,9 @@ pub fn summaries(grid: &Grid<'_>, cases: &[Case]) -> Vec<Summary> {
     let mut out: Vec<Summary> = grid
         .scripts
         .iter()
-        .map(|(name, _)| {
-            let mine: Vec<&Case> = cases.iter().filter(|c| &c.script == name).collect();
-            summarize(name, &mine, grid.runs.len())
+        .map(|truth| {
+            let mine: Vec<&Case> = cases.iter().filter(|c| c.script == truth.name).collect();
+            summarize(&truth.name, &mine, grid.runs.len())
         })
         .collect();
     let all: Vec<&Case> = cases.iter().collect();
@@ -360,16 +387,19 @@ pub fn render(demonstrator: &str, rows: &[Summary]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use playful::{compile_str, Library};
+    use playful::Library;
 
     #[test]
     fn size_counts_statements_and_intervals() {
-        let p = compile_str(
+        let t = Truth::compile(
             "t",
             "go_stop\ntargeting visitor: A, whenever d > 3.0 or d in [1.0, 2.0]\n\nA:\n    turn_toward\n    look_at\n",
             &Library::pepper(),
         )
         .unwrap();
-        assert_eq!(script_size(&p.script), 2 + 2 + 2);
+        assert_eq!(t.size, 2 + 2 + 2);
+        assert!(Truth::compile("bad", "go_nowhere\n", &Library::pepper())
+            .unwrap_err()
+            .contains("bad:1:1"));
     }
 }

@@ -173,6 +173,7 @@ pub fn run(args: &Args) -> Result<()> {
     )?;
     let module = rust::module_text(
         &learned.program,
+        &learned.text,
         &format!("the script learned from the built-in demonstration `{DEMONSTRATION_NAME}` (`learned.pf` beside this file; `codegen --out DIR`)"),
     )?;
     let approach = VisitorSpec::Scripted(Behavior::Approach);

@@ -112,7 +112,6 @@ pub fn check(script: &Script, library: &Library) -> Result<Program, Vec<Diagnost
             .collect();
         Ok(Program {
             library: library.clone(),
-            script: script.clone(),
             branches,
             nodes: c.nodes,
             arg_sets: c.arg_sets,

@@ -310,7 +310,8 @@ pub fn sequence_seed(seed: u64, case: usize, sequence: usize) -> u64 {
 
 /// Runs `sequences` random world sequences of `ticks` ticks each through
 /// the interpreter and the compiled behavior, comparing every tick. The
-/// error describes the first difference and how to replay it.
+/// error describes the first difference and how to replay it (the caller
+/// adds the script: the program keeps no copy of it).
 pub fn compare(
     name: &str,
     program: &Program,
@@ -400,10 +401,9 @@ pub fn compare(
             if !diffs.is_empty() {
                 return Err(format!(
                     "{name}: compiled and interpreted differ at sequence {j}, tick {t}\n\
-                     world: {world:?}\n{}\nscript:\n{}\n\
+                     world: {world:?}\n{}\n\
                      replay: PLAYFUL_DIFF_SEED={seed} cargo test -p playful-differential",
                     diffs.join("\n"),
-                    playful::print(&program.script)
                 ));
             }
             compared += 1;

@@ -44,7 +44,7 @@ fn run_cases(part: usize, parts: usize) {
             TICKS,
         ) {
             Ok(n) => ticks += n,
-            Err(e) => failures.push(e),
+            Err(e) => failures.push(format!("{e}\nscript:\n{}", case.script)),
         }
     }
     assert!(
