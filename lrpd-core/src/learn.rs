@@ -343,6 +343,8 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let mut ambiguities = Vec::new();
     // Each resource's unambiguous target per frame, once.
     let clear: Vec<Vec<u8>> = p.acts.iter().map(clear_targets).collect();
+    // The range and delayed bins of `d`, the same for every resource.
+    let shared = segment::SharedBins::new(&p.d, n, &p.starts, p.dt, params);
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let mut others = vec![0u8; n];
@@ -361,7 +363,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             k: ra.states.len(),
             starts: &p.starts,
         };
-        let seg = segment::segment(&ev, &p.d, p.dt, params);
+        let seg = segment::segment_with(&ev, &p.d, p.dt, params, &shared);
         delays.push(seg.delay_s);
         domains.push(seg.domains);
         ambiguities.push(seg.ambiguities);

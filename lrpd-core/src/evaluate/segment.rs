@@ -275,21 +275,26 @@ fn targets_of(mut states: u32, target_bits: &[u8]) -> u8 {
     bits
 }
 
-/// Per-bin label costs (seconds) over the frames of `binning`.
-fn bin_costs(
-    ev: &Evidence<'_>,
-    d: &[f64],
-    binning: Binning,
-    dt: f64,
-    p: &SegmentParams,
-) -> Vec<f64> {
-    let Binning { stride, bins, .. } = binning;
+/// The terms of the criterion one frame's evidence contributes to one
+/// label's cost, as bits (see [`frame_terms`]); a label takes its terms in
+/// the order of the bits, lowest first.
+mod term {
+    /// The label is the decoded state: −w.
+    pub const DECODED: u8 = 1;
+    /// The label stands in for idle (moving, decoded idle): −alias gain.
+    pub const FALLBACK: u8 = 2;
+    /// The label explains the frame as well: −alias gain.
+    pub const ALIAS: u8 = 4;
+    /// The frame rejects the label: +reject.
+    pub const REJECT: u8 = 8;
+    /// The label's target is none of the other resources': +branch.
+    pub const BRANCH: u8 = 16;
+}
+
+/// Per value of `others`, the labels whose target it lacks (bit l).
+fn penalised_labels(ev: &Evidence<'_>) -> Vec<u64> {
     let labels = ev.k + 1;
-    let mut cost = vec![0.0; bins * labels];
-    let mut total = vec![0.0; bins];
-    let w = dt * stride as f64;
-    // Per value of `others`, the labels whose target it lacks (bit l).
-    let penalised: Vec<u64> = (0..256u32)
+    (0..256u32)
         .map(|others| {
             if others == 0 {
                 return 0;
@@ -303,76 +308,209 @@ fn bin_costs(
                 }
             })
         })
-        .collect();
-    let alias_gain = (1.0 - p.alias_cost) * w;
-    let branch = p.branch_cost * w;
-    let reject = p.reject_cost * w;
-    for (t, b) in binning.frames(ev, d) {
-        // Every label costs w, less what the frame's evidence forgives.
-        total[b] += w;
-        let row = &mut cost[b * labels..(b + 1) * labels];
-        let s = ev.path[t];
-        match ev.fallback.get(t).copied() {
-            // Moving, decoded idle: the best association counts as an
-            // alias, and leaving the resource free does not match.
-            Some(f) if s == ev.k && f != crate::activation::NO_FALLBACK => {
-                if let Some(c) = row.get_mut(usize::from(f)) {
-                    *c -= alias_gain;
-                }
-            }
-            _ => {
-                if let Some(c) = row.get_mut(s) {
-                    *c -= w;
-                }
-            }
+        .collect()
+}
+
+/// Calls `apply(label, term)` for every term (a [`term`] bit) frame `t`'s
+/// evidence contributes to a label's cost, in the order [`bin_costs`] adds
+/// them: the decoded state (or the fallback), the aliases, the rejected
+/// labels, the branch-inconsistent ones. Labels past the evidence's are
+/// the caller's to ignore.
+#[inline(always)]
+fn frame_terms(ev: &Evidence<'_>, t: usize, penalised: &[u64], mut apply: impl FnMut(usize, u8)) {
+    let s = ev.path[t];
+    match ev.fallback.get(t).copied() {
+        // Moving, decoded idle: the best association counts as an
+        // alias, and leaving the resource free does not match.
+        Some(f) if s == ev.k && f != crate::activation::NO_FALLBACK => {
+            apply(usize::from(f), term::FALLBACK);
         }
-        let mut mask =
-            ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
-        while mask != 0 {
-            let l = mask.trailing_zeros() as usize;
-            if let Some(c) = row.get_mut(l) {
-                *c -= alias_gain;
-            }
-            mask &= mask - 1;
-        }
-        let mut rejected = ev.rejected.get(t).copied().unwrap_or(0);
-        while rejected != 0 {
-            let l = rejected.trailing_zeros() as usize;
-            if let Some(c) = row.get_mut(l) {
-                *c += reject;
-            }
-            rejected &= rejected - 1;
-        }
-        // Branch consistency chooses among the frame's candidates (the
-        // decoded state and its aliases): against a decoded target, only
-        // for a candidate with a target the other resources have, never for
-        // an aliased stop (standing where a walk ended is not stopping); a
-        // decoded stop keeps its claim against an aliased target no other
-        // resource has (a freeze between two walks).
-        let others = ev.others.get(t).copied().unwrap_or(0);
-        let candidates =
-            ev.masks.get(t).copied().unwrap_or(0) | 1u32.checked_shl(s as u32).unwrap_or(0);
-        let decoded_untargeted = ev.target_bits.get(s).copied().unwrap_or(0) == 0;
-        let mut pen = if decoded_untargeted || targets_of(candidates, ev.target_bits) & others != 0
-        {
-            penalised[usize::from(others)]
-        } else {
-            0
-        };
-        while pen != 0 {
-            let l = pen.trailing_zeros() as usize;
-            if let Some(c) = row.get_mut(l) {
-                *c += branch;
-            }
-            pen &= pen - 1;
+        _ => apply(s, term::DECODED),
+    }
+    let mut mask =
+        ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
+    while mask != 0 {
+        apply(mask.trailing_zeros() as usize, term::ALIAS);
+        mask &= mask - 1;
+    }
+    let mut rejected = ev.rejected.get(t).copied().unwrap_or(0);
+    while rejected != 0 {
+        apply(rejected.trailing_zeros() as usize, term::REJECT);
+        rejected &= rejected - 1;
+    }
+    // Branch consistency chooses among the frame's candidates (the
+    // decoded state and its aliases): against a decoded target, only
+    // for a candidate with a target the other resources have, never for
+    // an aliased stop (standing where a walk ended is not stopping); a
+    // decoded stop keeps its claim against an aliased target no other
+    // resource has (a freeze between two walks).
+    let others = ev.others.get(t).copied().unwrap_or(0);
+    let candidates =
+        ev.masks.get(t).copied().unwrap_or(0) | 1u32.checked_shl(s as u32).unwrap_or(0);
+    let decoded_untargeted = ev.target_bits.get(s).copied().unwrap_or(0) == 0;
+    let mut pen = if decoded_untargeted || targets_of(candidates, ev.target_bits) & others != 0 {
+        penalised.get(usize::from(others)).copied().unwrap_or(0)
+    } else {
+        0
+    };
+    while pen != 0 {
+        apply(pen.trailing_zeros() as usize, term::BRANCH);
+        pen &= pen - 1;
+    }
+}
+
+/// The values of the terms for frames of weight `w` (seconds each).
+#[derive(Debug, Clone, Copy)]
+struct TermValues {
+    w: f64,
+    alias_gain: f64,
+    reject: f64,
+    branch: f64,
+}
+
+impl TermValues {
+    fn new(w: f64, p: &SegmentParams) -> Self {
+        TermValues {
+            w,
+            alias_gain: (1.0 - p.alias_cost) * w,
+            reject: p.reject_cost * w,
+            branch: p.branch_cost * w,
         }
     }
+
+    /// `c` with the term added.
+    #[inline(always)]
+    fn add(&self, c: f64, term: u8) -> f64 {
+        match term {
+            term::DECODED => c - self.w,
+            term::FALLBACK | term::ALIAS => c - self.alias_gain,
+            term::REJECT => c + self.reject,
+            _ => c + self.branch,
+        }
+    }
+}
+
+/// Per-bin label costs (seconds) over the frames of `binning`.
+fn bin_costs(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    binning: Binning,
+    dt: f64,
+    p: &SegmentParams,
+) -> Vec<f64> {
+    let Binning { stride, bins, .. } = binning;
+    let labels = ev.k + 1;
+    let mut cost = vec![0.0; bins * labels];
+    let mut total = vec![0.0; bins];
+    let values = TermValues::new(dt * stride as f64, p);
+    let penalised = penalised_labels(ev);
+    for (t, b) in binning.frames(ev, d) {
+        // Every label costs w, less what the frame's evidence forgives.
+        total[b] += values.w;
+        let row = &mut cost[b * labels..(b + 1) * labels];
+        frame_terms(ev, t, &penalised, |l, term| {
+            if let Some(c) = row.get_mut(l) {
+                *c = values.add(*c, term);
+            }
+        });
+    }
+    add_totals(&mut cost, &total, labels);
+    cost
+}
+
+/// Adds each bin's frames' total weight to each of its labels' costs.
+fn add_totals(cost: &mut [f64], total: &[f64], labels: usize) {
     for (b, &tot) in total.iter().enumerate() {
         for c in &mut cost[b * labels..(b + 1) * labels] {
             *c += tot;
         }
     }
-    cost
+}
+
+/// [`bin_costs`] for many delays over the same (gathered) frames: each
+/// frame's terms are found once, as one byte per label, and each delay only
+/// adds them up (the same additions in the same order per cost, so the
+/// same costs bit for bit). Holds `frames × labels` bytes: the delay search
+/// reads at most ~10 000 frames.
+struct TermTable {
+    /// Per frame, per label, its [`term`] bits.
+    terms: Vec<u8>,
+    /// Per combination of term bits, the values added in order (zeros for
+    /// absent terms: adding +0 leaves every cost, never −0, unchanged).
+    steps: [[f64; 4]; 32],
+    labels: usize,
+    w: f64,
+}
+
+impl TermTable {
+    /// `None` where a label past 31 could take terms (never in the
+    /// learner: a resource has a handful of states).
+    fn new(ev: &Evidence<'_>, w: f64, p: &SegmentParams) -> Option<TermTable> {
+        let labels = ev.k + 1;
+        if labels > 32 {
+            return None;
+        }
+        let values = TermValues::new(w, p);
+        let penalised = penalised_labels(ev);
+        let mut terms = vec![0u8; ev.path.len() * labels];
+        for (t, row) in terms.chunks_exact_mut(labels).enumerate() {
+            frame_terms(ev, t, &penalised, |l, term| {
+                if let Some(c) = row.get_mut(l) {
+                    *c |= term;
+                }
+            });
+        }
+        let mut steps = [[0.0; 4]; 32];
+        for (bits, step) in steps.iter_mut().enumerate() {
+            let bits = bits as u8;
+            let value = |term: u8| {
+                if bits & term != 0 {
+                    // The term's value: what adding it to 0 adds.
+                    values.add(0.0, term)
+                } else {
+                    0.0
+                }
+            };
+            // DECODED and FALLBACK never meet in one label.
+            step[0] = if bits & term::DECODED != 0 {
+                value(term::DECODED)
+            } else {
+                value(term::FALLBACK)
+            };
+            step[1] = value(term::ALIAS);
+            step[2] = value(term::REJECT);
+            step[3] = value(term::BRANCH);
+        }
+        Some(TermTable {
+            terms,
+            steps,
+            labels,
+            w,
+        })
+    }
+
+    /// [`bin_costs`] of the gathered evidence the table was made from, its
+    /// frames in the bins `frame_bins` (`u32::MAX`: not read).
+    fn costs(&self, frame_bins: &[u32], bins: usize) -> Vec<f64> {
+        let labels = self.labels;
+        let mut cost = vec![0.0; bins * labels];
+        let mut total = vec![0.0; bins];
+        for (t, &b) in frame_bins.iter().enumerate() {
+            if b == u32::MAX {
+                continue;
+            }
+            let b = b as usize;
+            total[b] += self.w;
+            let row = &mut cost[b * labels..(b + 1) * labels];
+            let terms = &self.terms[t * labels..(t + 1) * labels];
+            for (c, &bits) in row.iter_mut().zip(terms) {
+                let [a, x, y, z] = self.steps[usize::from(bits & 31)];
+                *c = *c + a + x + y + z;
+            }
+        }
+        add_totals(&mut cost, &total, labels);
+        cost
+    }
 }
 
 /// The exact minimum of the criterion's first two terms over labellings of
@@ -553,18 +691,174 @@ fn parsimonious(
 /// Segments one resource: chooses the reaction delay, then the labelling,
 /// and turns it into a domain per association state.
 pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segmentation {
-    let labels = ev.k + 1;
-    // The finite range of `d` (a distance, never −0, so the comparisons
-    // give `f64::min` and `f64::max`'s values), in one branch-free pass.
-    let (lo, hi) = d
-        .iter()
+    segment_shared(
+        ev,
+        d,
+        dt,
+        p,
+        &SharedBins::new(d, ev.path.len(), ev.starts, dt, p),
+    )
+}
+
+/// The finite range of `d` (a distance, never −0, so the comparisons give
+/// `f64::min` and `f64::max`'s values), in one branch-free pass.
+fn finite_range(d: &[f64]) -> (f64, f64) {
+    d.iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, z), &b| {
             let finite = b.is_finite();
             (
                 if finite && b < a { b } else { a },
                 if finite && b > z { b } else { z },
             )
-        });
+        })
+}
+
+/// What the segmentations of one demonstration's resources share (the same
+/// `d`, frames and parameters): the range of `d` and, per delay the search
+/// tries, the bin of every frame it reads, found once (by the first
+/// resource that tries the delay) instead of once per resource.
+pub(crate) struct SharedBins<'a> {
+    d: &'a [f64],
+    frames: usize,
+    starts: &'a [usize],
+    dt: f64,
+    params: SegmentParams,
+    range: (f64, f64),
+    /// Per delay step, the bin of each read frame (`u32::MAX`: `d` not finite).
+    per_step: Vec<std::cell::OnceCell<Vec<u32>>>,
+}
+
+impl<'a> SharedBins<'a> {
+    /// For evidence of `frames` frames (pooled recordings starting at
+    /// `starts`) segmented along `d` with frame duration `dt`.
+    pub(crate) fn new(
+        d: &'a [f64],
+        frames: usize,
+        starts: &'a [usize],
+        dt: f64,
+        p: &SegmentParams,
+    ) -> Self {
+        SharedBins {
+            d,
+            frames,
+            starts,
+            dt,
+            params: *p,
+            range: finite_range(d),
+            per_step: (0..=delay_steps(p))
+                .map(|_| std::cell::OnceCell::new())
+                .collect(),
+        }
+    }
+
+    /// Whether these are the bins of `ev` and `d` segmented with `dt` and `p`.
+    fn fits(&self, ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> bool {
+        std::ptr::eq(self.d, d)
+            && self.frames == ev.path.len()
+            && self.starts == ev.starts
+            && self.dt.to_bits() == dt.to_bits()
+            && self.params == *p
+    }
+
+    /// The bins of `binning`'s frames (gathered), for delay step `step`
+    /// (`binning.shift` is that step's). The first call finds every step's
+    /// at once, in one pass over `d`: the delayed values of a frame lie
+    /// within a few cache lines before it, where a pass per delay would
+    /// fetch a line per frame from all over the recording each time.
+    fn bins(&self, step: usize, binning: Binning) -> &[u32] {
+        if self.per_step[step].get().is_none() {
+            let steps = self.per_step.len();
+            let shifts: Vec<usize> = if steps <= 64 {
+                (0..steps).map(|i| self.shift(i)).collect()
+            } else {
+                vec![binning.shift]
+            };
+            let all = self.frame_bins(&shifts, binning);
+            if steps <= 64 {
+                for (cell, bins) in self.per_step.iter().zip(all) {
+                    // A step already found keeps its (equal) bins.
+                    let _ = cell.set(bins);
+                }
+            } else if let Some(bins) = all.into_iter().next() {
+                let _ = self.per_step[step].set(bins);
+            }
+        }
+        self.per_step[step].get().map_or(&[], Vec::as_slice)
+    }
+
+    /// The delay search's shift of step `i`, frames.
+    fn shift(&self, i: usize) -> usize {
+        let lag = i as f64 * self.params.delay_step_s;
+        (lag / self.dt).round() as usize
+    }
+
+    /// For each of `shifts`, the bin of every read frame, as
+    /// `Binning::frames` reads them (`u32::MAX`: `d` not finite).
+    fn frame_bins(&self, shifts: &[usize], binning: Binning) -> Vec<Vec<u32>> {
+        let Binning {
+            stride,
+            lo,
+            bins,
+            bin,
+            ..
+        } = binning;
+        let stride = stride.max(1);
+        let (d, starts) = (self.d, self.starts);
+        let count = self.frames.div_ceil(stride);
+        let mut out: Vec<Vec<u32>> = shifts.iter().map(|_| Vec::with_capacity(count)).collect();
+        let (mut next_start, mut start) = (0, 0);
+        for t in (0..self.frames).step_by(stride) {
+            while next_start < starts.len() && starts[next_start] <= t {
+                start = starts[next_start];
+                next_start += 1;
+            }
+            for (v, &shift) in out.iter_mut().zip(shifts) {
+                let x = d[t.saturating_sub(shift).max(start)];
+                v.push(if x.is_finite() {
+                    (((x - lo) / bin) as usize).min(bins - 1) as u32
+                } else {
+                    u32::MAX
+                });
+            }
+        }
+        out
+    }
+}
+
+/// The number of delay steps after 0 the search may try.
+fn delay_steps(p: &SegmentParams) -> usize {
+    if p.delay_step_s > 0.0 {
+        (p.max_delay_s / p.delay_step_s).floor().max(0.0) as usize
+    } else {
+        0
+    }
+}
+
+/// [`segment`] with the bins the resources of one demonstration share.
+pub(crate) fn segment_with(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    dt: f64,
+    p: &SegmentParams,
+    shared: &SharedBins<'_>,
+) -> Segmentation {
+    if !shared.fits(ev, d, dt, p) {
+        return segment(ev, d, dt, p);
+    }
+    segment_shared(ev, d, dt, p, shared)
+}
+
+/// [`segment_with`] once `shared` is known to be made for `ev`, `d`, `dt`
+/// and `p`.
+fn segment_shared(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    dt: f64,
+    p: &SegmentParams,
+    shared: &SharedBins<'_>,
+) -> Segmentation {
+    let labels = ev.k + 1;
+    let (lo, hi) = shared.range;
     if !(lo.is_finite() && hi.is_finite()) || ev.path.is_empty() || dt.is_nan() || dt <= 0.0 {
         return Segmentation {
             delay_s: 0.0,
@@ -581,19 +875,16 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
     let stride = ((0.1 / dt).round() as usize)
         .max(ev.path.len() / 10_000)
         .max(1);
-    let steps = if p.delay_step_s > 0.0 {
-        (p.max_delay_s / p.delay_step_s).floor().max(0.0) as usize
-    } else {
-        0
-    };
+    let steps = delay_steps(p);
     let allowed = vec![true; labels];
     let mut tried = vec![f64::NAN; steps + 1];
     let strided = Strided::new(ev, stride);
     let coarse = strided.evidence(ev);
+    let table = TermTable::new(&coarse, dt * stride as f64, p);
     let mut try_lag = |i: usize| -> f64 {
         if tried[i].is_nan() {
             let lag = i as f64 * p.delay_step_s;
-            let shift = (lag / dt).round() as usize;
+            let shift = shared.shift(i);
             let binning = Binning {
                 shift,
                 stride,
@@ -602,7 +893,10 @@ pub fn segment(ev: &Evidence<'_>, d: &[f64], dt: f64, p: &SegmentParams) -> Segm
                 bin,
                 gathered: true,
             };
-            let cost = bin_costs(&coarse, d, binning, dt, p);
+            let cost = match &table {
+                Some(table) => table.costs(shared.bins(i, binning), bins),
+                None => bin_costs(&coarse, d, binning, dt, p),
+            };
             let (c, _) = best_labelling(&cost, labels, bins, width, p.switch_cost_s, &allowed);
             tried[i] = c + p.delay_prior_weight * (lag - p.delay_prior_s).powi(2);
         }
@@ -747,6 +1041,89 @@ mod tests {
             others: &[],
             k,
             starts: &[],
+        }
+    }
+
+    #[test]
+    fn the_term_table_gives_bin_costs_bit_for_bit() {
+        // Random evidence (an LCG), every kind of term, some NaN `d`.
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            x = x
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (x >> 33) as u32
+        };
+        for k in [1usize, 3, 5, 8] {
+            let n = 3000;
+            let path: Vec<usize> = (0..n).map(|_| next() as usize % (k + 1)).collect();
+            let masks: Vec<u32> = (0..n).map(|_| next() & ((1 << k) - 1)).collect();
+            let rejected: Vec<u32> = (0..n).map(|_| next() & ((1 << (k + 1)) - 1)).collect();
+            let fallback: Vec<u8> = (0..n)
+                .map(|_| match next() % 3 {
+                    0 => crate::activation::NO_FALLBACK,
+                    _ => (next() as usize % k) as u8,
+                })
+                .collect();
+            let others: Vec<u8> = (0..n).map(|_| (next() % 8) as u8).collect();
+            let target_bits: Vec<u8> = (0..=k).map(|s| [0, 1, 2, 4][s % 4]).collect();
+            // Gathered at stride 7: entry i is frame 7i of `d`.
+            let d: Vec<f64> = (0..n * 7)
+                .map(|i| {
+                    if i % 97 == 5 {
+                        f64::NAN
+                    } else {
+                        f64::from(next() % 6000) * 0.001
+                    }
+                })
+                .collect();
+            let ev = Evidence {
+                path: &path,
+                masks: &masks,
+                rejected: &rejected,
+                fallback: &fallback,
+                target_bits: &target_bits,
+                others: &others,
+                k,
+                starts: &[1000],
+            };
+            let p = SegmentParams::default();
+            let (dt, stride) = (0.01, 7);
+            let table = TermTable::new(&ev, dt * stride as f64, &p).expect("a table");
+            for shift in [0, 3, 40] {
+                let binning = Binning {
+                    shift,
+                    stride,
+                    lo: 0.0,
+                    bins: 300,
+                    bin: 0.02,
+                    gathered: true,
+                };
+                let a = bin_costs(&ev, &d, binning, dt, &p);
+                let frame_bins: Vec<u32> = {
+                    let mut v = vec![u32::MAX; n];
+                    for (t, b) in binning.frames(&ev, &d) {
+                        v[t] = b as u32;
+                    }
+                    v
+                };
+                let shared = SharedBins::new(&d, n * stride, &[1000], dt, &p);
+                // The shared bins are `Binning::frames`'s, found for all
+                // steps at once or for one.
+                let one = shared.frame_bins(&[shift], binning);
+                assert_eq!(one[0], frame_bins);
+                for step in [0, 3, 16] {
+                    let at = Binning {
+                        shift: shared.shift(step),
+                        ..binning
+                    };
+                    let alone = shared.frame_bins(&[at.shift], at).remove(0);
+                    assert_eq!(shared.bins(step, at), &alone[..]);
+                }
+                let b = table.costs(&frame_bins, 300);
+                let bits = |v: &[f64]| v.iter().map(|c| c.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&a), bits(&b), "k {k} shift {shift}");
+            }
         }
     }
 
