@@ -303,6 +303,71 @@ pub fn compute_range_into(
     // Velocities of frames lo..hi, for the accelerations of start..end.
     vel.clear();
     vel.extend((lo..hi).map(velocity_of));
+    // Sliding-window hand statistics, centred, with running sums over
+    // lo..hi (indices below are local to lo): O(frames).
+    let m = rel.len();
+    pos.clear();
+    pos.resize(m + 1, Vector3::zeros());
+    pos_sq.clear();
+    pos_sq.resize(m + 1, 0.0);
+    // The running sums in registers (the same additions as
+    // `pos[i] + r`, without a round trip through memory per frame).
+    let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
+    for (i, r) in rel.iter().enumerate() {
+        sum += r;
+        sum_sq += r.norm_squared();
+        pos[i + 1] = sum;
+        pos_sq[i + 1] = sum_sq;
+    }
+    // Reversals of the sideways hand velocity: crossings of +h (from below)
+    // and of −h (from above) are events; an event of the other sign than
+    // the previous one is a reversal. A window counts the reversals among
+    // its own events (the first event's predecessor lies outside), so the
+    // count depends on the window's frames alone, whatever the block.
+    let velocity_at = |j: usize| -> f64 {
+        let g = lo + j;
+        let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
+        if b > a && a >= lo && b < hi {
+            (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
+        } else {
+            0.0
+        }
+    };
+    reversals.clear();
+    reversals.resize(m + 1, 0);
+    alternations.clear();
+    alternations.resize(m, 0);
+    let h = REVERSAL_HYSTERESIS;
+    let mut previous = velocity_at(0);
+    let mut last = 0i8;
+    for j in 0..m {
+        let v = velocity_at(j);
+        let event = if j > 0 && v > h && previous <= h {
+            1
+        } else if j > 0 && v < -h && previous >= -h {
+            -1
+        } else {
+            0
+        };
+        previous = v;
+        let alt = u32::from(event != 0 && last != 0 && event != last);
+        if event != 0 {
+            last = event;
+            // Marks an event (2) and whether it alternates (bit 0).
+            alternations[j] = 2 | alt;
+        }
+        reversals[j + 1] = reversals[j] + alt;
+    }
+    // The first event at or after each frame.
+    next_event.clear();
+    next_event.resize(m + 1, usize::MAX);
+    for j in (0..m).rev() {
+        next_event[j] = if alternations[j] != 0 {
+            j
+        } else {
+            next_event[j + 1]
+        };
+    }
     out.reserve(end - start);
     for i in start..end {
         let a = i.saturating_sub(half);
@@ -372,6 +437,29 @@ pub fn compute_range_into(
         let angles = fast_atan2_lanes(ys, xs);
         bearings.copy_from_slice(&angles[..3]);
         shoulder_bearings.copy_from_slice(&angles[3..6]);
+        // The hand statistics of the sliding windows (see above).
+        let (hand_spread, hand_motion, hand_reversals) = {
+            let a = i.saturating_sub(w / 2) - lo;
+            let b = (i + w / 2).min(n - 1) - lo;
+            let count = (b - a + 1) as f64;
+            let mean = (pos[b + 1] - pos[a]) / count;
+            let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
+            let hand_spread = var.max(0.0).sqrt();
+            let a = i.saturating_sub(sw / 2) - lo;
+            let b = (i + sw / 2).min(n - 1) - lo;
+            let count = (b - a + 1) as f64;
+            let mean = (pos[b + 1] - pos[a]) / count;
+            let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
+            let hand_motion = var.max(0.0).sqrt();
+            let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
+            let mut count = reversals[b + 1] - reversals[a];
+            if let Some(&f) = next_event.get(a) {
+                if f <= b {
+                    count -= alternations[f] & 1;
+                }
+            }
+            (hand_spread, hand_motion, f64::from(count))
+        };
         out.push(FrameFeatures {
             t: f.t,
             d: f.d(),
@@ -383,9 +471,9 @@ pub fn compute_range_into(
             head_yaw: f.head_yaw,
             targets,
             arm,
-            hand_reversals: 0.0,
-            hand_spread: 0.0,
-            hand_motion: 0.0,
+            hand_reversals,
+            hand_spread,
+            hand_motion,
             bearings,
             distances,
             bearing_rates,
@@ -397,93 +485,6 @@ pub fn compute_range_into(
         });
     }
     *walk = Some((end, last_aim));
-    // Sliding-window hand statistics, centred, with running sums over
-    // lo..hi (indices below are local to lo): O(frames).
-    let m = rel.len();
-    pos.clear();
-    pos.resize(m + 1, Vector3::zeros());
-    pos_sq.clear();
-    pos_sq.resize(m + 1, 0.0);
-    // The running sums in registers (the same additions as
-    // `pos[i] + r`, without a round trip through memory per frame).
-    let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
-    for (i, r) in rel.iter().enumerate() {
-        sum += r;
-        sum_sq += r.norm_squared();
-        pos[i + 1] = sum;
-        pos_sq[i + 1] = sum_sq;
-    }
-    // Reversals of the sideways hand velocity: crossings of +h (from below)
-    // and of −h (from above) are events; an event of the other sign than
-    // the previous one is a reversal. A window counts the reversals among
-    // its own events (the first event's predecessor lies outside), so the
-    // count depends on the window's frames alone, whatever the block.
-    let velocity_at = |j: usize| -> f64 {
-        let g = lo + j;
-        let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
-        if b > a && a >= lo && b < hi {
-            (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
-        } else {
-            0.0
-        }
-    };
-    reversals.clear();
-    reversals.resize(m + 1, 0);
-    alternations.clear();
-    alternations.resize(m, 0);
-    let h = REVERSAL_HYSTERESIS;
-    let mut previous = velocity_at(0);
-    let mut last = 0i8;
-    for j in 0..m {
-        let v = velocity_at(j);
-        let event = if j > 0 && v > h && previous <= h {
-            1
-        } else if j > 0 && v < -h && previous >= -h {
-            -1
-        } else {
-            0
-        };
-        previous = v;
-        let alt = u32::from(event != 0 && last != 0 && event != last);
-        if event != 0 {
-            last = event;
-            // Marks an event (2) and whether it alternates (bit 0).
-            alternations[j] = 2 | alt;
-        }
-        reversals[j + 1] = reversals[j] + alt;
-    }
-    // The first event at or after each frame.
-    next_event.clear();
-    next_event.resize(m + 1, usize::MAX);
-    for j in (0..m).rev() {
-        next_event[j] = if alternations[j] != 0 {
-            j
-        } else {
-            next_event[j + 1]
-        };
-    }
-    for (o, i) in out.iter_mut().zip(start..end) {
-        let a = i.saturating_sub(w / 2) - lo;
-        let b = (i + w / 2).min(n - 1) - lo;
-        let count = (b - a + 1) as f64;
-        let mean = (pos[b + 1] - pos[a]) / count;
-        let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
-        o.hand_spread = var.max(0.0).sqrt();
-        let a = i.saturating_sub(sw / 2) - lo;
-        let b = (i + sw / 2).min(n - 1) - lo;
-        let count = (b - a + 1) as f64;
-        let mean = (pos[b + 1] - pos[a]) / count;
-        let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
-        o.hand_motion = var.max(0.0).sqrt();
-        let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
-        let mut count = reversals[b + 1] - reversals[a];
-        if let Some(&f) = next_event.get(a) {
-            if f <= b {
-                count -= alternations[f] & 1;
-            }
-        }
-        o.hand_reversals = f64::from(count);
-    }
 }
 
 /// `atan2(y, x)` to within 2e-5 rad, several times faster than the libm
