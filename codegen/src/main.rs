@@ -53,9 +53,11 @@ use clap::{Parser, Subcommand};
 
 /// From one human demonstration to robot behavior code.
 ///
-/// With no subcommand: learns a script from the built-in demonstration of
-/// demonstrator 1, prints it with a summary, and writes the script, the
-/// generated Rust module, plots and metrics into `lrpd-out/` (or --out).
+/// With no subcommand: learns a script from the built-in demonstrations of
+/// demonstrator 1 (one realistic simulated person, three visitors, pooled),
+/// prints it with a summary of what was detected and what could not be told
+/// apart, and writes the script, the generated Rust module, plots and
+/// metrics into `lrpd-out/` (or --out).
 #[derive(Debug, Parser)]
 #[command(
     name = "codegen",

@@ -11,7 +11,8 @@ fn scripts(name: &str) -> PathBuf {
     root().join("examples/scripts").join(name)
 }
 
-/// The built-in demonstration (shared by the learning tests).
+/// The ideal demonstrator's recording of demonstrator 1 from the entrance
+/// (shared by the learning tests).
 fn demo_csv(_dir: &Path) -> PathBuf {
     root().join("codegen/data/demonstrator1.csv")
 }
@@ -89,23 +90,38 @@ fn main_job_writes_every_output_and_the_script_checks() {
     let module = std::fs::read_to_string(out.join("learned.rs")).unwrap_or_default();
     assert!(module.starts_with("//!"), "{module}");
     assert!(module.contains("learned.pf"));
-    assert!(module.contains("demonstrator1.csv"));
+    assert!(module.contains("demonstrator1-realistic-*.csv"), "{module}");
     compiles(&out.join("learned.rs"), dir.path());
     let metrics: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("metrics.json")).unwrap_or_default(),
     )
     .expect("metrics.json is JSON");
-    // The headline results, pinned: the learned script has Listing 2's
-    // structure (same associations and outermost branch uses) and fits at
-    // least 95 % of the decoded frames (98 % when this was written).
+    // The headline results, pinned: from three pooled demonstrations of
+    // one realistic person, the learned script has Listing 2's structure
+    // (same associations and outermost branch uses) and fits at least 90 %
+    // of the decoded frames (93.6 % when this was written).
+    assert_eq!(metrics["report"]["demonstrations"], 3, "{metrics}");
     let fit = metrics["report"]["fit"].as_f64().expect("fit is a number");
-    assert!(fit >= 0.95, "fit {fit}");
+    assert!(fit >= 0.9, "fit {fit}");
     assert_eq!(metrics["fidelity"]["structure_match"], true, "{metrics}");
+    // Every association of the body's turn, the head and the arm switches
+    // within 0.3 m of the truth (0.1-0.2 m when this was written). The
+    // walk's freeze cannot be identified (the person stands at the
+    // intercept when the visitor reaches 2.6 m, and beyond the approach's
+    // 6.3 m only standing is seen): its placement is reported instead.
+    let boundaries = metrics["fidelity"]["boundaries"]
+        .as_array()
+        .expect("boundaries");
+    assert_eq!(boundaries.len(), 10, "{metrics}");
+    for b in boundaries {
+        let name = b["association"].as_str().unwrap_or_default();
+        if !name.starts_with("wheels_translation") {
+            assert!(b["error_m"].as_f64().is_some_and(|e| e <= 0.3), "{b}");
+        }
+    }
     assert!(
-        metrics["fidelity"]["max_boundary_error_m"]
-            .as_f64()
-            .is_some_and(|e| e <= 0.3),
-        "{metrics}"
+        text.contains("wheels_translation: go_stop or go_toward"),
+        "the unidentifiable stop is reported: {text}"
     );
     // The headline: the strategy is reproduced at the behavior level in the
     // three scenarios, and metrics.json says so per run.
@@ -126,6 +142,32 @@ fn main_job_writes_every_output_and_the_script_checks() {
     // No temporary files left behind.
     for e in std::fs::read_dir(&out).expect("out dir").flatten() {
         assert!(!e.file_name().to_string_lossy().starts_with(".codegen-"));
+    }
+}
+
+#[test]
+fn main_job_demonstrations_regenerate_with_the_same_seed() {
+    let dir = tmp();
+    for visitor in ["approach", "pass-by", "return"] {
+        let out = dir.path().join(format!("{visitor}.csv"));
+        let o = run(&[
+            "demonstrate",
+            s(&scripts("demonstrator1.pf")),
+            "--visitor",
+            visitor,
+            "--seed",
+            "7",
+            "-o",
+            s(&out),
+        ]);
+        assert_status(&o, 0);
+        let made = std::fs::read_to_string(&out).unwrap_or_default();
+        let name = format!("codegen/data/demonstrator1-realistic-{visitor}.csv");
+        let stored = std::fs::read_to_string(root().join(&name)).unwrap_or_default();
+        assert!(
+            made == stored,
+            "{name} is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf --visitor {visitor} --seed 7 -o {name}`"
+        );
     }
 }
 

@@ -72,7 +72,7 @@ fn copy(from: &Path, dir: &Path, name: &str) -> PathBuf {
     p
 }
 
-/// The built-in demonstration with `f(frame, cells)` applied to every data row.
+/// The ideal demonstrator's recording of demonstrator 1 with `f(frame, cells)` applied to every data row.
 fn edited_demo(dir: &Path, name: &str, f: impl Fn(usize, &mut Vec<String>)) -> PathBuf {
     let text = std::fs::read_to_string(demo()).expect("demo");
     let mut out = String::new();

@@ -208,31 +208,26 @@ fn pooled_files(args: &Args) -> Result<Vec<PathBuf>> {
 pub const CONFLICT_BELOW: f64 = 0.8;
 
 /// `learn A B C -o S.pf` (or `learn DIR --pool`): one script from all.
-fn run_pooled(args: &Args) -> Result<()> {
-    if args.classifier != ClassifierKind::Segment {
-        return Err(CliError::usage(
-            "pooling learns with the segmentation (--classifier segment)".to_string(),
-        ));
-    }
-    let files = pooled_files(args)?;
-    let map = input::marker_map_opt(args.markers.as_deref())?;
-    let demos = files
-        .iter()
-        .map(|f| input::demonstration_with(f, map.as_ref()))
-        .collect::<Result<Vec<_>>>()?;
+/// Learns one script from `demos` (named `names` in messages) with
+/// tolerance Δ, and the warnings about it: [`warnings`], and each
+/// demonstration that, learned alone, conflicts with the pooled script.
+pub fn pooled(
+    demos: &[Demonstration],
+    names: &[String],
+    tolerance: f64,
+) -> Result<(Learned, Vec<String>)> {
     let options = LearnOptions {
-        tolerance: args.tolerance,
+        tolerance,
         ..LearnOptions::default()
     };
     let library = Library::pepper();
-    let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
-    let learned = lrpd_core::learn_pooled(&demos, &library, &options)
+    let learned = lrpd_core::learn_pooled(demos, &library, &options)
         .map_err(|e| CliError::input(format!("{}: cannot learn: {e}", names.join(" + "))))?;
     let mut warnings = warnings(&learned);
     // Conflicts: each demonstration alone against the pooled script.
     let [lo, hi] = learned.report.d_range;
     let sweep = stand_sim::fidelity::Sweep::over(lo, hi);
-    for (demo, name) in demos.iter().zip(&names) {
+    for (demo, name) in demos.iter().zip(names) {
         let Ok(alone) = lrpd_core::learn(demo, &library, &options) else {
             warnings.push(format!("{name}: cannot be learned on its own"));
             continue;
@@ -251,6 +246,23 @@ fn run_pooled(args: &Args) -> Result<()> {
             }
         }
     }
+    Ok((learned, warnings))
+}
+
+fn run_pooled(args: &Args) -> Result<()> {
+    if args.classifier != ClassifierKind::Segment {
+        return Err(CliError::usage(
+            "pooling learns with the segmentation (--classifier segment)".to_string(),
+        ));
+    }
+    let files = pooled_files(args)?;
+    let map = input::marker_map_opt(args.markers.as_deref())?;
+    let demos = files
+        .iter()
+        .map(|f| input::demonstration_with(f, map.as_ref()))
+        .collect::<Result<Vec<_>>>()?;
+    let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    let (learned, warnings) = pooled(&demos, &names, args.tolerance)?;
     for w in &warnings {
         note!("warning: {w}");
     }

@@ -1,23 +1,24 @@
 //! The main job (`codegen` with no subcommand): the whole pipeline on the
-//! built-in demonstration of demonstrator 1.
+//! built-in demonstrations of demonstrator 1.
 //!
-//! The demonstration (`codegen/data/demonstrator1.csv`) is the simulator's
-//! human demonstrator executing demonstrator 1's strategy — the paper's
-//! Listing 2 as a complete script (`examples/scripts/demonstrator1.pf`) —
-//! for an approaching visitor, the demonstrator walking in from the
-//! entrance at a stroll (`stand_sim::scenario::DemonstratorSetup::from_entrance`:
-//! the strategy's freeze is only visible while they are still on their way
-//! to the intercept), made with
+//! The demonstrations (`codegen/data/demonstrator1-realistic-*.csv`) are
+//! one simulated person (the realistic human model, seed 7: perception
+//! latency and error, per-switch reaction delays, human walking, stepping
+//! turns, saccades, gait sway, motion-capture noise and dropouts) executing
+//! demonstrator 1's strategy — the paper's Listing 2 as a complete script
+//! (`examples/scripts/demonstrator1.pf`) — three times: for an approaching,
+//! a passing-by and a returning visitor, made with
 //!
 //! ```text
 //! cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf \
-//!     --visitor approach --seed 1 --start 0.5,2.5,0 --pace 0.15 \
-//!     -o codegen/data/demonstrator1.csv
+//!     --visitor approach --seed 7 -o codegen/data/demonstrator1-realistic-approach.csv
 //! ```
 //!
-//! (a test regenerates it and compares). The job learns a script from it,
-//! prints the script and a summary of what was detected, and writes into
-//! the output directory:
+//! and the same with `--visitor pass-by` and `--visitor return` (a test
+//! regenerates them and compares). The job learns one script from the
+//! three pooled, prints the script, what was detected and what the
+//! demonstrations could not tell apart, and writes into the output
+//! directory:
 //!
 //! | file | content |
 //! |---|---|
@@ -44,13 +45,25 @@ use crate::output::{self, Staged};
 use crate::score;
 use stand_sim::fidelity::{Fidelity, Sweep};
 
-/// The built-in demonstration (CSV).
-pub const DEMONSTRATION: &str = include_str!("../../data/demonstrator1.csv");
-/// Its name in messages.
-pub const DEMONSTRATION_NAME: &str = "codegen/data/demonstrator1.csv";
+/// The built-in demonstrations (CSV), with their names in messages: one
+/// realistic person, an approaching, a passing-by and a returning visitor.
+pub const DEMONSTRATIONS: [(&str, &str); 3] = [
+    (
+        "codegen/data/demonstrator1-realistic-approach.csv",
+        include_str!("../../data/demonstrator1-realistic-approach.csv"),
+    ),
+    (
+        "codegen/data/demonstrator1-realistic-pass-by.csv",
+        include_str!("../../data/demonstrator1-realistic-pass-by.csv"),
+    ),
+    (
+        "codegen/data/demonstrator1-realistic-return.csv",
+        include_str!("../../data/demonstrator1-realistic-return.csv"),
+    ),
+];
 /// The ground truth: demonstrator 1's strategy (the paper's Listing 2 as a complete script).
 pub const TRUTH: &str = include_str!("../../../examples/scripts/demonstrator1.pf");
-/// The seed the built-in demonstration was made with.
+/// The seed of the visitors the learned script is scored against.
 pub const SEED: u64 = 1;
 
 /// Options of the main job.
@@ -74,11 +87,14 @@ struct Metrics<'a> {
 }
 
 /// The summary printed after the script.
-fn summary(report: &Report, fidelity: &Fidelity) -> String {
+fn summary(report: &Report, fidelity: &Fidelity, seconds: f64, warnings: &[String]) -> String {
     let mut out = format!(
-        "demonstration: {} frames, {:.1} s, d from {:.2} to {:.2} m\n",
-        report.frames, report.duration_s, report.d_range[0], report.d_range[1]
+        "demonstrations: {} pooled (one person; approaching, passing-by and returning visitors), {} frames, {:.1} s, d from {:.2} to {:.2} m\n",
+        report.demonstrations, report.frames, seconds, report.d_range[0], report.d_range[1]
     );
+    for w in warnings {
+        out.push_str(&format!("warning: {w}\n"));
+    }
     out.push_str(&format!("associations ({}):\n", report.associations.len()));
     for a in &report.associations {
         let intervals: Vec<String> = a
@@ -126,15 +142,15 @@ fn summary(report: &Report, fidelity: &Fidelity) -> String {
     ));
     if report.ambiguities.is_empty() {
         out.push_str(
-            "identifiability: every learned segment is singled out by the demonstration\n",
+            "identifiability: every learned segment is singled out by the demonstrations\n",
         );
     } else {
-        out.push_str("identifiability: the demonstration cannot tell apart\n");
+        out.push_str("identifiability: the demonstrations cannot tell apart\n");
         for a in &report.ambiguities {
             out.push_str(&format!("  {}\n", a.line()));
         }
     }
-    out.push_str("fidelity to demonstrator 1's strategy (examples/scripts/demonstrator1.pf):\n");
+    out.push_str("fidelity to demonstrator 1's strategy (examples/scripts/demonstrator1.pf; open loop over the corridor, d 6 -> 0 m):\n");
     for line in score_cmd::render(fidelity).lines() {
         out.push_str(&format!("  {line}\n"));
     }
@@ -153,17 +169,21 @@ pub fn run(args: &Args) -> Result<()> {
             args.tolerance
         )));
     }
-    let demo = read_csv(DEMONSTRATION.as_bytes(), &LoadOptions::default())
-        .map_err(|e| CliError::input(format!("{DEMONSTRATION_NAME}: {e}")))?;
-    let learned = learn::learn(
-        &demo,
-        args.tolerance,
-        learn::ClassifierKind::Segment,
-        DEMONSTRATION_NAME,
-    )?;
+    let demos = DEMONSTRATIONS
+        .iter()
+        .map(|(name, text)| {
+            read_csv(text.as_bytes(), &LoadOptions::default())
+                .map_err(|e| CliError::input(format!("{name}: {e}")))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let names: Vec<String> = DEMONSTRATIONS.iter().map(|(n, _)| n.to_string()).collect();
+    let (learned, warnings) = learn::pooled(&demos, &names, args.tolerance)?;
     let library = Library::pepper();
     let truth = input::compile("examples/scripts/demonstrator1.pf", TRUTH, &library)?;
-    let sweep = Sweep::over(learned.report.d_range[0], learned.report.d_range[1]);
+    // The truth is written for the corridor (the visitor within 6 m); the
+    // pass-by and return recordings reach 65 m, where only standing is
+    // seen (the identifiability lines say what it cannot tell apart).
+    let sweep = Sweep::default();
     let fidelity = score::score(
         &learned.program,
         &truth,
@@ -174,7 +194,7 @@ pub fn run(args: &Args) -> Result<()> {
     let module = rust::module_text(
         &learned.program,
         &learned.text,
-        &format!("the script learned from the built-in demonstration `{DEMONSTRATION_NAME}` (`learned.pf` beside this file; `codegen --out DIR`)"),
+        "the script learned from the built-in demonstrations `codegen/data/demonstrator1-realistic-*.csv` (`learned.pf` beside this file; `codegen --out DIR`)",
     )?;
     let approach = VisitorSpec::Scripted(Behavior::Approach);
     let robot = score::robot_run(&learned.program, &approach, SEED, None)?;
@@ -186,7 +206,17 @@ pub fn run(args: &Args) -> Result<()> {
 
     say!("{}", learned.text.trim_end());
     say!();
-    say_raw!("{}", summary(&learned.report, &fidelity));
+    let seconds: f64 = demos
+        .iter()
+        .map(|d| match (d.frames.first(), d.frames.last()) {
+            (Some(a), Some(b)) => b.t - a.t,
+            _ => 0.0,
+        })
+        .sum();
+    say_raw!(
+        "{}",
+        summary(&learned.report, &fidelity, seconds, &warnings)
+    );
 
     let out = &args.out;
     output::ensure_dir(out)?;
@@ -195,8 +225,8 @@ pub fn run(args: &Args) -> Result<()> {
     both(
         &mut staged,
         plot::timeline_both(
-            &plot::report_timeline(&learned.report),
-            "demonstration: decoded activations",
+            &plot::report_timeline_of(&learned.report, 0..demos[0].frames.len()),
+            "demonstration (the approach): decoded activations",
             &file("demonstration-timeline.svg"),
             &file("demonstration-timeline.png"),
         )?,

@@ -96,7 +96,30 @@ pub fn demo_d(demo: &Demonstration) -> Vec<f64> {
 /// The decoded activations of a report as a timeline (`d` interpolated
 /// linearly within each segment).
 pub fn report_timeline(report: &Report) -> Timeline {
-    let n = report.frames;
+    report_timeline_of(report, 0..report.frames)
+}
+
+/// [`report_timeline`] of the report's frames `frames` only (of a pooled
+/// report: one of its demonstrations).
+pub fn report_timeline_of(report: &Report, frames: std::ops::Range<usize>) -> Timeline {
+    let t = report_timeline_all(report, frames.end.min(report.frames));
+    Timeline {
+        resources: t.resources,
+        samples: t
+            .samples
+            .into_iter()
+            .filter_map(|(i, s)| (i >= frames.start).then_some(s))
+            .collect(),
+    }
+}
+
+/// The timeline of the report's first `n` frames, each sample with its frame.
+struct Indexed {
+    resources: Vec<String>,
+    samples: Vec<(usize, TimelineSample)>,
+}
+
+fn report_timeline_all(report: &Report, n: usize) -> Indexed {
     let mut d = vec![f64::NAN; n];
     let mut labels = vec![vec![None; report.resources.len()]; n];
     for (r, res) in report.resources.iter().enumerate() {
@@ -125,10 +148,11 @@ pub fn report_timeline(report: &Report) -> Timeline {
     let samples = d
         .into_iter()
         .zip(labels)
-        .filter(|(d, _)| d.is_finite())
-        .map(|(d, labels)| TimelineSample { d, labels })
+        .enumerate()
+        .filter(|(_, (d, _))| d.is_finite())
+        .map(|(i, (d, labels))| (i, TimelineSample { d, labels }))
         .collect();
-    Timeline {
+    Indexed {
         resources: report
             .resources
             .iter()
