@@ -353,8 +353,9 @@ fn seed_sweep() {
     }
 }
 
-/// A second classifier plugs in through `learn_with`: the depth-limited
-/// decision tree over `d` recovers demonstrator 2's strategy to the same bar.
+/// A second classifier plugs in through `Evaluator::Classifier`: the
+/// depth-limited decision tree over `d` recovers demonstrator 2's strategy
+/// to the same bar.
 #[test]
 fn tree_classifier_plugs_in() {
     let truth = program("examples/scripts/demonstrator2.pf");
@@ -362,14 +363,14 @@ fn tree_classifier_plugs_in() {
         let rec =
             scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
                 .expect("demonstration");
-        let tree = lrpd_core::TreeClassifier::default();
-        let learned = lrpd_core::learn_with(
-            &rec.demonstration,
-            &Library::pepper(),
-            &Default::default(),
-            &tree,
-        )
-        .expect("learning succeeds");
+        let options = lrpd_core::LearnOptions {
+            evaluator: lrpd_core::Evaluator::Classifier(std::sync::Arc::new(
+                lrpd_core::TreeClassifier::default(),
+            )),
+            ..Default::default()
+        };
+        let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &options)
+            .expect("learning succeeds");
         let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
         let c = compare(&learned.program, &truth, lo, hi);
         println!(

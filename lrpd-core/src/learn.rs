@@ -8,7 +8,7 @@
 //!    intervals of `d` — by default the parsimonious segmentation of
 //!    [`segment`], which also estimates the
 //!    resource's reaction delay; or any [`Classifier`] with the constant
-//!    delay prior ([`learn_with`]);
+//!    delay ([`Evaluator`]);
 //! 3. **flat tree**: rounded to the printing grid and made disjoint per
 //!    resource;
 //! 4. **groups**: factorization into branches (tolerance Δ);
@@ -32,7 +32,7 @@ use playful::ast::Script;
 use playful::{Diagnostic, Library, Program, Source};
 
 /// How the evaluations (the `whenever` conditions) are learned.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Clone)]
 pub enum Evaluator {
     /// The parsimonious segmentation of `d` per resource, with the reaction
     /// delay estimated per resource (the default).
@@ -40,6 +40,33 @@ pub enum Evaluator {
     /// The paper's intervals of `d`, per association, with the constant
     /// delay [`LearnOptions::reaction_delay_s`].
     Intervals(IntervalClassifier),
+    /// Any other [`Classifier`] (e.g.
+    /// [`TreeClassifier`](crate::evaluate::TreeClassifier)), with the
+    /// constant delay [`LearnOptions::reaction_delay_s`].
+    Classifier(std::sync::Arc<dyn Classifier + Send + Sync>),
+}
+
+impl std::fmt::Debug for Evaluator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Evaluator::Segments(p) => f.debug_tuple("Segments").field(p).finish(),
+            Evaluator::Intervals(c) => f.debug_tuple("Intervals").field(c).finish(),
+            Evaluator::Classifier(_) => f.write_str("Classifier(..)"),
+        }
+    }
+}
+
+impl PartialEq for Evaluator {
+    /// Same parameters; a [`Evaluator::Classifier`] equals only itself (the
+    /// same shared classifier).
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Evaluator::Segments(a), Evaluator::Segments(b)) => a == b,
+            (Evaluator::Intervals(a), Evaluator::Intervals(b)) => a == b,
+            (Evaluator::Classifier(a), Evaluator::Classifier(b)) => std::sync::Arc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
 }
 
 impl Default for Evaluator {
@@ -66,7 +93,7 @@ pub struct LearnOptions {
     /// Associations active for less than this long in total are dropped, s.
     pub min_active_s: f64,
     /// The demonstrator's reaction delay, s, for classifiers that take it
-    /// as given ([`Evaluator::Intervals`], [`learn_with`]): activations are
+    /// as given ([`Evaluator::Intervals`], [`Evaluator::Classifier`]): activations are
     /// matched with the value of `d` this long before (0 = none). The
     /// segmentation estimates its own per resource.
     pub reaction_delay_s: f64,
@@ -187,22 +214,8 @@ pub fn learn_pooled(
     let evaluated = match &options.evaluator {
         Evaluator::Segments(p) => evaluate_segments(&detected, p),
         Evaluator::Intervals(c) => evaluate_with(&detected, options, c),
+        Evaluator::Classifier(c) => evaluate_with(&detected, options, c.as_ref()),
     };
-    finish(demos, detected, evaluated, library, options)
-}
-
-/// [`learn`] with any evaluation classifier (e.g.
-/// [`TreeClassifier`](crate::evaluate::TreeClassifier)) and the constant
-/// reaction delay; `options.evaluator` is not used.
-pub fn learn_with(
-    demo: &Demonstration,
-    library: &Library,
-    options: &LearnOptions,
-    classifier: &dyn Classifier,
-) -> Result<Learned, LearnError> {
-    let demos = std::slice::from_ref(demo);
-    let detected = detect_all(demos, library, options)?;
-    let evaluated = evaluate_with(&detected, options, classifier);
     finish(demos, detected, evaluated, library, options)
 }
 

@@ -5,8 +5,9 @@
 //!               ─▶ evaluate (intervals of d) ─▶ factor (flat tree, branches) ─▶ script
 //! ```
 //!
-//! The public API: [`learn`], [`learn_pooled`] and [`learn_with`] with their
-//! [`LearnOptions`] and [`Learned`] result; the modules [`demo`]
+//! The public API: [`learn`] and [`learn_pooled`] with their
+//! [`LearnOptions`] (the [`Evaluator`] among them: the segmentation, the
+//! paper's intervals or any [`Classifier`]) and [`Learned`] result; the modules [`demo`]
 //! (demonstrations and their file formats), [`report`] (the learning
 //! report), [`vocabulary`] (Pepper's resources, primitives and targets) and
 //! [`hmm`] (the Viterbi decoders); and, re-exported below, the types the
@@ -34,7 +35,5 @@ pub use evaluate::{
 pub use factor::{FlatEntry, Group};
 pub use features::{compute as frame_features, FrameFeatures};
 pub use inverse::{residual_sq, Association, InverseParams};
-pub use learn::{
-    learn, learn_pooled, learn_with, Evaluator, LearnError, LearnOptions, Learned, Rejected,
-};
+pub use learn::{learn, learn_pooled, Evaluator, LearnError, LearnOptions, Learned, Rejected};
 pub use report::Report;

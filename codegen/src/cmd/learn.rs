@@ -2,10 +2,11 @@
 //! demonstration, or from every demonstration in a directory.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use clap::Parser;
 use lrpd_core::demo::Demonstration;
-use lrpd_core::{IntervalClassifier, LearnOptions, Learned, TreeClassifier};
+use lrpd_core::{Evaluator, IntervalClassifier, LearnOptions, Learned, TreeClassifier};
 use playful::Library;
 
 use crate::error::{CliError, Result};
@@ -75,21 +76,18 @@ pub fn learn(
     classifier: ClassifierKind,
     name: &str,
 ) -> Result<Learned> {
+    let evaluator = match classifier {
+        ClassifierKind::Segment => Evaluator::default(),
+        ClassifierKind::Interval => Evaluator::Intervals(IntervalClassifier::default()),
+        ClassifierKind::Tree => Evaluator::Classifier(Arc::new(TreeClassifier::default())),
+    };
     let options = LearnOptions {
         tolerance,
+        evaluator,
         ..LearnOptions::default()
     };
-    let library = Library::pepper();
-    let learned = match classifier {
-        ClassifierKind::Segment => lrpd_core::learn(demo, &library, &options),
-        ClassifierKind::Interval => {
-            lrpd_core::learn_with(demo, &library, &options, &IntervalClassifier::default())
-        }
-        ClassifierKind::Tree => {
-            lrpd_core::learn_with(demo, &library, &options, &TreeClassifier::default())
-        }
-    };
-    learned.map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
+    lrpd_core::learn(demo, &Library::pepper(), &options)
+        .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
 }
 
 /// The report as pretty JSON, with a `warnings` list.

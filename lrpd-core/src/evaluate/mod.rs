@@ -8,7 +8,7 @@
 //! change nothing), and returns the runs of active bins as closed intervals;
 //! a run that reaches the end of the range the demonstration covered is left
 //! open (`d > a` or `d < b`). Other classifiers plug in through
-//! [`Classifier`] (and [`learn_with`](crate::learn::learn_with)); the crate
+//! [`Classifier`] (and [`Evaluator::Classifier`](crate::learn::Evaluator::Classifier)); the crate
 //! has a second one, [`TreeClassifier`], a depth-limited decision tree.
 
 use serde::{Deserialize, Serialize};
