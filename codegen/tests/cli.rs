@@ -101,6 +101,11 @@ fn main_job_writes_every_output_and_the_script_checks() {
     // (same associations and outermost branch uses) and fits at least 90 %
     // of the decoded frames (93.6 % when this was written).
     assert_eq!(metrics["report"]["demonstrations"], 3, "{metrics}");
+    let seconds = metrics["report"]["duration_s"].as_f64().unwrap_or(0.0);
+    assert!(
+        (seconds - 140.0).abs() < 0.1,
+        "the recordings' durations add up: {seconds}"
+    );
     let fit = metrics["report"]["fit"].as_f64().expect("fit is a number");
     assert!(fit >= 0.9, "fit {fit}");
     assert_eq!(metrics["fidelity"]["structure_match"], true, "{metrics}");

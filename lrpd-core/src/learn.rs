@@ -489,6 +489,14 @@ fn finish(
             .map(|d| d.source.as_str())
             .collect::<Vec<_>>()
             .join(" + ");
+        // Each recording keeps its own clock: the durations add up.
+        report.duration_s = demos
+            .iter()
+            .map(|d| match (d.frames.first(), d.frames.last()) {
+                (Some(a), Some(b)) => b.t - a.t,
+                _ => 0.0,
+            })
+            .sum();
     }
     report.demonstrations = demos.len();
     report.grouping_fell_back = fell_back;

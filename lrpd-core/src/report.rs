@@ -78,7 +78,7 @@ pub struct Report {
     pub source: String,
     /// Number of frames.
     pub frames: usize,
-    /// Duration, s.
+    /// Duration, s (of pooled demonstrations: the sum of theirs).
     pub duration_s: f64,
     /// Range of `d` covered, m.
     pub d_range: [f64; 2],

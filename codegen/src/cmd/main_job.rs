@@ -87,10 +87,10 @@ struct Metrics<'a> {
 }
 
 /// The summary printed after the script.
-fn summary(report: &Report, fidelity: &Fidelity, seconds: f64, warnings: &[String]) -> String {
+fn summary(report: &Report, fidelity: &Fidelity, warnings: &[String]) -> String {
     let mut out = format!(
         "demonstrations: {} pooled (one person; approaching, passing-by and returning visitors), {} frames, {:.1} s, d from {:.2} to {:.2} m\n",
-        report.demonstrations, report.frames, seconds, report.d_range[0], report.d_range[1]
+        report.demonstrations, report.frames, report.duration_s, report.d_range[0], report.d_range[1]
     );
     for w in warnings {
         out.push_str(&format!("warning: {w}\n"));
@@ -206,17 +206,7 @@ pub fn run(args: &Args) -> Result<()> {
 
     say!("{}", learned.text.trim_end());
     say!();
-    let seconds: f64 = demos
-        .iter()
-        .map(|d| match (d.frames.first(), d.frames.last()) {
-            (Some(a), Some(b)) => b.t - a.t,
-            _ => 0.0,
-        })
-        .sum();
-    say_raw!(
-        "{}",
-        summary(&learned.report, &fidelity, seconds, &warnings)
-    );
+    say_raw!("{}", summary(&learned.report, &fidelity, &warnings));
 
     let out = &args.out;
     output::ensure_dir(out)?;
