@@ -205,13 +205,8 @@ pub fn compile(name: &str, text: &str, library: &Library) -> Result<Program> {
 /// checked program keeps no copy of the script).
 pub fn script_printed(path: &Path, library: &Library) -> Result<(Program, String)> {
     let text = read_text(path)?;
-    let name = path.display().to_string();
-    let source = playful::Source::new(&name, &text);
-    let render = |d: Vec<playful::Diagnostic>| {
-        CliError::input(playful::render_all(&d, &source).trim_end().to_string())
-    };
-    let script = playful::parse(&text).map_err(render)?;
-    let program = playful::check(&script, library).map_err(render)?;
+    let (script, program) = playful::compile_script(&path.display().to_string(), &text, library)
+        .map_err(|e| CliError::input(e.trim_end().to_string()))?;
     Ok((program, playful::print(&script)))
 }
 

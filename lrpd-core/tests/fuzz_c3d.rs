@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use c3dio::prelude::*;
 use c3dio::{Parameter, ParameterData};
-use lrpd_core::demo::{read_c3d, LoadOptions};
+use lrpd_core::demo::{empty_c3d, read_c3d, LoadOptions};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -44,19 +44,9 @@ const LABELS: [&str; 10] = [
 /// with a TRIAL group holding `trial` (ACTUAL_START_FIELD, ACTUAL_END_FIELD)
 /// and a float POINT:LONG_FRAMES when given.
 fn file(n: usize, trial: Option<([i16; 2], [i16; 2])>, long_frames: Option<f32>) -> Vec<u8> {
-    let mut c3d = C3d::new();
-    for group in [
-        "POINT",
-        "ANALOG",
-        "EVENT",
-        "EVENT_CONTEXT",
-        "FORCE_PLATFORM",
-        "MANUFACTURER",
-        "SEG",
-        "TRIAL",
-    ] {
-        c3d.parameters.insert_group(group, String::new());
-    }
+    let labels: Vec<String> = LABELS.iter().map(|l| l.to_string()).collect();
+    let mut c3d = empty_c3d(&labels, 100.0, n as u16);
+    c3d.parameters.insert_group("TRIAL", String::new());
     if let Some((start, end)) = trial {
         for (name, v) in [("ACTUAL_START_FIELD", start), ("ACTUAL_END_FIELD", end)] {
             // c3dio's `Parameter::new` checks dimensions against bytes.
@@ -72,13 +62,6 @@ fn file(n: usize, trial: Option<([i16; 2], [i16; 2])>, long_frames: Option<f32>)
         p.dimensions = vec![1];
         c3d.parameters.insert("POINT", "LONG_FRAMES", p);
     }
-    c3d.points.labels = LABELS.iter().map(|l| l.to_string()).collect();
-    c3d.points.descriptions = LABELS.iter().map(|_| String::new()).collect();
-    c3d.points.units = ['m', 'm', ' ', ' '];
-    c3d.points.frame_rate = 100.0;
-    c3d.points.scale_factor = 1.0;
-    c3d.points.first_frame = 1;
-    c3d.points.last_frame = n as u16;
     for f in 0..n {
         let x = 10.0 * f as f32;
         let row: Vec<MarkerPoint> = [

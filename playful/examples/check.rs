@@ -6,10 +6,8 @@ fn main() {
         Some(p) => playful::Library::parse(&std::fs::read_to_string(p).unwrap()).unwrap(),
         None => playful::Library::pepper(),
     };
-    let source = playful::Source::new(&args[1], &text);
-    let checked = playful::parse(&text).and_then(|s| playful::check(&s, &lib).map(|_| s));
-    match checked {
-        Ok(script) => print!("{}", playful::print(&script)),
-        Err(d) => print!("{}", playful::render_all(&d, &source)),
+    match playful::compile_script(&args[1], &text, &lib) {
+        Ok((script, _)) => print!("{}", playful::print(&script)),
+        Err(e) => print!("{e}"),
     }
 }

@@ -43,9 +43,20 @@ pub use suggest::closest;
 /// Parses and checks `text` against `library`; on failure returns every
 /// error rendered rustc-style against `name`.
 pub fn compile_str(name: &str, text: &str, library: &Library) -> Result<Program, String> {
+    compile_script(name, text, library).map(|(_, program)| program)
+}
+
+/// [`compile_str`], keeping the parsed script too (the checked program
+/// keeps no copy of it): for its canonical print or its length as written.
+pub fn compile_script(
+    name: &str,
+    text: &str,
+    library: &Library,
+) -> Result<(ast::Script, Program), String> {
     let source = Source::new(name, text);
     let script = parse(text).map_err(|d| diag::render_all(&d, &source))?;
-    check(&script, library).map_err(|d| diag::render_all(&d, &source))
+    let program = check(&script, library).map_err(|d| diag::render_all(&d, &source))?;
+    Ok((script, program))
 }
 
 /// Parses and checks `text`, returning the raw diagnostics.

@@ -74,10 +74,7 @@ impl Truth {
     /// Parses and checks `text` against `library` (`name` in messages and
     /// tables).
     pub fn compile(name: &str, text: &str, library: &playful::Library) -> Result<Truth, String> {
-        let source = playful::Source::new(name, text);
-        let script = playful::parse(text).map_err(|d| playful::render_all(&d, &source))?;
-        let program =
-            playful::check(&script, library).map_err(|d| playful::render_all(&d, &source))?;
+        let (script, program) = playful::compile_script(name, text, library)?;
         Ok(Truth {
             name: name.to_string(),
             program,

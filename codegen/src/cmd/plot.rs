@@ -102,24 +102,7 @@ pub fn report_timeline(report: &Report) -> Timeline {
 /// [`report_timeline`] of the report's frames `frames` only (of a pooled
 /// report: one of its demonstrations).
 pub fn report_timeline_of(report: &Report, frames: std::ops::Range<usize>) -> Timeline {
-    let t = report_timeline_all(report, frames.end.min(report.frames));
-    Timeline {
-        resources: t.resources,
-        samples: t
-            .samples
-            .into_iter()
-            .filter_map(|(i, s)| (i >= frames.start).then_some(s))
-            .collect(),
-    }
-}
-
-/// The timeline of the report's first `n` frames, each sample with its frame.
-struct Indexed {
-    resources: Vec<String>,
-    samples: Vec<(usize, TimelineSample)>,
-}
-
-fn report_timeline_all(report: &Report, n: usize) -> Indexed {
+    let n = frames.end.min(report.frames);
     let mut d = vec![f64::NAN; n];
     let mut labels = vec![vec![None; report.resources.len()]; n];
     for (r, res) in report.resources.iter().enumerate() {
@@ -148,11 +131,11 @@ fn report_timeline_all(report: &Report, n: usize) -> Indexed {
     let samples = d
         .into_iter()
         .zip(labels)
-        .enumerate()
-        .filter(|(_, (d, _))| d.is_finite())
-        .map(|(i, (d, labels))| (i, TimelineSample { d, labels }))
+        .skip(frames.start)
+        .filter(|(d, _)| d.is_finite())
+        .map(|(d, labels)| TimelineSample { d, labels })
         .collect();
-    Indexed {
+    Timeline {
         resources: report
             .resources
             .iter()
