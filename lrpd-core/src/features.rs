@@ -23,6 +23,16 @@ pub const MOTION_WINDOW_S: f64 = 0.3;
 /// counted, seconds: long enough to hold two periods of a slow (1.2 Hz) wave.
 pub const DRIFT_WINDOW_S: f64 = 1.4;
 
+/// How far ahead a waving hand's next sideways event must lie, seconds
+/// ([`FrameFeatures::hand_waves_on`]): two events per period, so 0.42 s
+/// apart at 1.2 Hz; a wave's last event is where it ends.
+pub const WAVE_AHEAD_S: f64 = 0.5;
+
+/// How far ahead [`FrameFeatures::yaw_ahead`] looks, seconds: a standing
+/// person's stepping turn is minimum-jerk, and the first half second of a
+/// large one (2–4 s at 60–120 °/s) turns the body only a few degrees.
+pub const TURN_AHEAD_S: f64 = 1.0;
+
 /// The sideways hand speed a reversal must cross in both directions, m/s
 /// (well above the ~0.07 m/s a 1 cm mocap noise gives the differentiated
 /// position, well below the 0.75–2.5 m/s of a wave's peak).
@@ -82,6 +92,9 @@ pub struct FrameFeatures {
     pub acceleration: Vector2<f64>,
     /// Body yaw rate, rad/s.
     pub yaw_rate: f64,
+    /// How far the body turns over the next `TURN_AHEAD_S`, rad (wrapped;
+    /// 0 at the recording's end): a step that has begun but barely shows.
+    pub yaw_ahead: f64,
     /// Head heading (world frame).
     pub head_yaw: f64,
     /// Positions of the targets (visitor, stand, intercept).
@@ -102,6 +115,12 @@ pub struct FrameFeatures {
     /// moves *now* (a wave's end shows here 0.15 s after it, in the waving
     /// window 0.3 s and in the reversal count 0.4–0.7 s after).
     pub hand_motion: f64,
+    /// Whether the hand's sideways velocity crosses the reversal threshold
+    /// (`REVERSAL_HYSTERESIS`, either way) within the next `WAVE_AHEAD_S`
+    /// (or the recording ends first): a wave goes on past this frame. The
+    /// windows above reach both ways and outlast a wave's end by half
+    /// their length; this marks the end at the last swing.
+    pub hand_waves_on: bool,
     /// Bearing from the body to each target (cached for [`Self::bearing`]).
     pub bearings: [f64; 3],
     /// Distance from the body to each target.
@@ -227,6 +246,8 @@ pub fn compute_range_into(
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let sw = ((MOTION_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
+    let turn_ahead = ((TURN_AHEAD_S / dt.max(1e-6)).round() as usize).max(1);
+    let ahead = ((WAVE_AHEAD_S / dt.max(1e-6)).round() as usize).clamp(1, dw / 2);
     // Frames lo..hi feed the sliding windows of start..end.
     // The reversal count of a frame reads velocities `half` further out.
     let halo = w.max(dw) / 2 + half + 2;
@@ -460,6 +481,13 @@ pub fn compute_range_into(
             }
             (hand_spread, hand_motion, f64::from(count))
         };
+        let yaw_ahead = frames
+            .get(i + turn_ahead)
+            .map_or(0.0, |g| wrap(g.body_yaw - f.body_yaw));
+        let hand_waves_on = i + ahead >= n
+            || next_event
+                .get(i + 1 - lo)
+                .is_some_and(|&e| e <= i + ahead - lo);
         out.push(FrameFeatures {
             t: f.t,
             d: f.d(),
@@ -468,12 +496,14 @@ pub fn compute_range_into(
             velocity,
             acceleration,
             yaw_rate,
+            yaw_ahead,
             head_yaw: f.head_yaw,
             targets,
             arm,
             hand_reversals,
             hand_spread,
             hand_motion,
+            hand_waves_on,
             bearings,
             distances,
             bearing_rates,

@@ -113,6 +113,13 @@ pub struct InverseParams {
     /// Residual of a standing person's stepping turn toward the target at
     /// a rate of their own (steps are minimum-jerk, not proportional).
     pub step_residual: f64,
+    /// Heading error from which a standing person's stepping turn is slow
+    /// to show, rad: a minimum-jerk turn of A takes about 1.9·A / peak
+    /// rate (over a second beyond ~45° at 60–120 °/s) and turns the body
+    /// only a few degrees in its first half second; beyond this error a
+    /// body that turns toward T by more than the dead-band over the next
+    /// `TURN_AHEAD_S` has begun its step.
+    pub slow_step: f64,
     /// Deceleration with which a walker brakes toward where they stop,
     /// m/s per metre left (`go_toward`'s expected speed ramps down to 0 at
     /// the arrival band).
@@ -155,6 +162,7 @@ impl Default for InverseParams {
             running_ahead: 0.1,
             sigma_settled: 0.15,
             step_residual: 1.4,
+            slow_step: 0.8,
             braking_gain: 0.8,
             neck_limit: 1.35,
             sigma_head: 0.15,
@@ -264,7 +272,12 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         };
         let pause = (f.yaw_rate / p.sigma_yaw_rate).powi(2)
             + ((e.abs() - p.turn_deadband).max(0.0) / sigma).powi(2);
-        let step = if f.yaw_rate * e.signum() >= 2.0 * p.sigma_yaw_rate {
+        // A step under way, or one that has begun and barely shows yet
+        // (a minimum-jerk turn's first half second turns a few degrees;
+        // a large turn takes seconds): the body turns toward T by more
+        // than the dead-band over the next `TURN_AHEAD_S`.
+        let begun = e.abs() > p.slow_step && f.yaw_ahead * e.signum() > p.turn_deadband;
+        let step = if f.yaw_rate * e.signum() >= 2.0 * p.sigma_yaw_rate || begun {
             p.step_residual * p.step_residual
         } else {
             f64::INFINITY
@@ -364,11 +377,16 @@ pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
     steady.min(walk_transient(f, -f.velocity, p))
 }
 
+/// How far off straight behind a target may be sought over either
+/// shoulder, rad (20°).
+const BEHIND: f64 = 0.35;
+
 /// `look_at T`. Geometry: the head's world heading against the bearing from
 /// the body to T; r = |wrap(bearing − head yaw)| / σ_head. A target further
 /// round than a person's neck turns (`neck_limit`) is looked at with the
 /// head at that limit, or at the bearing itself (a robot's head turns
-/// further), whichever is nearer.
+/// further), whichever is nearer; a target within `BEHIND` of straight
+/// behind, over either shoulder.
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
     let head = wrap(f.head_yaw - f.body_yaw);
@@ -376,7 +394,15 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         wrap(wanted - head)
     } else {
         // At the neck's limit, or (a robot's head) at the bearing itself.
+        // A target nearly behind may be sought over either shoulder (a
+        // person's own aim bias of a few degrees decides the side).
         let limit = p.neck_limit.copysign(wanted) - head;
+        let other = -p.neck_limit.copysign(wanted) - head;
+        let limit = if wanted.abs() > std::f64::consts::PI - BEHIND && other.abs() < limit.abs() {
+            other
+        } else {
+            limit
+        };
         let bearing = wrap(wanted - head);
         if limit.abs() < bearing.abs() {
             limit
@@ -443,7 +469,10 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let few = (p.waving_reversals - f.hand_reversals).max(0.0);
     // And the hand moves now: the windows above outlast a wave's end.
     let resting = (p.waving_motion - f.hand_motion).max(0.0);
-    let wave = (short / p.sigma_spread).powi(2)
+    // And the swings go on: a wave ends at its last one.
+    let ended = if f.hand_waves_on { 0.0 } else { 1.0 };
+    let wave = (ended / p.sigma_reversals).powi(2)
+        + (short / p.sigma_spread).powi(2)
         + (low / 0.1).powi(2)
         + (few / p.sigma_reversals).powi(2)
         + (resting / p.sigma_motion).powi(2);
@@ -740,6 +769,116 @@ mod tests {
         assert!(f.hand_motion < 0.02, "{}", f.hand_motion);
         assert!(r(Primitive::Waving, None, &f) > 1.5);
         assert!(r(Primitive::ArmFreeze, None, &f) < r(Primitive::Waving, None, &f));
+    }
+
+    #[test]
+    fn a_wave_that_leads_into_a_reach_ends_at_its_last_swing() {
+        // Waves at 1.5 Hz until 1.0 s, then reaches out to point at the
+        // stand over 0.6 s: the reach moves the hand (so the windows still
+        // see motion and reversals), but no swing follows, so 0.2 s after
+        // the last one the hand is on its way to point, not waving.
+        let shoulder = Point2::new(2.0, 1.7);
+        let dir = (Point2::new(4.7, 2.7) - shoulder).normalize();
+        let at = |t: f64| {
+            let phase = std::f64::consts::TAU * 1.5 * t.min(1.0);
+            let s = ((t - 1.0) / 0.6).clamp(0.0, 1.0);
+            let wave = Point3::new(2.1, 1.8 + 0.16 * phase.sin(), 1.8);
+            let aim = Point3::new(shoulder.x + 0.6 * dir.x, shoulder.y + 0.6 * dir.y, 1.4);
+            Frame {
+                hand: wave + (aim - wave) * s,
+                ..still(t)
+            }
+        };
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..300).map(|i| at(i as f64 * 0.01)).collect(),
+        };
+        let features = crate::features::compute(&demo);
+        // Mid-wave the swings go on; after the last one they do not.
+        assert!(features[60].hand_waves_on);
+        assert!(r(Primitive::Waving, None, &features[60]) < 0.5);
+        let f = &features[120];
+        assert!(!f.hand_waves_on);
+        assert!(f.hand_reversals >= 2.0, "the window still counts the wave");
+        let p = InverseParams::default();
+        let point = r(Primitive::PointToward, Some(1), f);
+        assert!(point <= p.arm_transient_residual + 1e-9, "{point}");
+        assert!(r(Primitive::Waving, None, f) > point);
+    }
+
+    #[test]
+    fn a_slow_large_stepping_turn_counts_from_its_start() {
+        // The stand is behind (bearing ≈ 0.42, body facing π − 0.3): the
+        // body holds still until 1.0 s, then turns toward the stand in one
+        // minimum-jerk step of 4 s. At 1.1 s it has turned 0.001 rad, far
+        // below a step's rate, yet the step has begun: it turns 0.3 rad
+        // over the next second.
+        let to: nalgebra::Vector2<f64> = Point2::new(4.7, 2.7) - Point2::new(2.0, 1.5);
+        let bearing = to.y.atan2(to.x);
+        let step = |start: f64, amplitude: f64, duration: f64| {
+            move |t: f64| {
+                let tau = ((t - 1.0) / duration).clamp(0.0, 1.0);
+                let p = tau.powi(3) * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+                Frame {
+                    body_yaw: start + amplitude * p,
+                    ..still(t)
+                }
+            }
+        };
+        let start = std::f64::consts::PI - 0.3;
+        let at = step(start, wrap(bearing - start), 4.0);
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..400).map(|i| at(i as f64 * 0.01)).collect(),
+        };
+        let features = crate::features::compute(&demo);
+        let f = &features[110];
+        assert!(f.yaw_rate.abs() < 0.1, "{}", f.yaw_rate);
+        let p = InverseParams::default();
+        let stand = r(Primitive::TurnToward, Some(1), f);
+        assert!(stand <= p.step_residual + 1e-9, "{stand}");
+        // Before the step, facing away from the stand is not turning to it.
+        let before = r(Primitive::TurnToward, Some(1), &features[40]);
+        assert!(before > 3.0, "{before}");
+        // A small error is no slow step: a short step onto a target
+        // nearly ahead shows by its rate, and 0.3 s before it the body
+        // facing 0.5 rad off a fixed target is not turning to it.
+        let near = step(bearing - 0.5, 0.5, 0.6);
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..300).map(|i| near(i as f64 * 0.01)).collect(),
+        };
+        let near = crate::features::compute(&demo)[70];
+        assert!(near.yaw_ahead > p.turn_deadband);
+        assert!(r(Primitive::TurnToward, Some(1), &near) > p.step_residual);
+    }
+
+    #[test]
+    fn a_target_behind_is_looked_at_over_either_shoulder() {
+        // The visitor straight behind the body (bearing π, body yaw 0.1):
+        // the head at the neck's limit over the right shoulder fits as
+        // well as over the left.
+        let p = InverseParams::default();
+        for side in [1.0, -1.0] {
+            let f = mid(|t| Frame {
+                body_yaw: 0.1,
+                head_yaw: 0.1 + side * p.neck_limit,
+                ..still(t)
+            });
+            let look = r(Primitive::LookAt, Some(0), &f);
+            assert!(look < 0.1, "side {side}: {look}");
+        }
+        // A target well round to the left (bearing π, body yaw 0.6: 2.5 rad
+        // off) is sought over the left shoulder only.
+        let f = mid(|t| Frame {
+            body_yaw: 0.6,
+            head_yaw: 0.6 - p.neck_limit,
+            ..still(t)
+        });
+        assert!(r(Primitive::LookAt, Some(0), &f) > 5.0);
     }
 
     #[test]

@@ -26,7 +26,7 @@ use crate::demo::Demonstration;
 use crate::evaluate::segment::{self, Evidence, SegmentParams};
 use crate::evaluate::{Classifier, Domain, IntervalClassifier, Samples};
 use crate::factor::{self, FlatEntry};
-use crate::inverse::InverseParams;
+use crate::inverse::{InverseParams, Primitive};
 use crate::report::{self, Report};
 use playful::ast::Script;
 use playful::{Diagnostic, Library, Program, Source};
@@ -312,6 +312,18 @@ fn target_bit(ra: &ResourceActivations, s: usize) -> u8 {
 /// unambiguous: no state with another target explains the frame as well
 /// ([`ResourceActivations::masks`]); 0 otherwise.
 fn clear_targets(ra: &ResourceActivations) -> Vec<u8> {
+    frame_targets(ra, |bit, rivals| if rivals & !bit == 0 { bit } else { 0 })
+}
+
+/// Per frame decoded with a target, the targets of its candidates (the
+/// decoded state and the states that explain the frame as well), as bits;
+/// 0 where the decoded state has no target.
+fn candidate_targets(ra: &ResourceActivations) -> Vec<u8> {
+    frame_targets(ra, |bit, rivals| if bit != 0 { bit | rivals } else { 0 })
+}
+
+/// Per frame, `pick(decoded target bit, targets of the frame's aliases)`.
+fn frame_targets(ra: &ResourceActivations, pick: impl Fn(u8, u8) -> u8) -> Vec<u8> {
     let bits: Vec<u8> = (0..ra.states.len().min(32))
         .map(|s| target_bit(ra, s))
         .collect();
@@ -340,11 +352,7 @@ fn clear_targets(ra: &ResourceActivations) -> Vec<u8> {
                 Some(&r) => r,
                 None => rivals_of(mask),
             };
-            if rivals & !bit == 0 {
-                bit
-            } else {
-                0
-            }
+            pick(bit, rivals)
         })
         .collect()
 }
@@ -358,12 +366,30 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let clear: Vec<Vec<u8>> = p.acts.iter().map(clear_targets).collect();
     // The range and delayed bins of `d`, the same for every resource.
     let shared = segment::SharedBins::new(&p.d, n, &p.starts, p.dt, params);
+    // The resource whose states look at targets (the head), if any.
+    let drives =
+        |ra: &ResourceActivations, p: Primitive| ra.states.iter().any(|(_, a)| a.primitive == p);
+    let gaze = p.acts.iter().position(|ra| drives(ra, Primitive::LookAt));
     for (r, ra) in p.acts.iter().enumerate() {
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let mut others = vec![0u8; n];
-        for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
-            for (x, y) in others.iter_mut().zip(c) {
-                *x |= y;
+        // The body's turn follows the gaze: people turn the head onto a
+        // new target first and the trunk after it, so for the body's
+        // rotation the head's target is the branch (and weighs more);
+        // every other resource is consistent with all the others.
+        let follows_gaze = gaze.filter(|&g| g != r && drives(ra, Primitive::TurnToward));
+        let mut params = *params;
+        if follows_gaze.is_some() {
+            params.branch_cost = params.gaze_cost;
+        }
+        if let Some(g) = follows_gaze {
+            // Whichever of its candidates the head looks at.
+            others = candidate_targets(&p.acts[g]);
+        } else {
+            for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
+                for (x, y) in others.iter_mut().zip(c) {
+                    *x |= y;
+                }
             }
         }
         let ev = Evidence {
@@ -376,7 +402,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             k: ra.states.len(),
             starts: &p.starts,
         };
-        let seg = segment::segment_with(&ev, &p.d, p.dt, params, &shared);
+        let seg = segment::segment_with(&ev, &p.d, p.dt, &params, &shared);
         delays.push(seg.delay_s);
         domains.push(seg.domains);
         ambiguities.push(seg.ambiguities);
@@ -549,4 +575,100 @@ fn finish(
         activations: p.acts,
         report,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inverse::Association;
+
+    /// One resource's activations: `states` (primitive, target), the
+    /// decoded state and the aliases' mask per frame.
+    fn resource(
+        index: usize,
+        states: &[(Primitive, Option<usize>)],
+        frame: impl Fn(usize) -> (usize, u32),
+        n: usize,
+    ) -> ResourceActivations {
+        let (path, masks) = (0..n).map(frame).unzip();
+        ResourceActivations {
+            resource: index,
+            states: states
+                .iter()
+                .map(|&(primitive, target)| (index, Association { primitive, target }))
+                .collect(),
+            path,
+            log_prob: 0.0,
+            masks,
+            rejected: vec![0; n],
+            fallback: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn the_body_turn_follows_the_gaze() {
+        // 10 s at 100 Hz, d from 5 m down to 0. The head looks at the
+        // visitor, then at the stand from d = 3; the body's turn is decoded
+        // toward the visitor down to d = 1.5, but from d = 3 on the stand
+        // explains it as well (a slow turn onto a target behind that
+        // follows the visitor at first); the arm points at the visitor
+        // throughout (a beckoner's arm has a target of its own).
+        let n = 1000;
+        let d: Vec<f64> = (0..n).map(|i| 5.0 - 5.0 * i as f64 / n as f64).collect();
+        let (visitor, stand) = (Some(0), Some(1));
+        let dd = d.clone();
+        let body = resource(
+            0,
+            &[
+                (Primitive::TurnToward, visitor),
+                (Primitive::TurnToward, stand),
+                (Primitive::TurnStop, None),
+            ],
+            move |i| match dd[i] {
+                x if x > 3.0 => (0, 0b001),
+                x if x > 1.5 => (0, 0b011),
+                _ => (1, 0b010),
+            },
+            n,
+        );
+        let dd = d.clone();
+        let head = resource(
+            1,
+            &[(Primitive::LookAt, visitor), (Primitive::LookAt, stand)],
+            move |i| if dd[i] > 3.0 { (0, 0b01) } else { (1, 0b10) },
+            n,
+        );
+        let arm = resource(
+            2,
+            &[
+                (Primitive::PointToward, visitor),
+                (Primitive::PointToward, stand),
+            ],
+            |_| (0, 0b01),
+            n,
+        );
+        let pooled = Pooled {
+            acts: vec![body, head, arm],
+            t: (0..n).map(|i| i as f64 * 0.01).collect(),
+            d,
+            starts: Vec::new(),
+            dt: 0.01,
+        };
+        let e = evaluate_segments(&pooled, &SegmentParams::default());
+        let stand_domain = e.domains[0][1]
+            .as_ref()
+            .expect("the body turns to the stand");
+        // The body joins the head at d = 3 (less the reaction delay's
+        // 0.2 m of d), not where its decoded turn switched.
+        assert!(stand_domain.contains(2.5), "{stand_domain:?}");
+        let visitor_domain = e.domains[0][0].as_ref().expect("and first to the visitor");
+        assert!(!visitor_domain.contains(2.5), "{visitor_domain:?}");
+        // Without a head the arm's target is the branch: the turn stays
+        // with the visitor it is decoded with.
+        let mut no_head = pooled;
+        no_head.acts.remove(1);
+        let e = evaluate_segments(&no_head, &SegmentParams::default());
+        let visitor_domain = e.domains[0][0].as_ref().expect("the visitor");
+        assert!(visitor_domain.contains(2.0), "{visitor_domain:?}");
+    }
 }

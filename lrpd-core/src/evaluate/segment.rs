@@ -82,6 +82,9 @@ pub struct SegmentParams {
     pub alias_cost: f64,
     /// Extra mismatch of a label whose target no other resource has there.
     pub branch_cost: f64,
+    /// The same for the body's rotation, whose branch is the head's target
+    /// (the trunk follows the gaze onto a new target).
+    pub gaze_cost: f64,
     /// Extra mismatch of a label the frame rejects outright.
     pub reject_cost: f64,
     /// An interval end this close to the covered range's end is left open, m.
@@ -109,6 +112,7 @@ impl Default for SegmentParams {
             statement_cost_s: 0.5,
             alias_cost: 0.15,
             branch_cost: 0.15,
+            gaze_cost: 0.5,
             reject_cost: 2.0,
             edge_margin: 0.2,
             max_delay_s: 0.8,
