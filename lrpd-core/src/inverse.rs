@@ -128,7 +128,11 @@ pub struct InverseParams {
     /// ±75–85°): `look_at` a target further round expects the head there.
     pub neck_limit: f64,
     /// Residual added to `arm_freeze` when the still arm is aimed at a
-    /// target (then pointing explains the pose better).
+    /// target: pointing explains the pose a little better, within the
+    /// aliasing margin (1 nat), so that a still arm aimed at a target keeps
+    /// the association it had: an arm that stopped pointing and froze
+    /// there (`arm_freeze`, the hand held in the body frame) stays frozen,
+    /// a pointing arm held still stays pointing.
     pub freeze_aimed_penalty: f64,
     /// Constant residual of each resource's extra *idle* state, which
     /// explains motion no association explains (a resource left free, a
@@ -177,7 +181,7 @@ impl Default for InverseParams {
             sigma_spread: 0.02,
             waving_motion: 0.025,
             sigma_motion: 0.008,
-            freeze_aimed_penalty: 2.5,
+            freeze_aimed_penalty: 1.0,
             idle_residual: 3.0,
         }
     }
@@ -486,9 +490,10 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
 
 /// `arm_freeze`. Geometry: the hand is still relative to the body — the
 /// spread of its body-frame position over the short motion window is ~0
-/// (σ_spread). A still arm that reaches out aimed at a target is better
-/// explained by `point_toward`, so it adds `freeze_aimed_penalty` weighted
-/// by how well it is aimed.
+/// (σ_spread). A still arm that reaches out aimed at a target is a little
+/// better explained by `point_toward`, so it adds `freeze_aimed_penalty`
+/// weighted by how well it is aimed (the two stay aliases: persistence
+/// decides, see [`InverseParams::freeze_aimed_penalty`]).
 pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let still = f.hand_motion / p.sigma_spread;
     let mut aimed = 0.0f64;
@@ -919,8 +924,16 @@ mod tests {
         });
         assert!(r(Primitive::PointToward, Some(1), &f) < 0.1);
         assert!(r(Primitive::PointToward, Some(0), &f) > 5.0);
-        // Held still and aimed: pointing explains it better than a frozen arm.
-        assert!(r(Primitive::ArmFreeze, None, &f) > r(Primitive::PointToward, Some(1), &f));
+        // Held still and aimed: pointing explains it better than a frozen
+        // arm, within the aliasing margin (an arm that froze where it
+        // pointed is the same pose: persistence decides).
+        let (freeze, point) = (
+            r(Primitive::ArmFreeze, None, &f),
+            r(Primitive::PointToward, Some(1), &f),
+        );
+        assert!(freeze > point);
+        let alias = 2.0 * crate::evaluate::segment::ALIAS_NATS;
+        assert!(freeze * freeze - point * point < alias, "{freeze} {point}");
         // A hand hanging at rest does not point.
         assert!(r(Primitive::PointToward, Some(1), &mid(still)) > 3.0);
     }
