@@ -161,7 +161,7 @@ fn main_job_demonstrations_regenerate_with_the_same_seed() {
             "--visitor",
             visitor,
             "--seed",
-            "7",
+            "3",
             "-o",
             s(&out),
         ]);
@@ -171,7 +171,7 @@ fn main_job_demonstrations_regenerate_with_the_same_seed() {
         let stored = std::fs::read_to_string(root().join(&name)).unwrap_or_default();
         assert!(
             made == stored,
-            "{name} is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf --visitor {visitor} --seed 7 -o {name}`"
+            "{name} is stale (the simulator changed?): regenerate it with `cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf --visitor {visitor} --seed 3 -o {name}`"
         );
     }
 }

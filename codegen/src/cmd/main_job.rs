@@ -2,7 +2,7 @@
 //! built-in demonstrations of demonstrator 1.
 //!
 //! The demonstrations (`codegen/data/demonstrator1-realistic-*.csv`) are
-//! one simulated person (the realistic human model, seed 7: perception
+//! one simulated person (the realistic human model, seed 3: perception
 //! latency and error, per-switch reaction delays, human walking, stepping
 //! turns, saccades, gait sway, motion-capture noise and dropouts) executing
 //! demonstrator 1's strategy — the paper's Listing 2 as a complete script
@@ -11,7 +11,7 @@
 //!
 //! ```text
 //! cargo run -p codegen -- demonstrate examples/scripts/demonstrator1.pf \
-//!     --visitor approach --seed 7 -o codegen/data/demonstrator1-realistic-approach.csv
+//!     --visitor approach --seed 3 -o codegen/data/demonstrator1-realistic-approach.csv
 //! ```
 //!
 //! and the same with `--visitor pass-by` and `--visitor return` (a test

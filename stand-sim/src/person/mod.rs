@@ -43,7 +43,7 @@
 //! | | acceleration / braking | 0.5–1.0 / 0.4–0.8 m/s² | gait initiation and termination (assumption within ≲ 1 m/s²) |
 //! | | sideways / backwards | 0.5–0.7 / 0.45–0.65 of the peak | Handford & Srinivasan 2014 (*Biol. Lett.* 10:20131006); Thorstensson 1986 (*Exp. Brain Res.* 61:664) |
 //! | | stop short of the target | visitor 0.8–1.1 m, stand 0.6–0.9 m, intercept 0.5–0.7 m | personal distance 0.45–1.2 m (Hall 1966, *The Hidden Dimension*) |
-//! | | slow down near the visitor | linearly to 30 % from 1.0–1.5 m in to 0.5 m; never closer than 0.5 m | Hall 1966 |
+//! | | slow down near the visitor, as far as the walk closes in on them (a walk away goes on) | linearly to 30 % from 1.0–1.5 m in to 0.5 m; never closer than 0.5 m | Hall 1966 |
 //! | turning | continuous while walking (P gain 2–3 /s) | peak 60–120 °/s | Hase & Stein 1999 (*J. Neurophysiol.* 81:2914) |
 //! | | standing: stepping turns, minimum-jerk, after a dead-band | 5–10° | step turns (Hase & Stein 1999); dead-band an assumption |
 //! | gaze | head saccade, main sequence `vmax·(1 − e^(−A/15°))` | vmax 270–400 °/s (so 250–400 °/s for A ≥ 40°) | head peak velocities of large gaze shifts (Guitton & Volle 1987, *J. Neurophysiol.* 58:427; Zangemeister, Lehman & Stark 1981, *Biol. Cybern.* 41:19) |

@@ -1,7 +1,8 @@
 //! Walking (the wheels-translation resource): toward a target at the
 //! person's pace, slower sideways and backwards, slowing down inside the
-//! visitor's personal space, braking to stop short of the target; `go_stop`
-//! and a free resource brake to a halt.
+//! visitor's personal space as far as the walk closes in on them, braking
+//! to stop short of the target; `go_stop` and a free resource brake to a
+//! halt.
 
 use nalgebra::{Point2, Vector2};
 
@@ -74,13 +75,26 @@ impl Walk {
                     let mut speed = traits.peak_speed * direction_factor(traits, off);
                     cap = (2.0 * traits.brake * remaining).sqrt();
                     speed = speed.min(cap);
-                    let to_visitor = nalgebra::distance(&targets.visitor, &position);
-                    if to_visitor < traits.personal_space {
+                    // Inside the visitor's personal space the person slows
+                    // down as far as the walk closes in on them (heading
+                    // straight at them: to 30 %, and not at all within the
+                    // clearance); a walk away from them or past them goes
+                    // on (people step back from someone who comes too close).
+                    let to_visitor = targets.visitor - position;
+                    let gap = to_visitor.norm();
+                    let closing = if gap > 1e-9 {
+                        dir.dot(&to_visitor) / gap
+                    } else {
+                        1.0
+                    };
+                    if gap < traits.personal_space && closing > 0.0 {
                         let span = (traits.personal_space - MIN_CLEARANCE).max(1e-3);
-                        speed *= ((to_visitor - MIN_CLEARANCE) / span).clamp(0.0, 1.0) * 0.7 + 0.3;
-                        if to_visitor <= MIN_CLEARANCE {
-                            speed = 0.0;
-                        }
+                        let factor = if gap <= MIN_CLEARANCE {
+                            0.0
+                        } else {
+                            ((gap - MIN_CLEARANCE) / span).clamp(0.0, 1.0) * 0.7 + 0.3
+                        };
+                        speed *= 1.0 - closing * (1.0 - factor);
                     }
                     desired = dir * speed;
                 }
@@ -151,6 +165,46 @@ mod tests {
             assert!(
                 (peak - traits.peak_speed).abs() < 0.02,
                 "seed {seed}: {peak}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_visitor_who_comes_too_close_does_not_block_a_walk_away() {
+        // The visitor stands 0.4 m in front (inside the clearance); the
+        // person backs toward a target behind: the walk goes on. Toward
+        // the visitor it does not.
+        let w = WorldConfig::default();
+        for seed in 0..10 {
+            let traits = PersonTraits::draw(seed);
+            let start = Point2::new(3.0, 1.5);
+            let targets = Targets {
+                visitor: Point2::new(2.6, 1.5),
+                stand: Point2::new(5.5, 1.5),
+                intercept: w.intercept(),
+            };
+            let walk_to = |target: Target| {
+                let mut walk = Walk::default();
+                let mut p = start;
+                for _ in 0..200 {
+                    let v = walk.step(
+                        Some(Translation::GoToward(target)),
+                        p,
+                        std::f64::consts::PI,
+                        &targets,
+                        &traits,
+                        0.01,
+                    );
+                    p += v * 0.01;
+                }
+                p
+            };
+            let away = walk_to(Target::Stand);
+            assert!(away.x > start.x + 0.3, "seed {seed}: {away}");
+            let toward = walk_to(Target::Visitor);
+            assert!(
+                nalgebra::distance(&toward, &start) < 1e-9,
+                "seed {seed}: {toward}"
             );
         }
     }
