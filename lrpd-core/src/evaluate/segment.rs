@@ -101,9 +101,13 @@ pub struct SegmentParams {
 
 impl Default for SegmentParams {
     /// 0.02 m bins, 0.2 m segments, 0.25 s per segment, 0.5 s per statement,
-    /// aliased frames at 0.15, branch inconsistency 0.15, rejected labels
-    /// 2 more, 0.2 m edges; delays 0–0.8 s by 0.05 s around a 0.4 s prior (visual latency
-    /// ~0.1 s plus a human's 0.15–0.5 s reaction) weighted 2 s/s².
+    /// aliased frames at 0.15, branch inconsistency 0.15 (0.5 for the
+    /// body's turn against the head's targets), rejected labels 2 more,
+    /// 0.2 m edges; delays 0–0.8 s by 0.05 s around a 0.5 s prior weighted
+    /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
+    /// plus the tenth of a second or so a smooth movement takes to show
+    /// (on the robustness grid's realistic people 0.5 s places the
+    /// switches best; 0.4 s and 0.6 s reproduce fewer behaviors).
     fn default() -> Self {
         SegmentParams {
             bin: 0.02,
@@ -117,7 +121,7 @@ impl Default for SegmentParams {
             edge_margin: 0.2,
             max_delay_s: 0.8,
             delay_step_s: 0.05,
-            delay_prior_s: 0.4,
+            delay_prior_s: 0.5,
             delay_prior_weight: 2.0,
         }
     }
