@@ -50,6 +50,15 @@ pub const WALKED_TOWARD_COS: f64 = 0.766;
 /// ([`FrameFeatures::walked_toward`]), seconds.
 pub const WALK_MEMORY_S: f64 = 20.0;
 
+/// How long a person who has stood still since their last walk is still
+/// taken to wait where it took them ([`FrameFeatures::waiting_for`]),
+/// seconds: a demonstrator may wait at a meeting point for a minute.
+pub const WAIT_MEMORY_S: f64 = 120.0;
+
+/// How far a waiting person may drift over `WALK_MEMORY_S`, m (postural
+/// sway and a shuffle, not a walk).
+pub const WAIT_RADIUS: f64 = 0.3;
+
 /// Wraps an angle to (-π, π].
 #[inline]
 pub fn wrap(a: f64) -> f64 {
@@ -148,6 +157,12 @@ pub struct FrameFeatures {
     /// visitor walks on or past (the last steps, at a bearing that swings,
     /// aim at none).
     pub walked_toward: u8,
+    /// The same beyond `WALK_MEMORY_S` (up to `WAIT_MEMORY_S`) for a
+    /// person who has not moved more than `WAIT_RADIUS` over the last
+    /// `WALK_MEMORY_S`: still waiting where the last walk took them
+    /// (0 otherwise, and within `WALK_MEMORY_S`, where `walked_toward`
+    /// holds the bit).
+    pub waiting_for: u8,
 }
 
 impl FrameFeatures {
@@ -282,6 +297,7 @@ pub fn compute_range_into(
         }
     };
     let memory = ((WALK_MEMORY_S / dt.max(1e-6)).round() as usize).max(1);
+    let wait_memory = ((WAIT_MEMORY_S / dt.max(1e-6)).round() as usize).max(memory);
     // The target a frame walking at `v` goes most directly toward, within 40°.
     let aimed_at = |j: usize, v: Vector2<f64>| -> Option<u8> {
         let speed_sq = v.norm_squared();
@@ -304,10 +320,10 @@ pub fn compute_range_into(
     // previous block, or found by scanning the memory window.
     let mut last_aim = match *walk {
         Some((next, last)) if next == start => last,
-        _ if start <= aims.len() => (start.saturating_sub(memory)..start)
+        _ if start <= aims.len() => (start.saturating_sub(wait_memory)..start)
             .rev()
             .find_map(|j| (aims[j] != 0).then(|| (j, aims[j]))),
-        _ => (start.saturating_sub(memory)..start)
+        _ => (start.saturating_sub(wait_memory)..start)
             .rev()
             .find_map(|j| aimed(j).map(|bit| (j, bit))),
     };
@@ -408,9 +424,15 @@ pub fn compute_range_into(
         if i == aims.len() {
             aims.push(aim.unwrap_or(0));
         }
-        let walked_toward = match last_aim {
-            Some((j, bit)) if i - j <= memory => bit,
-            _ => 0,
+        let (walked_toward, waiting_for) = match last_aim {
+            Some((j, bit)) if i - j <= memory => (bit, 0),
+            Some((j, bit))
+                if i - j <= wait_memory
+                    && (frames[i].body - frames[i - memory].body).norm() <= WAIT_RADIUS =>
+            {
+                (0, bit)
+            }
+            _ => (0, 0),
         };
         let yaw_rate = if b > a {
             wrap(fb.body_yaw - fa.body_yaw) / span
@@ -511,6 +533,7 @@ pub fn compute_range_into(
             arm_azimuth: angles[6],
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),
             walked_toward,
+            waiting_for,
             arm_velocity,
         });
     }

@@ -328,8 +328,12 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let u = to / dist;
     let along = f.velocity.dot(&u);
     let across = (f.velocity - u * along).norm();
-    // The last walk went toward T: standing where it ended is arriving.
-    let walked_here = f.walked_toward & (1 << t.min(7)) != 0;
+    // The last walk went toward T: standing where it ended is arriving,
+    // and so is waiting there since, unless another target is reached
+    // there too (then nothing tells which one the person waits at).
+    let bit = 1 << t.min(7);
+    let walked_here =
+        f.walked_toward & bit != 0 || (f.waiting_for & bit != 0 && !arrived_elsewhere(f, t, p));
     let band = p.arrival_band[t.min(2)] + if walked_here { p.sloppy_stop } else { 0.0 };
     if dist <= safety + band {
         // Arrived, or arriving: standing, or still walking toward it.
@@ -358,6 +362,18 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         return steady;
     }
     steady.min(walk_transient(f, u * p.walking_pace - f.velocity, p))
+}
+
+/// Whether the body stands within the arrival band of a target other than `t`.
+fn arrived_elsewhere(f: &FrameFeatures, t: usize, p: &InverseParams) -> bool {
+    (0..Target::ALL.len()).any(|u| {
+        let safety = if u == Target::Visitor.index() {
+            p.safety_person
+        } else {
+            p.safety_point
+        };
+        u != t && f.distance(u) <= safety + p.arrival_band[u.min(2)]
+    })
 }
 
 /// A walker changing velocity toward `change` (the desired velocity less
@@ -700,6 +716,44 @@ mod tests {
         });
         assert_eq!(stood.walked_toward, 0);
         assert!(r(Primitive::GoToward, Some(0), &stood) > r(Primitive::GoStop, None, &stood) + 0.3);
+    }
+
+    #[test]
+    fn waiting_where_a_walk_ended_is_still_going_there() {
+        // Walks 1 s up toward the intercept point, then waits 0.5 m short
+        // of it for a minute: 50 s on, past the walk memory, going toward
+        // the intercept still explains the wait as well as a stop. With
+        // the visitor standing by (reached there too), nothing tells which
+        // target the person waits at, and the wait is a stop.
+        let goal = still(0.0).intercept();
+        let stop = goal - nalgebra::Vector2::new(0.0, 0.5);
+        for (visitor, waits) in [
+            (Point2::new(-3.0, 1.5), true),
+            (stop + nalgebra::Vector2::new(-0.9, 0.0), false),
+        ] {
+            let make = move |t: f64| Frame {
+                body: stop - nalgebra::Vector2::new(0.0, 0.8 * (1.0 - t).max(0.0)),
+                visitor,
+                ..still(t)
+            };
+            let demo = Demonstration {
+                version: 1,
+                source: String::new(),
+                frames: (0..6000).map(|i| make(i as f64 * 0.01)).collect(),
+            };
+            let features = crate::features::compute(&demo);
+            let intercept = 1 << Target::Intercept.index();
+            assert_eq!(features[500].walked_toward, intercept);
+            let f = features[5000];
+            assert_eq!((f.walked_toward, f.waiting_for), (0, intercept));
+            let go = r(Primitive::GoToward, Some(Target::Intercept.index()), &f);
+            let halt = r(Primitive::GoStop, None, &f);
+            if waits {
+                assert!((go - halt).abs() < 0.05, "{go} {halt}");
+            } else {
+                assert!(go > halt + 0.3, "{go} {halt}");
+            }
+        }
     }
 
     #[test]
