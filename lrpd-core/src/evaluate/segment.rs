@@ -35,7 +35,11 @@
 //! decoded state and its aliases) has one of those targets: branch
 //! consistency chooses among explanations, and never argues for an aliased
 //! stop against a decoded target no other resource has. Segments are
-//! at least `min_width` wide. It is a description-length trade-off: a
+//! at least `min_width` wide. A bin's frames weigh together at most
+//! `bin_cap_s` seconds (scaled down alike): a visitor who stands still
+//! puts many frames in one bin, one situation seen many times, which must
+//! not outweigh the transitions a walking visitor shows once. It is a
+//! description-length trade-off: a
 //! segment or a statement is worth keeping only when it explains more than
 //! its price of demonstration time, so a few mislabelled frames never make
 //! an interval, two aliased targets never alternate (the persistent one is
@@ -87,6 +91,12 @@ pub struct SegmentParams {
     pub gaze_cost: f64,
     /// Extra mismatch of a label the frame rejects outright.
     pub reject_cost: f64,
+    /// Most seconds of demonstration one bin of `d` weighs, s: where the
+    /// visitor stands still, many frames fall in one bin, but they show
+    /// one situation, not many, and must not outweigh the transitions a
+    /// moving visitor shows once each (a bin a walking visitor crosses
+    /// holds a few hundredths of a second).
+    pub bin_cap_s: f64,
     /// An interval end this close to the covered range's end is left open, m.
     pub edge_margin: f64,
     /// Largest reaction delay tried, s.
@@ -118,6 +128,7 @@ impl Default for SegmentParams {
             branch_cost: 0.15,
             gaze_cost: 0.5,
             reject_cost: 2.0,
+            bin_cap_s: 1.0,
             edge_margin: 0.2,
             max_delay_s: 0.8,
             delay_step_s: 0.05,
@@ -422,15 +433,21 @@ fn bin_costs(
             }
         });
     }
-    add_totals(&mut cost, &total, labels);
+    add_totals(&mut cost, &total, labels, p.bin_cap_s);
     cost
 }
 
-/// Adds each bin's frames' total weight to each of its labels' costs.
-fn add_totals(cost: &mut [f64], total: &[f64], labels: usize) {
+/// Adds each bin's frames' total weight to each of its labels' costs, and
+/// scales a bin holding more than `cap` seconds of frames down to `cap`
+/// (see [`SegmentParams::bin_cap_s`]).
+fn add_totals(cost: &mut [f64], total: &[f64], labels: usize, cap: f64) {
     for (b, &tot) in total.iter().enumerate() {
+        let scale = if tot > cap { cap / tot } else { 1.0 };
         for c in &mut cost[b * labels..(b + 1) * labels] {
             *c += tot;
+            if scale < 1.0 {
+                *c *= scale;
+            }
         }
     }
 }
@@ -448,6 +465,8 @@ struct TermTable {
     steps: [[f64; 4]; 32],
     labels: usize,
     w: f64,
+    /// [`SegmentParams::bin_cap_s`].
+    cap: f64,
 }
 
 impl TermTable {
@@ -494,6 +513,7 @@ impl TermTable {
             steps,
             labels,
             w,
+            cap: p.bin_cap_s,
         })
     }
 
@@ -516,7 +536,7 @@ impl TermTable {
                 *c = *c + a + x + y + z;
             }
         }
-        add_totals(&mut cost, &total, labels);
+        add_totals(&mut cost, &total, labels, self.cap);
         cost
     }
 }
@@ -1338,6 +1358,31 @@ mod tests {
         // Without the alias evidence, the stretch is its own statement.
         let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
         let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &Default::default());
+        assert!(s.domains[1].is_some(), "{:?}", s.domains);
+    }
+
+    #[test]
+    fn a_visitor_standing_still_weighs_one_situation() {
+        // The visitor walks in from 6 m to 0.5 m in 6 s (state 0), then
+        // stands at 0.5 m for 10 s, decoded 1 with 0 explaining it as
+        // well (the targets all in one place at the end of an approach).
+        // Ten seconds in one bin are one situation: state 0 keeps it.
+        let mut d: Vec<f64> = (0..550).map(|i| 6.0 - i as f64 * 0.01).collect();
+        let mut path = vec![0usize; d.len()];
+        d.extend(std::iter::repeat_n(0.5, 1000));
+        path.extend(std::iter::repeat_n(1, 1000));
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 1 { 0b11 } else { 0b01 })
+            .collect();
+        let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &no_delay());
+        assert!(s.domains[1].is_none(), "{:?}", s.domains);
+        // Counted frame by frame, the ten seconds make their own interval.
+        let uncapped = SegmentParams {
+            bin_cap_s: f64::INFINITY,
+            ..no_delay()
+        };
+        let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &uncapped);
         assert!(s.domains[1].is_some(), "{:?}", s.domains);
     }
 
