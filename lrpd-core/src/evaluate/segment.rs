@@ -111,8 +111,12 @@ pub struct SegmentParams {
 
 impl Default for SegmentParams {
     /// 0.02 m bins, 0.2 m segments, 0.25 s per segment, 0.5 s per statement,
-    /// aliased frames at 0.15, branch inconsistency 0.15 (0.5 for the
-    /// body's turn against the head's targets), rejected labels 2 more,
+    /// aliased frames at 0.15, branch inconsistency 0.12 (a little below
+    /// the alias cost: it picks among the explanations of a frame but does
+    /// not outweigh the one the frame was decoded with, so a walk's switch
+    /// stays where its decoded motion switched; 0.5 for the body's turn
+    /// against the head's targets, which the trunk follows), rejected
+    /// labels 2 more, 1 s per bin at most,
     /// 0.2 m edges; delays 0–0.8 s by 0.05 s around a 0.5 s prior weighted
     /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
     /// plus the tenth of a second or so a smooth movement takes to show
@@ -125,7 +129,7 @@ impl Default for SegmentParams {
             switch_cost_s: 0.25,
             statement_cost_s: 0.5,
             alias_cost: 0.15,
-            branch_cost: 0.15,
+            branch_cost: 0.12,
             gaze_cost: 0.5,
             reject_cost: 2.0,
             bin_cap_s: 1.0,
