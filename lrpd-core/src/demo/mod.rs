@@ -2,6 +2,7 @@
 
 mod c3d;
 mod csv;
+mod decimal;
 mod error;
 mod frame;
 mod gaps;

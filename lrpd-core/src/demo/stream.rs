@@ -21,6 +21,7 @@ use std::path::Path;
 use nalgebra::{Point2, Point3};
 
 use super::csv::read_leading_comments;
+use super::decimal;
 use super::error::DemoError;
 use super::frame::{Demonstration, Frame, SCHEMA_VERSION};
 use super::gaps::{is_angle_column, wrap_angle, COLUMNS, NUM_COLUMNS};
@@ -499,55 +500,115 @@ fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Ve
 /// reader must decide: a blank line, a quote, a CR, a field count other
 /// than the header's, a cell `str::parse` does not read as a finite
 /// number (spaces included), a missing time, non-UTF-8 text.
+///
+/// A row of plain decimals (the writer's layout) is read in one pass by
+/// [`plain_row`]; any other line by [`general_row`], whose rule it is.
 fn parse_rows(chunk: &[u8], column_of: &[Option<usize>]) -> Parsed {
     let body = chunk.strip_suffix(b"\n").unwrap_or(chunk);
     let mut rows = Vec::with_capacity(chunk.len() / 64);
-    for line in body.split(|&b| b == b'\n') {
-        match line.first() {
-            None => return None,
-            Some(b'#') => {
-                // A comment line: skipped, but must be UTF-8 and hold no CR.
-                if line.contains(&b'\r') {
-                    return None;
-                }
-                std::str::from_utf8(line).ok()?;
-                continue;
-            }
-            Some(_) => {}
+    let mut at = 0;
+    while at <= body.len() {
+        let rest = &body[at..];
+        if let Some((values, len)) = plain_row(rest, column_of) {
+            rows.push(values);
+            at += len + 1;
+            continue;
         }
-        if line.iter().any(|&b| b == b'"' || b == b'\r') {
-            return None;
+        let len = rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
+        if let Some(values) = general_row(&rest[..len], column_of)? {
+            rows.push(values);
         }
-        let text = std::str::from_utf8(line).ok()?;
-        let mut values = [f64::NAN; NUM_COLUMNS];
-        // Fields end at commas (ASCII, so every cut is a char boundary).
-        let bytes = text.as_bytes();
-        let mut start = 0;
-        let mut end = 0;
-        for (n, slot) in column_of.iter().enumerate() {
-            if n > 0 {
-                if end >= bytes.len() {
-                    return None; // fewer fields than the header
-                }
-                start = end + 1;
-            }
-            end = bytes[start..]
-                .iter()
-                .position(|&b| b == b',')
-                .map_or(bytes.len(), |i| start + i);
-            if let Some(c) = *slot {
-                let field = text.get(start..end)?;
-                if !field.is_empty() {
-                    values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
-                }
-            }
-        }
-        if end != bytes.len() || values[0].is_nan() {
-            return None; // more fields than the header, or no time
-        }
-        rows.push(values);
+        at += len + 1;
     }
     Some((rows, chunk.len()))
+}
+
+/// A data line of plain decimals and empty cells at the start of `text`
+/// (fields the header does not name: any ASCII but quotes and CRs), with
+/// its length up to the `\n` or the end; `None` for anything else, which
+/// [`general_row`] then decides. Gives exactly `general_row`'s values.
+#[inline]
+fn plain_row(text: &[u8], column_of: &[Option<usize>]) -> Option<([f64; NUM_COLUMNS], usize)> {
+    if text.first() == Some(&b'#') {
+        return None; // a comment line
+    }
+    let mut values = [f64::NAN; NUM_COLUMNS];
+    let mut i = 0;
+    for (n, slot) in column_of.iter().enumerate() {
+        if n > 0 {
+            if text.get(i) != Some(&b',') {
+                return None; // fewer fields than the header
+            }
+            i += 1;
+        }
+        let field = &text[i..];
+        match *slot {
+            Some(c) => {
+                let (v, len) = decimal::plain(field)?;
+                values[c] = v;
+                i += len;
+            }
+            None => {
+                let len = field
+                    .iter()
+                    .position(|&b| b == b',' || b == b'\n' || b == b'"' || b == b'\r' || b >= 0x80)
+                    .unwrap_or(field.len());
+                i += len;
+            }
+        }
+    }
+    if !matches!(text.get(i), None | Some(b'\n')) || values[0].is_nan() {
+        return None; // more fields than the header, another byte, or no time
+    }
+    Some((values, i))
+}
+
+/// One data line by the general rule (see [`parse_rows`]): `Some(None)`
+/// for a comment line, `None` when the full reader must decide.
+fn general_row(line: &[u8], column_of: &[Option<usize>]) -> Option<Option<[f64; NUM_COLUMNS]>> {
+    match line.first() {
+        None => return None,
+        Some(b'#') => {
+            // A comment line: skipped, but must be UTF-8 and hold no CR.
+            if line.contains(&b'\r') {
+                return None;
+            }
+            std::str::from_utf8(line).ok()?;
+            return Some(None);
+        }
+        Some(_) => {}
+    }
+    if line.iter().any(|&b| b == b'"' || b == b'\r') {
+        return None;
+    }
+    let text = std::str::from_utf8(line).ok()?;
+    let mut values = [f64::NAN; NUM_COLUMNS];
+    // Fields end at commas (ASCII, so every cut is a char boundary).
+    let bytes = text.as_bytes();
+    let mut start = 0;
+    let mut end = 0;
+    for (n, slot) in column_of.iter().enumerate() {
+        if n > 0 {
+            if end >= bytes.len() {
+                return None; // fewer fields than the header
+            }
+            start = end + 1;
+        }
+        end = bytes[start..]
+            .iter()
+            .position(|&b| b == b',')
+            .map_or(bytes.len(), |i| start + i);
+        if let Some(c) = *slot {
+            let field = text.get(start..end)?;
+            if !field.is_empty() {
+                values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
+            }
+        }
+    }
+    if end != bytes.len() || values[0].is_nan() {
+        return None; // more fields than the header, or no time
+    }
+    Some(Some(values))
 }
 
 /// A JSON tokenizer over the refillable window, for the fast path: whole
