@@ -105,12 +105,24 @@ pub(super) fn plain(bytes: &[u8]) -> Option<(f64, usize)> {
     if bytes.get(i) == Some(&b'.') {
         i += 1;
         let frac_start = i;
+        if m == 0 {
+            // Zeros before the first significant digit only scale.
+            while bytes.get(i) == Some(&b'0') {
+                i += 1;
+            }
+        }
+        // From here every digit is significant: eight at a time.
+        while let Some(v) = bytes.get(i..i + 8).and_then(eight_digits) {
+            m = m.wrapping_mul(100_000_000).wrapping_add(v);
+            significant += 8;
+            i += 8;
+        }
         while let Some(&b) = bytes.get(i) {
             let digit = b.wrapping_sub(b'0');
             if digit > 9 {
                 break;
             }
-            significant += usize::from(m != 0 || digit != 0);
+            significant += 1;
             m = m.wrapping_mul(10).wrapping_add(u64::from(digit));
             i += 1;
         }
@@ -126,6 +138,29 @@ pub(super) fn plain(bytes: &[u8]) -> Option<(f64, usize)> {
     Some((if negative { -v } else { v }, i))
 }
 
+/// The value of eight ASCII digits (`bytes` holds exactly eight), or
+/// `None` if one of them is not a digit: all eight at once in a 64-bit
+/// word (the first digit in the lowest byte).
+#[inline]
+fn eight_digits(bytes: &[u8]) -> Option<u64> {
+    let word = u64::from_le_bytes(bytes.try_into().ok()?);
+    // Every byte in 0x30..=0x39: its high nibble is 3, and adding 6 does
+    // not carry into it.
+    let high = word & 0xF0F0_F0F0_F0F0_F0F0;
+    let carried = word.wrapping_add(0x0606_0606_0606_0606) & 0xF0F0_F0F0_F0F0_F0F0;
+    if high | (carried >> 4) != 0x3333_3333_3333_3333 {
+        return None;
+    }
+    let v = word - 0x3030_3030_3030_3030;
+    // Pairs, then quadruples, then the eight digits (most significant
+    // first in the text, so in the lowest byte).
+    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
+    let v = ((v & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32)))
+        .wrapping_add(((v >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32)))
+        >> 32;
+    Some(v)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -139,6 +174,24 @@ mod tests {
             prop_assert_eq!(v.to_bits(), want.to_bits(), "{}", text);
         }
         Ok(())
+    }
+
+    #[test]
+    fn eight_digits_at_once() {
+        assert_eq!(eight_digits(b"12345678"), Some(12_345_678));
+        assert_eq!(eight_digits(b"00000009"), Some(9));
+        assert_eq!(eight_digits(b"99999999"), Some(99_999_999));
+        let bad: [&[u8]; 6] = [
+            b"1234567/",
+            b"1234567:",
+            b"-1234567",
+            b"1234 678",
+            b"1234\xff678",
+            b"123\x00\x005678",
+        ];
+        for bad in bad {
+            assert_eq!(eight_digits(bad), None, "{bad:?}");
+        }
     }
 
     #[test]
