@@ -204,15 +204,20 @@ pub fn detect_demo(
     })
 }
 
-/// Where detection takes frame features from.
-trait FeatureSource {
+/// Where detection takes frame features from. A source is cloned for the
+/// clean-up on a second thread, once every block has been read (so the
+/// clone carries everything the blocks left behind, e.g. the walk memory).
+trait FeatureSource: Clone + Send {
     /// Number of frames.
     fn frames(&self) -> usize;
     /// The features of frames `start..end` (clipped).
     fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures];
+    /// The same into a vector of the caller's (cleared first).
+    fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>);
 }
 
 /// Features computed from a demonstration on demand, into one reused buffer.
+#[derive(Clone)]
 struct DemoFeatures<'a> {
     demo: &'a crate::demo::Demonstration,
     block: Vec<FrameFeatures>,
@@ -227,11 +232,126 @@ impl FeatureSource for DemoFeatures<'_> {
         compute_range_into(self.demo, start, end, &mut self.block, &mut self.scratch);
         &self.block
     }
+    fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
+        compute_range_into(self.demo, start, end, out, &mut self.scratch);
+    }
+}
+
+/// Recordings of at least this many blocks are decoded on two threads
+/// when the machine has two cores or more.
+const PARALLEL_FROM_BLOCKS: usize = 4;
+
+/// Where an error of the detection arose, in the order the one-thread
+/// decoding meets them: a block's rows (block, sub-block, resource), then
+/// a resource's path (after every block). The first one is reported.
+type ErrorAt = ((usize, usize, usize, usize), HmmError);
+
+/// One resource's decoder while the blocks stream by, and its per-frame
+/// evidence.
+struct Decoder<'s> {
+    resource: usize,
+    states: &'s [(usize, Association)],
+    stream: StreamingViterbi,
+    /// The resource's stop primitives' states (bit s).
+    stops: u32,
+    masks: Vec<u32>,
+    rejected: Vec<u32>,
+    fallback: Vec<u8>,
+}
+
+impl Decoder<'_> {
+    /// Feeds sub-block `sub` of block `block`.
+    fn push(
+        &mut self,
+        sub: &[FrameFeatures],
+        at: (usize, usize),
+        params: &InverseParams,
+        idle: f64,
+        rows: &mut Vec<f64>,
+    ) -> Result<(), ErrorAt> {
+        emission_rows(self.states, sub, params, idle, rows);
+        let k = self.states.len() + 1;
+        alias_masks(
+            rows,
+            k,
+            self.stops,
+            &mut self.masks,
+            &mut self.rejected,
+            &mut self.fallback,
+        );
+        self.stream
+            .push(rows)
+            .map_err(|e| ((0, at.0, at.1, self.resource), e))
+    }
+
+    /// The decoded path, cleaned up (see [`merge_short_segments`]) with
+    /// the emission rows of its short segments recomputed from `source`.
+    fn finish(
+        self,
+        source: &mut impl FeatureSource,
+        params: &InverseParams,
+        idle: f64,
+        merge: &SegmentMerge,
+        rows: &mut Vec<f64>,
+    ) -> Result<ResourceActivations, ErrorAt> {
+        let k = self.states.len() + 1;
+        let path = self
+            .stream
+            .finish()
+            .map_err(|e| ((1, 0, 0, self.resource), e))?;
+        let mut states_path = path.states;
+        // The clean-up only ever reads frames of segments that are short
+        // now: their rows are recomputed, the rest never materialise.
+        let mut short = ShortRows::default();
+        for (a, b) in short_segments(&states_path, merge.min_frames) {
+            let block = source.range(a, b);
+            emission_rows(self.states, block, params, idle, rows);
+            short.add(a, b, rows);
+        }
+        merge_short_segments(
+            &mut states_path,
+            |t| short.row(t, k),
+            merge.min_frames,
+            merge.max_loss,
+        );
+        Ok(ResourceActivations {
+            resource: self.resource,
+            states: self.states.to_vec(),
+            path: states_path,
+            log_prob: path.log_prob,
+            masks: self.masks,
+            rejected: self.rejected,
+            fallback: self.fallback,
+        })
+    }
+}
+
+/// Feeds one block to `decoders`, a few frames at a time, so that the
+/// frames' features stay in the L1 cache while each association's model
+/// reads them (the same rows, in the same order, as one resource at a
+/// time); stops at a decoder's first error.
+fn push_block(
+    decoders: &mut [Decoder<'_>],
+    block: &[FrameFeatures],
+    index: usize,
+    params: &InverseParams,
+    idle: f64,
+    rows: &mut Vec<f64>,
+) -> Result<(), ErrorAt> {
+    for (s, sub) in block.chunks(SUB_BLOCK_FRAMES).enumerate() {
+        for d in decoders.iter_mut() {
+            d.push(sub, (index, s), params, idle, rows)?;
+        }
+    }
+    Ok(())
 }
 
 /// The shared detection: features block by block into every resource's
 /// streaming decoder (`each_block` sees every block once, in order), then
-/// each resource's path is finished and cleaned up.
+/// each resource's path is finished and cleaned up. With two cores and a
+/// long recording, a second thread decodes some of the resources (each
+/// resource's arithmetic is the same on either thread, so the result is
+/// too) while this one computes the features and decodes the others.
 fn detect_from(
     source: &mut impl FeatureSource,
     library: &Library,
@@ -250,101 +370,168 @@ fn detect_from(
         )));
     }
     let n = source.frames();
-    let mut streams = Vec::with_capacity(assoc.len());
-    for states in &assoc {
-        streams.push(if states.is_empty() {
-            None
-        } else {
-            let k = states.len() + 1;
-            let log_pi = vec![-(k as f64).ln(); k];
-            Some(StreamingViterbi::new(&log_pi, transitions, n).map_err(decode)?)
-        });
-    }
-    let mut rows = Vec::new();
-    let mut masks: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
-    let mut rejected: Vec<Vec<u32>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
-    let mut fallback: Vec<Vec<u8>> = assoc.iter().map(|_| Vec::with_capacity(n)).collect();
-    // Per resource, its stop primitives' states (bit s).
-    let stops: Vec<u32> = assoc
-        .iter()
-        .map(|states| {
-            states
-                .iter()
-                .enumerate()
-                .take(32)
-                .fold(0u32, |acc, (s, (_, a))| {
-                    if matches!(
-                        a.primitive,
-                        Primitive::TurnStop | Primitive::GoStop | Primitive::ArmFreeze
-                    ) {
-                        acc | (1 << s)
-                    } else {
-                        acc
-                    }
-                })
-        })
-        .collect();
-    for start in (0..n).step_by(BLOCK_FRAMES) {
-        let block = source.range(start, start + BLOCK_FRAMES);
-        each_block(block);
-        // Every resource's rows a few frames at a time, so that the
-        // frames' features stay in the L1 cache while each association's
-        // model reads them (the same rows, in the same order).
-        for sub in block.chunks(SUB_BLOCK_FRAMES) {
-            for (r, (((states, stream), mask), reject)) in assoc
-                .iter()
-                .zip(&mut streams)
-                .zip(&mut masks)
-                .zip(&mut rejected)
-                .enumerate()
-            {
-                if let Some(stream) = stream {
-                    emission_rows(states, sub, params, idle, &mut rows);
-                    let k = states.len() + 1;
-                    alias_masks(&rows, k, stops[r], mask, reject, &mut fallback[r]);
-                    stream.push(&rows).map_err(decode)?;
-                }
-            }
+    let mut decoders = Vec::with_capacity(assoc.len());
+    for (r, states) in assoc.iter().enumerate() {
+        if states.is_empty() {
+            continue;
         }
-    }
-    let mut out = Vec::new();
-    for (r, ((((states, stream), masks), rejected), fallback)) in assoc
-        .into_iter()
-        .zip(streams)
-        .zip(masks)
-        .zip(rejected)
-        .zip(fallback)
-        .enumerate()
-    {
-        let Some(stream) = stream else { continue };
         let k = states.len() + 1;
-        let path = stream.finish().map_err(decode)?;
-        let mut states_path = path.states;
-        // The clean-up only ever reads frames of segments that are short
-        // now: their rows are recomputed, the rest never materialise.
-        let mut short = ShortRows::default();
-        for (a, b) in short_segments(&states_path, merge.min_frames) {
-            let block = source.range(a, b);
-            emission_rows(&states, block, params, idle, &mut rows);
-            short.add(a, b, &rows);
-        }
-        merge_short_segments(
-            &mut states_path,
-            |t| short.row(t, k),
-            merge.min_frames,
-            merge.max_loss,
-        );
-        out.push(ResourceActivations {
+        let log_pi = vec![-(k as f64).ln(); k];
+        let stops = states
+            .iter()
+            .enumerate()
+            .take(32)
+            .fold(0u32, |acc, (s, (_, a))| {
+                if matches!(
+                    a.primitive,
+                    Primitive::TurnStop | Primitive::GoStop | Primitive::ArmFreeze
+                ) {
+                    acc | (1 << s)
+                } else {
+                    acc
+                }
+            });
+        decoders.push(Decoder {
             resource: r,
             states,
-            path: states_path,
-            log_prob: path.log_prob,
-            masks,
-            rejected,
-            fallback,
+            stream: StreamingViterbi::new(&log_pi, transitions, n).map_err(decode)?,
+            stops,
+            masks: Vec::with_capacity(n),
+            rejected: Vec::with_capacity(n),
+            fallback: Vec::with_capacity(n),
         });
     }
-    Ok(out)
+    let parallel = decoders.len() > 1
+        && n.div_ceil(BLOCK_FRAMES) >= PARALLEL_FROM_BLOCKS
+        && std::thread::available_parallelism().map_or(1, |c| c.get()) > 1;
+    let results = if parallel {
+        detect_two_threads(source, decoders, params, idle, merge, &mut each_block)
+    } else {
+        let mut rows = Vec::new();
+        let mut pushed = Ok(());
+        for (index, start) in (0..n).step_by(BLOCK_FRAMES).enumerate() {
+            let block = source.range(start, start + BLOCK_FRAMES);
+            each_block(block);
+            pushed = push_block(&mut decoders, block, index, params, idle, &mut rows);
+            if pushed.is_err() {
+                break;
+            }
+        }
+        pushed.map_err(|e| vec![e]).and_then(|()| {
+            decoders
+                .into_iter()
+                .map(|d| d.finish(source, params, idle, merge, &mut rows))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| vec![e])
+        })
+    };
+    results.map_err(|errors| {
+        let first = errors.into_iter().min_by_key(|(at, _)| *at);
+        first.map_or_else(
+            || ActivationError::Decode("decoding failed".to_string()),
+            |(_, e)| decode(e),
+        )
+    })
+}
+
+/// [`detect_from`]'s decoding on two threads: this one computes each
+/// block's features, hands the block to a worker and decodes the resource
+/// with the fewest states (which balances the features) while the worker
+/// decodes the others; then a second worker finishes and cleans up those
+/// while this thread does its own. Returns the activations in resource
+/// order, or every error met (the caller reports the first in the
+/// one-thread order). A worker's panic is this thread's.
+fn detect_two_threads<S: FeatureSource>(
+    source: &mut S,
+    mut decoders: Vec<Decoder<'_>>,
+    params: &InverseParams,
+    idle: f64,
+    merge: &SegmentMerge,
+    each_block: &mut impl FnMut(&[FrameFeatures]),
+) -> Result<Vec<ResourceActivations>, Vec<ErrorAt>> {
+    use std::sync::{mpsc, Arc};
+    let n = source.frames();
+    let mine_at = (0..decoders.len())
+        .min_by_key(|&i| decoders[i].states.len())
+        .unwrap_or(0);
+    let mut mine = vec![decoders.remove(mine_at)];
+    let mut theirs = decoders;
+    let mut rows = Vec::new();
+    let mut errors = Vec::new();
+    let pushed = std::thread::scope(|scope| {
+        let (to_worker, blocks) = mpsc::sync_channel::<(usize, Arc<Vec<FrameFeatures>>)>(1);
+        let (to_main, returned) = mpsc::channel::<Arc<Vec<FrameFeatures>>>();
+        let theirs = &mut theirs;
+        let worker = scope.spawn(move || {
+            let mut rows = Vec::new();
+            let mut pushed = Ok(());
+            for (index, block) in blocks {
+                if pushed.is_ok() {
+                    pushed = push_block(theirs, &block, index, params, idle, &mut rows);
+                }
+                // Back to the main thread for reuse (it may be done).
+                let _ = to_main.send(block);
+            }
+            pushed
+        });
+        let mut pushed = Ok(());
+        let mut spare: Vec<Vec<FrameFeatures>> = Vec::new();
+        for (index, start) in (0..n).step_by(BLOCK_FRAMES).enumerate() {
+            spare.extend(returned.try_iter().filter_map(|b| Arc::try_unwrap(b).ok()));
+            let mut buffer = spare.pop().unwrap_or_default();
+            source.range_into(start, start + BLOCK_FRAMES, &mut buffer);
+            each_block(&buffer);
+            let block = Arc::new(buffer);
+            // The worker keeps reading blocks after an error of its own.
+            let _ = to_worker.send((index, Arc::clone(&block)));
+            if pushed.is_ok() {
+                pushed = push_block(&mut mine, &block, index, params, idle, &mut rows);
+            }
+        }
+        drop(to_worker);
+        [pushed, join(worker)]
+    });
+    errors.extend(pushed.into_iter().filter_map(Result::err));
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    // Every block is read: the clean-up's source is the one the blocks
+    // left (the walk memory included), cloned for the worker.
+    let mut forked = source.clone();
+    let (mine, theirs) = std::thread::scope(|scope| {
+        let worker = scope.spawn(move || {
+            let mut rows = Vec::new();
+            theirs
+                .into_iter()
+                .map(|d| d.finish(&mut forked, params, idle, merge, &mut rows))
+                .collect::<Vec<_>>()
+        });
+        let mine: Vec<_> = mine
+            .into_iter()
+            .map(|d| d.finish(source, params, idle, merge, &mut rows))
+            .collect();
+        (mine, join(worker))
+    });
+    let mut all = Vec::new();
+    for finished in mine.into_iter().chain(theirs) {
+        match finished {
+            Ok(ra) => all.push(ra),
+            Err(e) => errors.push(e),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    all.sort_by_key(|ra| ra.resource);
+    Ok(all)
+}
+
+/// A scoped thread's result; its panic is the caller's.
+fn join<T>(handle: std::thread::ScopedJoinHandle<'_, T>) -> T {
+    match handle.join() {
+        Ok(v) => v,
+        Err(panic) => std::panic::resume_unwind(panic),
+    }
 }
 
 /// One resource's emission rows for `block` into `rows` (its associations,

@@ -180,7 +180,7 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
 
 /// Working buffers of [`compute_range_into`], kept between blocks so a
 /// long recording is processed without allocating per block.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 pub struct FeatureScratch {
     yaw_sc: Vec<(f64, f64)>,
     rel: Vec<Vector3<f64>>,

@@ -1,0 +1,93 @@
+//! The thread CPU time of one `lrpd_core::learn` (the measure of
+//! learning time, on one core), best of N, for 1, 10 and 60 minutes at
+//! 100 Hz: the same demonstrations as `cargo bench --bench learn` (one
+//! simulated demonstration of demonstrator 2's strategy tiled end to end).
+//!
+//! `cargo run --release --example learn_time -- [--runs N] [--minutes 1,10,60]`
+//!
+//! It prints the best wall time and the best CPU time of the calling
+//! thread, read from `/proc/thread-self/schedstat` (Linux; the other
+//! core's load shows less there than in wall time). The learner decodes
+//! long recordings on two threads when it has two cores, so the calling
+//! thread's CPU time is then only its share: the one-core figure is the
+//! run pinned to one core, `taskset -c 1 ...`, where the learner uses one
+//! thread. To compare two builds, run their binaries
+//! (`target/release/examples/learn_time`) in turn.
+
+use lrpd_core::demo::Demonstration;
+use playful::Library;
+use stand_sim::{scenario, Behavior, MocapNoise};
+
+/// The demonstration `base` tiled to `minutes` (as in `benches/learn.rs`).
+fn tiled(base: &Demonstration, minutes: f64) -> Demonstration {
+    let period = base.frames.len();
+    let dt = (base.frames[period - 1].t - base.frames[0].t) / (period as f64 - 1.0);
+    let n = (minutes * 60.0 / dt).round() as usize;
+    let frames = (0..n)
+        .map(|i| {
+            let mut f = base.frames[i % period];
+            f.t = i as f64 * dt;
+            f
+        })
+        .collect();
+    Demonstration {
+        frames,
+        ..base.clone()
+    }
+}
+
+/// This thread's CPU time so far, ns (`None` off Linux).
+fn thread_cpu_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+fn main() {
+    let mut runs = 10usize;
+    let mut minutes = vec![1.0, 10.0, 60.0];
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--runs" => runs = args.next().and_then(|v| v.parse().ok()).unwrap_or(runs),
+            "--minutes" => {
+                minutes = args
+                    .next()
+                    .map(|v| v.split(',').filter_map(|m| m.parse().ok()).collect())
+                    .unwrap_or(minutes)
+            }
+            other => {
+                eprintln!("unknown argument {other}; usage: learn_time [--runs N] [--minutes 1,10,60]");
+                std::process::exit(2);
+            }
+        }
+    }
+    let lib = Library::pepper();
+    let text = include_str!("scripts/demonstrator2.pf");
+    let truth = playful::compile_str("demonstrator2.pf", text, &lib).expect("truth checks");
+    let rec = scenario::demonstrate(&truth, Behavior::Approach, 1, &MocapNoise::seeded(1))
+        .expect("demonstration");
+    let options = lrpd_core::LearnOptions::default();
+    for &m in &minutes {
+        let demo = tiled(&rec.demonstration, m);
+        let (mut best_wall, mut best_cpu) = (f64::INFINITY, None::<f64>);
+        for _ in 0..runs.max(1) {
+            let wall = std::time::Instant::now();
+            let cpu = thread_cpu_ns();
+            let learned = lrpd_core::learn(&demo, &lib, &options).expect("learns");
+            let cpu = match (cpu, thread_cpu_ns()) {
+                (Some(a), Some(b)) => Some((b - a) as f64 / 1e6),
+                _ => None,
+            };
+            best_wall = best_wall.min(wall.elapsed().as_secs_f64() * 1e3);
+            std::hint::black_box(learned);
+            if let Some(ms) = cpu {
+                best_cpu = Some(best_cpu.map_or(ms, |b: f64| b.min(ms)));
+            }
+        }
+        let cpu = best_cpu.map_or(String::new(), |ms| format!(", {ms:.1} ms thread CPU"));
+        println!(
+            "{m} min ({} frames), best of {runs}: {best_wall:.1} ms wall{cpu}",
+            demo.frames.len()
+        );
+    }
+}
