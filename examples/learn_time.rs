@@ -56,7 +56,9 @@ fn main() {
                     .unwrap_or(minutes)
             }
             other => {
-                eprintln!("unknown argument {other}; usage: learn_time [--runs N] [--minutes 1,10,60]");
+                eprintln!(
+                    "unknown argument {other}; usage: learn_time [--runs N] [--minutes 1,10,60]"
+                );
                 std::process::exit(2);
             }
         }

@@ -403,7 +403,7 @@ fn detect_from(
     }
     let parallel = decoders.len() > 1
         && n.div_ceil(BLOCK_FRAMES) >= PARALLEL_FROM_BLOCKS
-        && std::thread::available_parallelism().map_or(1, |c| c.get()) > 1;
+        && crate::parallel::two_cores();
     let results = if parallel {
         detect_two_threads(source, decoders, params, idle, merge, &mut each_block)
     } else {

@@ -349,6 +349,10 @@ fn clear_targets(ra: &ResourceActivations) -> Vec<u8> {
         .collect()
 }
 
+/// Recordings of at least this many frames (pooled) are segmented on two
+/// threads when there are two cores.
+const PARALLEL_SEGMENTS_FROM: usize = 16_384;
+
 fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let n = p.d.len();
     let mut domains = Vec::new();
@@ -358,7 +362,11 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let clear: Vec<Vec<u8>> = p.acts.iter().map(clear_targets).collect();
     // The range and delayed bins of `d`, the same for every resource.
     let shared = segment::SharedBins::new(&p.d, n, &p.starts, p.dt, params);
-    for (r, ra) in p.acts.iter().enumerate() {
+    // The resources are segmented independently: side by side on two
+    // cores for a long recording, the results in resource order.
+    let parallel = n >= PARALLEL_SEGMENTS_FROM && crate::parallel::two_cores();
+    let segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
+        let ra = &p.acts[r];
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let mut others = vec![0u8; n];
         for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
@@ -376,7 +384,9 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             k: ra.states.len(),
             starts: &p.starts,
         };
-        let seg = segment::segment_with(&ev, &p.d, p.dt, params, &shared);
+        segment::segment_with(&ev, &p.d, p.dt, params, &shared)
+    });
+    for seg in segmented {
         delays.push(seg.delay_s);
         domains.push(seg.domains);
         ambiguities.push(seg.ambiguities);

@@ -27,6 +27,7 @@ mod factor;
 mod features;
 mod inverse;
 mod learn;
+mod parallel;
 
 pub use activation::{ActivationError, ResourceActivations, Switching, DEFAULT_STAY};
 pub use evaluate::{

@@ -323,3 +323,67 @@ fn load_streaming_is_load() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Dense dropout runs of up to `longest` frames in every column (and no
+/// other missing cell), so that
+/// many runs cross the seams between the chunks the fast path parses on
+/// its own (about a megabyte each) and are joined there.
+fn runs_across_seams(rng: &mut Rng, n: usize, longest: u64) -> Vec<Row> {
+    let mut rows = rows(rng, n);
+    for r in &mut rows {
+        for cell in r.iter_mut() {
+            cell.get_or_insert(1.5);
+        }
+    }
+    for c in 1..12 {
+        let mut i = 0;
+        while i < n {
+            if rng.below(12) == 0 {
+                let len = 1 + rng.below(longest) as usize;
+                for r in rows.iter_mut().skip(i).take(len) {
+                    r[c] = None;
+                }
+                i += len + 1;
+            } else {
+                i += 1;
+            }
+        }
+    }
+    rows
+}
+
+#[test]
+fn dropout_runs_across_chunk_seams_are_filled_as_by_the_full_reader() {
+    let mut rng = Rng(11);
+    let natural: Vec<usize> = (0..12).collect();
+    for case in 0..6 {
+        // 10 frames is the default gap limit: the last cases also have
+        // runs too long (the full reader's error is the answer).
+        let longest = if case < 4 { 10 } else { 11 };
+        let rows = runs_across_seams(&mut rng, 30_000, longest);
+        let text = csv(&rows, &natural, false, 0);
+        assert!(text.len() > 3 << 20, "several chunks");
+        let decided = check(Format::Csv, &text, &format!("seams case {case}"));
+        match full(Format::Csv, &text) {
+            Ok(_) => assert!(decided && case < 4, "seams case {case}: not streamed"),
+            Err(e) => assert!(!decided && case >= 4, "seams case {case}: {e}"),
+        }
+    }
+}
+
+#[test]
+fn time_going_back_at_any_row_is_left_to_the_full_reader() {
+    let mut rng = Rng(13);
+    let natural: Vec<usize> = (0..12).collect();
+    let rows = rows(&mut rng, 30_000);
+    for at in [1, 5_000, 9_999, 17_123, 29_999] {
+        let mut bad = rows.clone();
+        bad[at][0] = bad[at - 1][0];
+        let text = csv(&bad, &natural, false, 0);
+        assert!(
+            !check(Format::Csv, &text, &format!("time repeated at {at}")),
+            "time repeated at row {at} was streamed"
+        );
+        assert!(full(Format::Csv, &text).is_err());
+    }
+}

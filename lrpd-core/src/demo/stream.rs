@@ -265,6 +265,56 @@ impl FrameSink {
         Some(())
     }
 
+    /// Appends the frames of `next`, read after this sink's: the same
+    /// frames, missing cells and runs as if `next`'s rows had been pushed
+    /// here; `None` when time does not increase across the seam. Gives
+    /// back `next`'s frame vector, emptied, for reuse.
+    fn append(&mut self, next: FrameSink) -> Option<Vec<Frame>> {
+        let Some(first) = next.frames.first() else {
+            return Some(next.frames);
+        };
+        if first.t.partial_cmp(&self.previous_t) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        self.previous_t = next.previous_t;
+        let offset = self.frames.len();
+        // Columns whose run open here goes on into `next`'s first frame.
+        let mut carried = [false; NUM_COLUMNS];
+        for c in 1..NUM_COLUMNS {
+            self.present[c] |= next.present[c];
+            let Some(start) = self.open[c] else {
+                continue;
+            };
+            carried[c] = true;
+            if next.open[c] == Some(0) {
+                continue; // missing all through `next`: still open
+            }
+            let end = next
+                .runs
+                .iter()
+                .find(|&&(rc, a, _)| rc == c && a == 0)
+                .map_or(0, |&(_, _, b)| b);
+            self.runs.push((c, start, offset + end));
+            self.open[c] = None;
+        }
+        for &(c, a, b) in &next.runs {
+            if !(a == 0 && carried[c]) {
+                self.runs.push((c, offset + a, offset + b));
+            }
+        }
+        for c in 1..NUM_COLUMNS {
+            if let Some(a) = next.open[c] {
+                if !(a == 0 && carried[c]) {
+                    self.open[c] = Some(offset + a);
+                }
+            }
+        }
+        self.frames.extend_from_slice(&next.frames);
+        let mut emptied = next.frames;
+        emptied.clear();
+        Some(emptied)
+    }
+
     /// Fills the gaps as [`validate`](super::gaps::validate) does; `None`
     /// when it would refuse the table.
     fn finish(mut self, source: String, max_gap: usize) -> Option<Demonstration> {
@@ -402,12 +452,15 @@ fn read_csv_fast<R: Read>(
     Ok(sink.finish(source, options.max_gap))
 }
 
-/// Rows parsed from one chunk of whole lines: (value rows, bytes).
-type Parsed = Option<(Vec<[f64; NUM_COLUMNS]>, usize)>;
+/// The frames of one chunk of whole lines (time increasing within it,
+/// missing cells and their runs as [`FrameSink`] keeps them), and the
+/// chunk's length in bytes.
+type Parsed = Option<(FrameSink, usize)>;
 
 /// The data rows, chunk by chunk: with two or more cores, one worker
-/// thread parses every other chunk while this thread parses the next one
-/// (the rows are appended in file order either way).
+/// thread parses every other chunk into frames while this thread parses
+/// the next one (each chunk's frames are appended in file order either
+/// way).
 fn read_rows<R: Read>(
     input: &mut Input<R>,
     column_of: &[Option<usize>],
@@ -415,66 +468,83 @@ fn read_rows<R: Read>(
     size_hint: Option<u64>,
 ) -> std::io::Result<Option<()>> {
     let mut sized = size_hint.is_none();
-    let mut append = |sink: &mut FrameSink, parsed: Parsed, consumed: u64| -> Option<()> {
-        let (rows, bytes) = parsed?;
-        if !sized && !rows.is_empty() {
+    // Appends a chunk's frames; gives back its emptied frame vector.
+    let mut append = |sink: &mut FrameSink, parsed: Parsed, consumed: u64| {
+        let (part, bytes) = parsed?;
+        let rows = part.frames.len();
+        if !sized && rows > 0 {
             // Size the frames once from the first chunk's mean row length.
             sized = true;
-            let per_row = (bytes / rows.len()).max(1) as u64;
+            let per_row = (bytes / rows).max(1) as u64;
             let rest = size_hint.unwrap_or(0).saturating_sub(consumed);
-            sink.reserve(rows.len() as u64 + rest / per_row);
+            sink.reserve(rows as u64 + rest / per_row);
         }
-        for row in &rows {
-            sink.push(row)?;
-        }
-        Some(())
+        sink.append(part)
     };
+    // The chunks' byte and frame vectors are reused, so that their pages
+    // are faulted in once rather than once a chunk.
+    let mut spare_bytes: Vec<Vec<u8>> = Vec::new();
+    let mut spare_frames: Vec<Vec<Frame>> = Vec::new();
     let parallel = std::thread::available_parallelism().map_or(1, |n| n.get()) > 1;
     if !parallel {
-        while let Some(chunk) = next_chunk(input)? {
+        while let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? {
             let chunk = need!(chunk.ok());
-            let parsed = parse_rows(&chunk, column_of);
-            need!(append(sink, parsed, input.consumed()));
+            let parsed = parse_rows(&chunk, column_of, spare_frames.pop().unwrap_or_default());
+            spare_bytes.push(chunk);
+            spare_frames.push(need!(append(sink, parsed, input.consumed())));
         }
         return Ok(Some(()));
     }
     std::thread::scope(|scope| {
-        let (to_worker, chunks) = std::sync::mpsc::sync_channel::<Vec<u8>>(1);
-        let (to_main, results) = std::sync::mpsc::sync_channel::<Parsed>(1);
+        let (to_worker, chunks) = std::sync::mpsc::sync_channel::<(Vec<u8>, Vec<Frame>)>(1);
+        let (to_main, results) = std::sync::mpsc::sync_channel::<(Parsed, Vec<u8>)>(1);
         scope.spawn(move || {
-            for chunk in chunks {
-                if to_main.send(parse_rows(&chunk, column_of)).is_err() {
+            for (chunk, frames) in chunks {
+                let parsed = parse_rows(&chunk, column_of, frames);
+                if to_main.send((parsed, chunk)).is_err() {
                     break;
                 }
             }
         });
         loop {
-            let Some(first) = next_chunk(input)? else {
+            let Some(first) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? else {
                 return Ok(Some(()));
             };
             let first = need!(first.ok());
-            if to_worker.send(first).is_err() {
+            let frames = spare_frames.pop().unwrap_or_default();
+            if to_worker.send((first, frames)).is_err() {
                 return Ok(None);
             }
-            let second = next_chunk(input)?;
+            let second = next_chunk(input, spare_bytes.pop().unwrap_or_default())?;
             let second = match second {
-                Some(chunk) => Some(parse_rows(&need!(chunk.ok()), column_of)),
+                Some(chunk) => {
+                    let chunk = need!(chunk.ok());
+                    let frames = spare_frames.pop().unwrap_or_default();
+                    let parsed = parse_rows(&chunk, column_of, frames);
+                    spare_bytes.push(chunk);
+                    Some(parsed)
+                }
                 None => None,
             };
-            let Ok(parsed) = results.recv() else {
+            let Ok((parsed, bytes)) = results.recv() else {
                 return Ok(None);
             };
-            need!(append(sink, parsed, input.consumed()));
+            spare_bytes.push(bytes);
+            spare_frames.push(need!(append(sink, parsed, input.consumed())));
             match second {
-                Some(parsed) => need!(append(sink, parsed, input.consumed())),
+                Some(parsed) => spare_frames.push(need!(append(sink, parsed, input.consumed()))),
                 None => return Ok(Some(())),
             }
         }
     })
 }
 
-/// The next chunk of whole lines (`Some(Err(()))` for a line too long).
-fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Vec<u8>, ()>>> {
+/// The next chunk of whole lines, in `buffer` (`Some(Err(()))` for a line
+/// too long).
+fn next_chunk<R: Read>(
+    input: &mut Input<R>,
+    mut buffer: Vec<u8>,
+) -> std::io::Result<Option<Result<Vec<u8>, ()>>> {
     let eof = {
         let rest = input.fill(CHUNK / 2)?;
         if rest.is_empty() {
@@ -491,32 +561,38 @@ fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Ve
             None => return Ok(Some(Err(()))),
         }
     };
-    let chunk = rest[..cut].to_vec();
+    buffer.clear();
+    buffer.extend_from_slice(&rest[..cut]);
     input.pos += cut;
-    Ok(Some(Ok(chunk)))
+    Ok(Some(Ok(buffer)))
 }
 
-/// Parses whole data lines (`NaN` = missing cell); `None` when the full
-/// reader must decide: a blank line, a quote, a CR, a field count other
+/// Parses whole data lines into frames (`NaN` = missing cell, as
+/// [`FrameSink::push`] takes them), into `frames` (a spare vector, cleared
+/// first); `None` when the full reader must
+/// decide: time not increasing, a blank line, a quote, a CR, a field count other
 /// than the header's, a cell `str::parse` does not read as a finite
 /// number (spaces included), a missing time, non-UTF-8 text.
 ///
 /// A row of plain decimals (the writer's layout) is read in one pass by
 /// [`plain_row`]; any other line by [`general_row`], whose rule it is.
-fn parse_rows(chunk: &[u8], column_of: &[Option<usize>]) -> Parsed {
+fn parse_rows(chunk: &[u8], column_of: &[Option<usize>], mut frames: Vec<Frame>) -> Parsed {
     let body = chunk.strip_suffix(b"\n").unwrap_or(chunk);
-    let mut rows = Vec::with_capacity(chunk.len() / 64);
+    frames.clear();
+    let mut rows = FrameSink::new();
+    rows.frames = frames;
+    rows.reserve(chunk.len() as u64 / 128);
     let mut at = 0;
     while at <= body.len() {
         let rest = &body[at..];
         if let Some((values, len)) = plain_row(rest, column_of) {
-            rows.push(values);
+            rows.push(&values)?;
             at += len + 1;
             continue;
         }
         let len = rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
         if let Some(values) = general_row(&rest[..len], column_of)? {
-            rows.push(values);
+            rows.push(&values)?;
         }
         at += len + 1;
     }

@@ -724,8 +724,13 @@ pub(crate) struct SharedBins<'a> {
     dt: f64,
     params: SegmentParams,
     range: (f64, f64),
-    /// Per delay step, the bin of each read frame (`u32::MAX`: `d` not finite).
-    per_step: Vec<std::cell::OnceCell<Vec<u32>>>,
+    /// Per delay step, the bin of each read frame (`u32::MAX`: `d` not
+    /// finite), found for every step at once when there are at most 64
+    /// (shared by the threads segmenting resources side by side: the
+    /// first to need them finds them, the other waits).
+    all_steps: std::sync::OnceLock<Vec<Vec<u32>>>,
+    /// The same, step by step, when there are more.
+    per_step: Vec<std::sync::OnceLock<Vec<u32>>>,
 }
 
 impl<'a> SharedBins<'a> {
@@ -745,8 +750,9 @@ impl<'a> SharedBins<'a> {
             dt,
             params: *p,
             range: finite_range(d),
+            all_steps: std::sync::OnceLock::new(),
             per_step: (0..=delay_steps(p))
-                .map(|_| std::cell::OnceCell::new())
+                .map(|_| std::sync::OnceLock::new())
                 .collect(),
         }
     }
@@ -766,24 +772,20 @@ impl<'a> SharedBins<'a> {
     /// within a few cache lines before it, where a pass per delay would
     /// fetch a line per frame from all over the recording each time.
     fn bins(&self, step: usize, binning: Binning) -> &[u32] {
-        if self.per_step[step].get().is_none() {
-            let steps = self.per_step.len();
-            let shifts: Vec<usize> = if steps <= 64 {
-                (0..steps).map(|i| self.shift(i)).collect()
-            } else {
-                vec![binning.shift]
-            };
-            let all = self.frame_bins(&shifts, binning);
-            if steps <= 64 {
-                for (cell, bins) in self.per_step.iter().zip(all) {
-                    // A step already found keeps its (equal) bins.
-                    let _ = cell.set(bins);
-                }
-            } else if let Some(bins) = all.into_iter().next() {
-                let _ = self.per_step[step].set(bins);
-            }
+        let steps = self.per_step.len();
+        if steps <= 64 {
+            let all = self.all_steps.get_or_init(|| {
+                let shifts: Vec<usize> = (0..steps).map(|i| self.shift(i)).collect();
+                self.frame_bins(&shifts, binning)
+            });
+            return all.get(step).map_or(&[], Vec::as_slice);
         }
-        self.per_step[step].get().map_or(&[], Vec::as_slice)
+        self.per_step[step]
+            .get_or_init(|| {
+                let bins = self.frame_bins(&[binning.shift], binning);
+                bins.into_iter().next().unwrap_or_default()
+            })
+            .as_slice()
     }
 
     /// The delay search's shift of step `i`, frames.

@@ -1,0 +1,62 @@
+//! The learner's use of a second core: whether there is one, and a map
+//! over independent jobs (one per resource) on two threads whose results
+//! come back in the jobs' order, so that they are the one-thread results.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Whether a second thread can run beside this one (two cores or more in
+/// this process's affinity mask and quota).
+pub(crate) fn two_cores() -> bool {
+    std::thread::available_parallelism().map_or(1, |n| n.get()) > 1
+}
+
+/// `job(0), ..., job(n - 1)` in this order; with `parallel`, on this thread
+/// and a worker, each taking the next job not yet taken (so a long job on
+/// one thread does not hold back the others). A job's panic is the caller's.
+pub(crate) fn map_jobs<T: Send>(
+    n: usize,
+    parallel: bool,
+    job: impl Fn(usize) -> T + Sync,
+) -> Vec<T> {
+    if !parallel || n < 2 {
+        return (0..n).map(job).collect();
+    }
+    let next = AtomicUsize::new(0);
+    let run = || {
+        let mut done = Vec::new();
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            if i >= n {
+                return done;
+            }
+            done.push((i, job(i)));
+        }
+    };
+    let (mut all, theirs) = std::thread::scope(|scope| {
+        let worker = scope.spawn(run);
+        let mine = run();
+        let theirs = match worker.join() {
+            Ok(v) => v,
+            Err(panic) => std::panic::resume_unwind(panic),
+        };
+        (mine, theirs)
+    });
+    all.extend(theirs);
+    all.sort_by_key(|(i, _)| *i);
+    all.into_iter().map(|(_, v)| v).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_come_back_in_order() {
+        for parallel in [false, true] {
+            for n in [0, 1, 2, 7] {
+                let out = map_jobs(n, parallel, |i| i * i);
+                assert_eq!(out, (0..n).map(|i| i * i).collect::<Vec<_>>());
+            }
+        }
+    }
+}
