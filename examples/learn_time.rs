@@ -5,8 +5,8 @@
 //!
 //! `cargo run --release --example learn_time -- [--runs N] [--minutes 1,10,60]`
 //!
-//! It prints the best wall time and the best CPU time of the calling
-//! thread, read from `/proc/thread-self/schedstat` (Linux; the other
+//! It prints the best and the median wall time and CPU time of the
+//! calling thread, read from `/proc/thread-self/schedstat` (Linux; the other
 //! core's load shows less there than in wall time). The learner decodes
 //! long recordings on two threads when it has two cores, so the calling
 //! thread's CPU time is then only its share: the one-core figure is the
@@ -42,8 +42,16 @@ fn thread_cpu_ns() -> Option<u64> {
     text.split_whitespace().next()?.parse().ok()
 }
 
+/// "best B ms, median M ms" of `times` (ms, not empty).
+fn best_and_median(times: &mut [f64]) -> String {
+    times.sort_by(f64::total_cmp);
+    let median = times.get(times.len() / 2).copied().unwrap_or(f64::NAN);
+    let best = times.first().copied().unwrap_or(f64::NAN);
+    format!("best {best:.1} ms, median {median:.1} ms")
+}
+
 fn main() {
-    let mut runs = 10usize;
+    let mut runs = 11usize;
     let mut minutes = vec![1.0, 10.0, 60.0];
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -71,7 +79,7 @@ fn main() {
     let options = lrpd_core::LearnOptions::default();
     for &m in &minutes {
         let demo = tiled(&rec.demonstration, m);
-        let (mut best_wall, mut best_cpu) = (f64::INFINITY, None::<f64>);
+        let (mut walls, mut cpus) = (Vec::new(), Vec::new());
         for _ in 0..runs.max(1) {
             let wall = std::time::Instant::now();
             let cpu = thread_cpu_ns();
@@ -80,16 +88,19 @@ fn main() {
                 (Some(a), Some(b)) => Some((b - a) as f64 / 1e6),
                 _ => None,
             };
-            best_wall = best_wall.min(wall.elapsed().as_secs_f64() * 1e3);
+            walls.push(wall.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(learned);
-            if let Some(ms) = cpu {
-                best_cpu = Some(best_cpu.map_or(ms, |b: f64| b.min(ms)));
-            }
+            cpus.extend(cpu);
         }
-        let cpu = best_cpu.map_or(String::new(), |ms| format!(", {ms:.1} ms thread CPU"));
+        let cpu = if cpus.is_empty() {
+            String::new()
+        } else {
+            format!("; thread CPU {}", best_and_median(&mut cpus))
+        };
         println!(
-            "{m} min ({} frames), best of {runs}: {best_wall:.1} ms wall{cpu}",
-            demo.frames.len()
+            "{m} min ({} frames), {runs} runs: wall {}{cpu}",
+            demo.frames.len(),
+            best_and_median(&mut walls)
         );
     }
 }

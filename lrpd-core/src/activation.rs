@@ -10,9 +10,11 @@
 //! prints both figures).
 
 use crate::evaluate::segment::ALIAS_NATS;
-use crate::features::{compute_range_into, FeatureScratch, FrameFeatures};
+use crate::features::{compute_range_into, compute_range_with, FeatureScratch, FrameFeatures};
 use crate::hmm::{HmmError, StreamingViterbi, Transitions};
-use crate::inverse::{log_emissions_into, Association, InverseParams, Primitive};
+use crate::inverse::{
+    log_emissions_into, reads_hand_windows, Association, InverseParams, Primitive,
+};
 use crate::vocabulary::Target;
 use playful::Library;
 
@@ -210,8 +212,9 @@ pub fn detect_demo(
 trait FeatureSource: Clone + Send {
     /// Number of frames.
     fn frames(&self) -> usize;
-    /// The features of frames `start..end` (clipped).
-    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures];
+    /// The features of frames `start..end` (clipped); the hand's window
+    /// statistics only with `hand` (see [`compute_range_with`]).
+    fn range(&mut self, start: usize, end: usize, hand: bool) -> &[FrameFeatures];
     /// The same into a vector of the caller's (cleared first).
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>);
 }
@@ -228,8 +231,15 @@ impl FeatureSource for DemoFeatures<'_> {
     fn frames(&self) -> usize {
         self.demo.frames.len()
     }
-    fn range(&mut self, start: usize, end: usize) -> &[FrameFeatures] {
-        compute_range_into(self.demo, start, end, &mut self.block, &mut self.scratch);
+    fn range(&mut self, start: usize, end: usize, hand: bool) -> &[FrameFeatures] {
+        compute_range_with(
+            self.demo,
+            start,
+            end,
+            &mut self.block,
+            &mut self.scratch,
+            hand,
+        );
         &self.block
     }
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
@@ -303,8 +313,14 @@ impl Decoder<'_> {
         // The clean-up only ever reads frames of segments that are short
         // now: their rows are recomputed, the rest never materialise.
         let mut short = ShortRows::default();
+        // Only a resource whose models read the hand's windows needs them
+        // (and the hundred frames beyond each end they reach).
+        let hand = self
+            .states
+            .iter()
+            .any(|(_, a)| reads_hand_windows(a.primitive));
         for (a, b) in short_segments(&states_path, merge.min_frames) {
-            let block = source.range(a, b);
+            let block = source.range(a, b, hand);
             emission_rows(self.states, block, params, idle, rows);
             short.add(a, b, rows);
         }
@@ -410,7 +426,7 @@ fn detect_from(
         let mut rows = Vec::new();
         let mut pushed = Ok(());
         for (index, start) in (0..n).step_by(BLOCK_FRAMES).enumerate() {
-            let block = source.range(start, start + BLOCK_FRAMES);
+            let block = source.range(start, start + BLOCK_FRAMES, true);
             each_block(block);
             pushed = push_block(&mut decoders, block, index, params, idle, &mut rows);
             if pushed.is_err() {

@@ -211,6 +211,23 @@ pub fn compute_range_into(
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
+    compute_range_with(demo, start, end, out, scratch, true);
+}
+
+/// [`compute_range_into`], with the hand's window statistics
+/// ([`FrameFeatures::hand_spread`], [`FrameFeatures::hand_motion`] and
+/// [`FrameFeatures::hand_reversals`]) only when `hand` is set: without them
+/// they are NaN, the range reads only the derivatives' few frames beyond
+/// its ends instead of the windows' hundred or so, and every other feature
+/// is the same, bit for bit (none depends on where the range starts).
+pub(crate) fn compute_range_with(
+    demo: &Demonstration,
+    start: usize,
+    end: usize,
+    out: &mut Vec<FrameFeatures>,
+    scratch: &mut FeatureScratch,
+    hand: bool,
+) {
     out.clear();
     let frames = &demo.frames;
     let n = frames.len();
@@ -229,7 +246,11 @@ pub fn compute_range_into(
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     // Frames lo..hi feed the sliding windows of start..end.
     // The reversal count of a frame reads velocities `half` further out.
-    let halo = w.max(dw) / 2 + half + 2;
+    let halo = if hand {
+        w.max(dw) / 2 + half + 2
+    } else {
+        half + 2
+    };
     let lo = start.saturating_sub(halo);
     let hi = (end + halo).min(n);
     let FeatureScratch {
@@ -293,80 +314,82 @@ pub fn compute_range_into(
 
     yaw_sc.clear();
     yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
-    rel.clear();
-    rel.extend(
-        frames[lo..hi]
-            .iter()
-            .zip(yaw_sc.iter())
-            .map(|(f, sc)| hand_in_body(f, *sc)),
-    );
     // Velocities of frames lo..hi, for the accelerations of start..end.
     vel.clear();
     vel.extend((lo..hi).map(velocity_of));
-    // Sliding-window hand statistics, centred, with running sums over
-    // lo..hi (indices below are local to lo): O(frames).
-    let m = rel.len();
-    pos.clear();
-    pos.resize(m + 1, Vector3::zeros());
-    pos_sq.clear();
-    pos_sq.resize(m + 1, 0.0);
-    // The running sums in registers (the same additions as
-    // `pos[i] + r`, without a round trip through memory per frame).
-    let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
-    for (i, r) in rel.iter().enumerate() {
-        sum += r;
-        sum_sq += r.norm_squared();
-        pos[i + 1] = sum;
-        pos_sq[i + 1] = sum_sq;
-    }
-    // Reversals of the sideways hand velocity: crossings of +h (from below)
-    // and of −h (from above) are events; an event of the other sign than
-    // the previous one is a reversal. A window counts the reversals among
-    // its own events (the first event's predecessor lies outside), so the
-    // count depends on the window's frames alone, whatever the block.
-    let velocity_at = |j: usize| -> f64 {
-        let g = lo + j;
-        let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
-        if b > a && a >= lo && b < hi {
-            (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
-        } else {
-            0.0
+    if hand {
+        rel.clear();
+        rel.extend(
+            frames[lo..hi]
+                .iter()
+                .zip(yaw_sc.iter())
+                .map(|(f, sc)| hand_in_body(f, *sc)),
+        );
+        // Sliding-window hand statistics, centred, with running sums over
+        // lo..hi (indices below are local to lo): O(frames).
+        let m = rel.len();
+        pos.clear();
+        pos.resize(m + 1, Vector3::zeros());
+        pos_sq.clear();
+        pos_sq.resize(m + 1, 0.0);
+        // The running sums in registers (the same additions as
+        // `pos[i] + r`, without a round trip through memory per frame).
+        let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
+        for (i, r) in rel.iter().enumerate() {
+            sum += r;
+            sum_sq += r.norm_squared();
+            pos[i + 1] = sum;
+            pos_sq[i + 1] = sum_sq;
         }
-    };
-    reversals.clear();
-    reversals.resize(m + 1, 0);
-    alternations.clear();
-    alternations.resize(m, 0);
-    let h = REVERSAL_HYSTERESIS;
-    let mut previous = velocity_at(0);
-    let mut last = 0i8;
-    for j in 0..m {
-        let v = velocity_at(j);
-        let event = if j > 0 && v > h && previous <= h {
-            1
-        } else if j > 0 && v < -h && previous >= -h {
-            -1
-        } else {
-            0
+        // Reversals of the sideways hand velocity: crossings of +h (from below)
+        // and of −h (from above) are events; an event of the other sign than
+        // the previous one is a reversal. A window counts the reversals among
+        // its own events (the first event's predecessor lies outside), so the
+        // count depends on the window's frames alone, whatever the block.
+        let velocity_at = |j: usize| -> f64 {
+            let g = lo + j;
+            let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
+            if b > a && a >= lo && b < hi {
+                (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
+            } else {
+                0.0
+            }
         };
-        previous = v;
-        let alt = u32::from(event != 0 && last != 0 && event != last);
-        if event != 0 {
-            last = event;
-            // Marks an event (2) and whether it alternates (bit 0).
-            alternations[j] = 2 | alt;
+        reversals.clear();
+        reversals.resize(m + 1, 0);
+        alternations.clear();
+        alternations.resize(m, 0);
+        let h = REVERSAL_HYSTERESIS;
+        let mut previous = velocity_at(0);
+        let mut last = 0i8;
+        for j in 0..m {
+            let v = velocity_at(j);
+            let event = if j > 0 && v > h && previous <= h {
+                1
+            } else if j > 0 && v < -h && previous >= -h {
+                -1
+            } else {
+                0
+            };
+            previous = v;
+            let alt = u32::from(event != 0 && last != 0 && event != last);
+            if event != 0 {
+                last = event;
+                // Marks an event (2) and whether it alternates (bit 0).
+                alternations[j] = 2 | alt;
+            }
+            reversals[j + 1] = reversals[j] + alt;
         }
-        reversals[j + 1] = reversals[j] + alt;
-    }
-    // The first event at or after each frame.
-    next_event.clear();
-    next_event.resize(m + 1, usize::MAX);
-    for j in (0..m).rev() {
-        next_event[j] = if alternations[j] != 0 {
-            j
-        } else {
-            next_event[j + 1]
-        };
+        // The first event at or after each frame.
+        next_event.clear();
+        next_event.resize(m + 1, usize::MAX);
+        for j in (0..m).rev() {
+            next_event[j] = if alternations[j] != 0 {
+                j
+            } else {
+                next_event[j + 1]
+            };
+        }
     }
     out.reserve(end - start);
     for i in start..end {
@@ -438,7 +461,9 @@ pub fn compute_range_into(
         bearings.copy_from_slice(&angles[..3]);
         shoulder_bearings.copy_from_slice(&angles[3..6]);
         // The hand statistics of the sliding windows (see above).
-        let (hand_spread, hand_motion, hand_reversals) = {
+        let (hand_spread, hand_motion, hand_reversals) = if !hand {
+            (f64::NAN, f64::NAN, f64::NAN)
+        } else {
             let a = i.saturating_sub(w / 2) - lo;
             let b = (i + w / 2).min(n - 1) - lo;
             let count = (b - a + 1) as f64;

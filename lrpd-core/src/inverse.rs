@@ -472,6 +472,13 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     still * still + (p.freeze_aimed_penalty * aimed).powi(2)
 }
 
+/// Whether `primitive`'s inverse model reads the hand's window statistics
+/// ([`FrameFeatures::hand_spread`], [`FrameFeatures::hand_motion`],
+/// [`FrameFeatures::hand_reversals`]): only waving and the frozen arm do.
+pub(crate) fn reads_hand_windows(primitive: Primitive) -> bool {
+    matches!(primitive, Primitive::Waving | Primitive::ArmFreeze)
+}
+
 /// `-r²/2`, or a large finite penalty when the residual is not finite (a
 /// degenerate frame), so emission tables stay finite.
 #[inline(always)]
