@@ -453,8 +453,8 @@ fn detect_from(
 /// [`detect_from`]'s decoding on two threads: this one computes each
 /// block's features, hands the block to a worker and decodes the resource
 /// with the fewest states (which balances the features) while the worker
-/// decodes the others; then a second worker finishes and cleans up those
-/// while this thread does its own. Returns the activations in resource
+/// decodes the others; then this thread and a worker finish and clean up
+/// the resources, each taking the next one not yet taken. Returns the activations in resource
 /// order, or every error met (the caller reports the first in the
 /// one-thread order). A worker's panic is this thread's.
 fn detect_two_threads<S: FeatureSource>(
@@ -512,24 +512,15 @@ fn detect_two_threads<S: FeatureSource>(
         return Err(errors);
     }
     // Every block is read: the clean-up's source is the one the blocks
-    // left (the walk memory included), cloned for the worker.
-    let mut forked = source.clone();
-    let (mine, theirs) = std::thread::scope(|scope| {
-        let worker = scope.spawn(move || {
-            let mut rows = Vec::new();
-            theirs
-                .into_iter()
-                .map(|d| d.finish(&mut forked, params, idle, merge, &mut rows))
-                .collect::<Vec<_>>()
-        });
-        let mine: Vec<_> = mine
-            .into_iter()
-            .map(|d| d.finish(source, params, idle, merge, &mut rows))
-            .collect();
-        (mine, join(worker))
+    // left (the walk memory included), cloned for the worker; the
+    // resources are finished in turn by whichever thread is free.
+    let mut decoders: Vec<Decoder<'_>> = mine.into_iter().chain(theirs).collect();
+    decoders.sort_by_key(|d| d.resource);
+    let finished = crate::parallel::map_items_with(decoders, true, source, |source, d| {
+        d.finish(source, params, idle, merge, &mut Vec::new())
     });
     let mut all = Vec::new();
-    for finished in mine.into_iter().chain(theirs) {
+    for finished in finished {
         match finished {
             Ok(ra) => all.push(ra),
             Err(e) => errors.push(e),
