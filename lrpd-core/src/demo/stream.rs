@@ -457,10 +457,9 @@ fn read_csv_fast<R: Read>(
 /// chunk's length in bytes.
 type Parsed = Option<(FrameSink, usize)>;
 
-/// The data rows, chunk by chunk: with two or more cores, one worker
-/// thread parses every other chunk into frames while this thread parses
-/// the next one (each chunk's frames are appended in file order either
-/// way).
+/// The data rows, chunk by chunk: with two or more cores, a worker thread
+/// parses chunks into frames while this one reads the next ones, parses
+/// those the worker cannot take yet and appends them all in file order.
 fn read_rows<R: Read>(
     input: &mut Input<R>,
     column_of: &[Option<usize>],
@@ -495,9 +494,18 @@ fn read_rows<R: Read>(
         }
         return Ok(Some(()));
     }
+    // A chunk goes to the worker when it is free to take it (one chunk
+    // parsing, one waiting), and is parsed here otherwise, so that the two
+    // threads share the parsing whatever reading and appending cost; the
+    // chunks are appended in file order.
+    enum Pending {
+        Here(Parsed),
+        Worker,
+    }
     std::thread::scope(|scope| {
+        use std::sync::mpsc::{Receiver, TryRecvError, TrySendError};
         let (to_worker, chunks) = std::sync::mpsc::sync_channel::<(Vec<u8>, Vec<Frame>)>(1);
-        let (to_main, results) = std::sync::mpsc::sync_channel::<(Parsed, Vec<u8>)>(1);
+        let (to_main, results) = std::sync::mpsc::channel::<(Parsed, Vec<u8>)>();
         scope.spawn(move || {
             for (chunk, frames) in chunks {
                 let parsed = parse_rows(&chunk, column_of, frames);
@@ -506,36 +514,71 @@ fn read_rows<R: Read>(
                 }
             }
         });
-        loop {
-            let Some(first) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? else {
-                return Ok(Some(()));
-            };
-            let first = need!(first.ok());
-            let frames = spare_frames.pop().unwrap_or_default();
-            if to_worker.send((first, frames)).is_err() {
-                return Ok(None);
-            }
-            let second = next_chunk(input, spare_bytes.pop().unwrap_or_default())?;
-            let second = match second {
-                Some(chunk) => {
-                    let chunk = need!(chunk.ok());
-                    let frames = spare_frames.pop().unwrap_or_default();
-                    let parsed = parse_rows(&chunk, column_of, frames);
-                    spare_bytes.push(chunk);
-                    Some(parsed)
+        let mut pending: std::collections::VecDeque<Pending> = Default::default();
+        // The front chunk's frames, once parsed (waiting for the worker's
+        // only when `wait`); `None` when there is none yet.
+        let take_front = |pending: &mut std::collections::VecDeque<Pending>,
+                          results: &Receiver<(Parsed, Vec<u8>)>,
+                          spare_bytes: &mut Vec<Vec<u8>>,
+                          wait: bool|
+         -> Option<Parsed> {
+            match pending.front()? {
+                Pending::Here(_) => match pending.pop_front() {
+                    Some(Pending::Here(parsed)) => Some(parsed),
+                    _ => None,
+                },
+                Pending::Worker => {
+                    let got = if wait {
+                        results.recv().map_err(|_| TryRecvError::Disconnected)
+                    } else {
+                        results.try_recv()
+                    };
+                    match got {
+                        Ok((parsed, bytes)) => {
+                            pending.pop_front();
+                            spare_bytes.push(bytes);
+                            Some(parsed)
+                        }
+                        Err(TryRecvError::Empty) => None,
+                        // The worker is gone: the full reader decides.
+                        Err(TryRecvError::Disconnected) => {
+                            pending.pop_front();
+                            Some(None)
+                        }
+                    }
                 }
-                None => None,
+            }
+        };
+        loop {
+            let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? else {
+                break;
             };
-            let Ok((parsed, bytes)) = results.recv() else {
-                return Ok(None);
-            };
-            spare_bytes.push(bytes);
-            spare_frames.push(need!(append(sink, parsed, input.consumed())));
-            match second {
-                Some(parsed) => spare_frames.push(need!(append(sink, parsed, input.consumed()))),
-                None => return Ok(Some(())),
+            let chunk = need!(chunk.ok());
+            let frames = spare_frames.pop().unwrap_or_default();
+            match to_worker.try_send((chunk, frames)) {
+                Ok(()) => pending.push_back(Pending::Worker),
+                Err(TrySendError::Full((chunk, frames))) => {
+                    pending.push_back(Pending::Here(parse_rows(&chunk, column_of, frames)));
+                    spare_bytes.push(chunk);
+                }
+                Err(TrySendError::Disconnected(_)) => return Ok(None),
+            }
+            // Append what is ready; never more than a few chunks behind.
+            loop {
+                let wait = pending.len() > 4;
+                match take_front(&mut pending, &results, &mut spare_bytes, wait) {
+                    Some(parsed) => {
+                        spare_frames.push(need!(append(sink, parsed, input.consumed())));
+                    }
+                    None => break,
+                }
             }
         }
+        drop(to_worker);
+        while let Some(parsed) = take_front(&mut pending, &results, &mut spare_bytes, true) {
+            spare_frames.push(need!(append(sink, parsed, input.consumed())));
+        }
+        Ok(Some(()))
     })
 }
 
