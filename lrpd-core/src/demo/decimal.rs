@@ -45,7 +45,7 @@ pub(super) fn ratio(m: u64, e: usize) -> Option<f64> {
     }
     let scaled = u128::from(m) << s;
     let q = scaled / u128::from(five);
-    let exact = scaled % u128::from(five) == 0;
+    let exact = scaled.is_multiple_of(u128::from(five));
     let q = u64::try_from(q).ok()?;
     let q_bits = 64 - q.leading_zeros() as i32;
     let drop = q_bits - 53;
@@ -278,7 +278,7 @@ mod tests {
             // m / 2^e has e fraction digits in decimal.
             let whole = m >> e;
             let frac = m & ((1u64 << e) - 1);
-            let digits = u128::from(frac) * 10u128.pow(e) >> e;
+            let digits = (u128::from(frac) * 10u128.pow(e)) >> e;
             let text = format!("{whole}.{digits:0width$}", width = e as usize);
             agrees(&text)?;
         }

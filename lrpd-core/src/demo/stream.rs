@@ -280,12 +280,12 @@ impl FrameSink {
         let offset = self.frames.len();
         // Columns whose run open here goes on into `next`'s first frame.
         let mut carried = [false; NUM_COLUMNS];
-        for c in 1..NUM_COLUMNS {
+        for (c, carry) in carried.iter_mut().enumerate().skip(1) {
             self.present[c] |= next.present[c];
             let Some(start) = self.open[c] else {
                 continue;
             };
-            carried[c] = true;
+            *carry = true;
             if next.open[c] == Some(0) {
                 continue; // missing all through `next`: still open
             }
@@ -302,9 +302,9 @@ impl FrameSink {
                 self.runs.push((c, offset + a, offset + b));
             }
         }
-        for c in 1..NUM_COLUMNS {
-            if let Some(a) = next.open[c] {
-                if !(a == 0 && carried[c]) {
+        for (c, (&open, &carry)) in next.open.iter().zip(&carried).enumerate().skip(1) {
+            if let Some(a) = open {
+                if !(a == 0 && carry) {
                     self.open[c] = Some(offset + a);
                 }
             }
@@ -499,7 +499,7 @@ fn read_rows<R: Read>(
     // threads share the parsing whatever reading and appending cost; the
     // chunks are appended in file order.
     enum Pending {
-        Here(Parsed),
+        Here(Box<Parsed>),
         Worker,
     }
     std::thread::scope(|scope| {
@@ -524,7 +524,7 @@ fn read_rows<R: Read>(
          -> Option<Parsed> {
             match pending.front()? {
                 Pending::Here(_) => match pending.pop_front() {
-                    Some(Pending::Here(parsed)) => Some(parsed),
+                    Some(Pending::Here(parsed)) => Some(*parsed),
                     _ => None,
                 },
                 Pending::Worker => {
@@ -549,16 +549,14 @@ fn read_rows<R: Read>(
                 }
             }
         };
-        loop {
-            let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? else {
-                break;
-            };
+        while let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? {
             let chunk = need!(chunk.ok());
             let frames = spare_frames.pop().unwrap_or_default();
             match to_worker.try_send((chunk, frames)) {
                 Ok(()) => pending.push_back(Pending::Worker),
                 Err(TrySendError::Full((chunk, frames))) => {
-                    pending.push_back(Pending::Here(parse_rows(&chunk, column_of, frames)));
+                    let parsed = parse_rows(&chunk, column_of, frames);
+                    pending.push_back(Pending::Here(Box::new(parsed)));
                     spare_bytes.push(chunk);
                 }
                 Err(TrySendError::Disconnected(_)) => return Ok(None),
