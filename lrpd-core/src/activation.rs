@@ -232,14 +232,12 @@ impl FeatureSource for DemoFeatures<'_> {
         self.demo.frames.len()
     }
     fn range(&mut self, start: usize, end: usize, hand: bool) -> &[FrameFeatures] {
-        compute_range_with(
-            self.demo,
-            start,
-            end,
-            &mut self.block,
-            &mut self.scratch,
-            hand,
-        );
+        let (demo, block, scratch) = (self.demo, &mut self.block, &mut self.scratch);
+        if hand {
+            compute_range_with::<true>(demo, start, end, block, scratch);
+        } else {
+            compute_range_with::<false>(demo, start, end, block, scratch);
+        }
         &self.block
     }
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {

@@ -211,23 +211,24 @@ pub fn compute_range_into(
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
-    compute_range_with(demo, start, end, out, scratch, true);
+    compute_range_with::<true>(demo, start, end, out, scratch);
 }
 
 /// [`compute_range_into`], with the hand's window statistics
 /// ([`FrameFeatures::hand_spread`], [`FrameFeatures::hand_motion`] and
-/// [`FrameFeatures::hand_reversals`]) only when `hand` is set: without them
+/// [`FrameFeatures::hand_reversals`]) only when `HAND` is set (one copy of
+/// the loop each, so the common one is the same code): without them
 /// they are NaN, the range reads only the derivatives' few frames beyond
 /// its ends instead of the windows' hundred or so, and every other feature
 /// is the same, bit for bit (none depends on where the range starts).
-pub(crate) fn compute_range_with(
+pub(crate) fn compute_range_with<const HAND: bool>(
     demo: &Demonstration,
     start: usize,
     end: usize,
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
-    hand: bool,
 ) {
+    let hand = HAND;
     out.clear();
     let frames = &demo.frames;
     let n = frames.len();
