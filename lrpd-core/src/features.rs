@@ -557,7 +557,7 @@ fn atan2_reduced(y: f64, x: f64, z: f64, steep: bool) -> f64 {
 /// [`fast_atan2`] of every lane, bit for bit: the common case branch-free
 /// over all lanes (so it vectorizes), and the lanes again one by one when
 /// one of them is a special case (a zero or non-finite operand).
-#[inline]
+#[inline(always)]
 pub fn fast_atan2_lanes<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     let mut special = false;
