@@ -214,7 +214,7 @@ pub fn compute_range(demo: &Demonstration, start: usize, end: usize) -> Vec<Fram
 
 /// Working buffers of [`compute_range_into`], kept between blocks so a
 /// long recording is processed without allocating per block.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 pub struct FeatureScratch {
     yaw_sc: Vec<(f64, f64)>,
     rel: Vec<Vector3<f64>>,
@@ -245,6 +245,25 @@ pub fn compute_range_into(
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
+    compute_range_with::<true>(demo, start, end, out, scratch);
+}
+
+/// [`compute_range_into`], with the hand's window statistics
+/// ([`FrameFeatures::hand_spread`], [`FrameFeatures::hand_motion`] and
+/// [`FrameFeatures::hand_reversals`], [`FrameFeatures::hand_waves_on`])
+/// only when `HAND` is set (one copy of the loop each, so the common one
+/// is the same code): without them they are NaN (`hand_waves_on` true),
+/// the range reads only the derivatives' few frames beyond
+/// its ends instead of the windows' hundred or so, and every other feature
+/// is the same, bit for bit (none depends on where the range starts).
+pub(crate) fn compute_range_with<const HAND: bool>(
+    demo: &Demonstration,
+    start: usize,
+    end: usize,
+    out: &mut Vec<FrameFeatures>,
+    scratch: &mut FeatureScratch,
+) {
+    let hand = HAND;
     out.clear();
     let frames = &demo.frames;
     let n = frames.len();
@@ -265,7 +284,11 @@ pub fn compute_range_into(
     let ahead = ((WAVE_AHEAD_S / dt.max(1e-6)).round() as usize).clamp(1, dw / 2);
     // Frames lo..hi feed the sliding windows of start..end.
     // The reversal count of a frame reads velocities `half` further out.
-    let halo = w.max(dw) / 2 + half + 2;
+    let halo = if hand {
+        w.max(dw) / 2 + half + 2
+    } else {
+        half + 2
+    };
     let lo = start.saturating_sub(halo);
     let hi = (end + halo).min(n);
     let FeatureScratch {
@@ -330,80 +353,82 @@ pub fn compute_range_into(
 
     yaw_sc.clear();
     yaw_sc.extend(frames[lo..hi].iter().map(|f| f.body_yaw.sin_cos()));
-    rel.clear();
-    rel.extend(
-        frames[lo..hi]
-            .iter()
-            .zip(yaw_sc.iter())
-            .map(|(f, sc)| hand_in_body(f, *sc)),
-    );
     // Velocities of frames lo..hi, for the accelerations of start..end.
     vel.clear();
     vel.extend((lo..hi).map(velocity_of));
-    // Sliding-window hand statistics, centred, with running sums over
-    // lo..hi (indices below are local to lo): O(frames).
-    let m = rel.len();
-    pos.clear();
-    pos.resize(m + 1, Vector3::zeros());
-    pos_sq.clear();
-    pos_sq.resize(m + 1, 0.0);
-    // The running sums in registers (the same additions as
-    // `pos[i] + r`, without a round trip through memory per frame).
-    let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
-    for (i, r) in rel.iter().enumerate() {
-        sum += r;
-        sum_sq += r.norm_squared();
-        pos[i + 1] = sum;
-        pos_sq[i + 1] = sum_sq;
-    }
-    // Reversals of the sideways hand velocity: crossings of +h (from below)
-    // and of −h (from above) are events; an event of the other sign than
-    // the previous one is a reversal. A window counts the reversals among
-    // its own events (the first event's predecessor lies outside), so the
-    // count depends on the window's frames alone, whatever the block.
-    let velocity_at = |j: usize| -> f64 {
-        let g = lo + j;
-        let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
-        if b > a && a >= lo && b < hi {
-            (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
-        } else {
-            0.0
+    if hand {
+        rel.clear();
+        rel.extend(
+            frames[lo..hi]
+                .iter()
+                .zip(yaw_sc.iter())
+                .map(|(f, sc)| hand_in_body(f, *sc)),
+        );
+        // Sliding-window hand statistics, centred, with running sums over
+        // lo..hi (indices below are local to lo): O(frames).
+        let m = rel.len();
+        pos.clear();
+        pos.resize(m + 1, Vector3::zeros());
+        pos_sq.clear();
+        pos_sq.resize(m + 1, 0.0);
+        // The running sums in registers (the same additions as
+        // `pos[i] + r`, without a round trip through memory per frame).
+        let (mut sum, mut sum_sq) = (Vector3::zeros(), 0.0);
+        for (i, r) in rel.iter().enumerate() {
+            sum += r;
+            sum_sq += r.norm_squared();
+            pos[i + 1] = sum;
+            pos_sq[i + 1] = sum_sq;
         }
-    };
-    reversals.clear();
-    reversals.resize(m + 1, 0);
-    alternations.clear();
-    alternations.resize(m, 0);
-    let h = REVERSAL_HYSTERESIS;
-    let mut previous = velocity_at(0);
-    let mut last = 0i8;
-    for j in 0..m {
-        let v = velocity_at(j);
-        let event = if j > 0 && v > h && previous <= h {
-            1
-        } else if j > 0 && v < -h && previous >= -h {
-            -1
-        } else {
-            0
+        // Reversals of the sideways hand velocity: crossings of +h (from below)
+        // and of −h (from above) are events; an event of the other sign than
+        // the previous one is a reversal. A window counts the reversals among
+        // its own events (the first event's predecessor lies outside), so the
+        // count depends on the window's frames alone, whatever the block.
+        let velocity_at = |j: usize| -> f64 {
+            let g = lo + j;
+            let (a, b) = (g.saturating_sub(half), (g + half).min(n - 1));
+            if b > a && a >= lo && b < hi {
+                (rel[b - lo].y - rel[a - lo].y) / ((b - a) as f64 * dt.max(1e-9))
+            } else {
+                0.0
+            }
         };
-        previous = v;
-        let alt = u32::from(event != 0 && last != 0 && event != last);
-        if event != 0 {
-            last = event;
-            // Marks an event (2) and whether it alternates (bit 0).
-            alternations[j] = 2 | alt;
+        reversals.clear();
+        reversals.resize(m + 1, 0);
+        alternations.clear();
+        alternations.resize(m, 0);
+        let h = REVERSAL_HYSTERESIS;
+        let mut previous = velocity_at(0);
+        let mut last = 0i8;
+        for j in 0..m {
+            let v = velocity_at(j);
+            let event = if j > 0 && v > h && previous <= h {
+                1
+            } else if j > 0 && v < -h && previous >= -h {
+                -1
+            } else {
+                0
+            };
+            previous = v;
+            let alt = u32::from(event != 0 && last != 0 && event != last);
+            if event != 0 {
+                last = event;
+                // Marks an event (2) and whether it alternates (bit 0).
+                alternations[j] = 2 | alt;
+            }
+            reversals[j + 1] = reversals[j] + alt;
         }
-        reversals[j + 1] = reversals[j] + alt;
-    }
-    // The first event at or after each frame.
-    next_event.clear();
-    next_event.resize(m + 1, usize::MAX);
-    for j in (0..m).rev() {
-        next_event[j] = if alternations[j] != 0 {
-            j
-        } else {
-            next_event[j + 1]
-        };
+        // The first event at or after each frame.
+        next_event.clear();
+        next_event.resize(m + 1, usize::MAX);
+        for j in (0..m).rev() {
+            next_event[j] = if alternations[j] != 0 {
+                j
+            } else {
+                next_event[j + 1]
+            };
+        }
     }
     out.reserve(end - start);
     for i in start..end {
@@ -481,7 +506,9 @@ pub fn compute_range_into(
         bearings.copy_from_slice(&angles[..3]);
         shoulder_bearings.copy_from_slice(&angles[3..6]);
         // The hand statistics of the sliding windows (see above).
-        let (hand_spread, hand_motion, hand_reversals) = {
+        let (hand_spread, hand_motion, hand_reversals) = if !hand {
+            (f64::NAN, f64::NAN, f64::NAN)
+        } else {
             let a = i.saturating_sub(w / 2) - lo;
             let b = (i + w / 2).min(n - 1) - lo;
             let count = (b - a + 1) as f64;
@@ -506,7 +533,8 @@ pub fn compute_range_into(
         let yaw_ahead = frames
             .get(i + turn_ahead)
             .map_or(0.0, |g| wrap(g.body_yaw - f.body_yaw));
-        let hand_waves_on = i + ahead >= n
+        let hand_waves_on = !hand
+            || i + ahead >= n
             || next_event
                 .get(i + 1 - lo)
                 .is_some_and(|&e| e <= i + ahead - lo);
@@ -584,7 +612,7 @@ fn atan2_reduced(y: f64, x: f64, z: f64, steep: bool) -> f64 {
 /// [`fast_atan2`] of every lane, bit for bit: the common case branch-free
 /// over all lanes (so it vectorizes), and the lanes again one by one when
 /// one of them is a special case (a zero or non-finite operand).
-#[inline]
+#[inline(always)]
 pub fn fast_atan2_lanes<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     let mut special = false;

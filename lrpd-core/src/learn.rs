@@ -357,6 +357,10 @@ fn frame_targets(ra: &ResourceActivations, pick: impl Fn(u8, u8) -> u8) -> Vec<u
         .collect()
 }
 
+/// Recordings of at least this many frames (pooled) are segmented on two
+/// threads when there are two cores.
+const PARALLEL_SEGMENTS_FROM: usize = 16_384;
+
 fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let n = p.d.len();
     let mut domains = Vec::new();
@@ -370,7 +374,11 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let drives =
         |ra: &ResourceActivations, p: Primitive| ra.states.iter().any(|(_, a)| a.primitive == p);
     let gaze = p.acts.iter().position(|ra| drives(ra, Primitive::LookAt));
-    for (r, ra) in p.acts.iter().enumerate() {
+    // The resources are segmented independently: side by side on two
+    // cores for a long recording, the results in resource order.
+    let parallel = n >= PARALLEL_SEGMENTS_FROM && crate::parallel::two_cores();
+    let segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
+        let ra = &p.acts[r];
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         let mut others = vec![0u8; n];
         // The body's turn follows the gaze: people turn the head onto a
@@ -402,7 +410,9 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             k: ra.states.len(),
             starts: &p.starts,
         };
-        let seg = segment::segment_with(&ev, &p.d, p.dt, &params, &shared);
+        segment::segment_with(&ev, &p.d, p.dt, &params, &shared)
+    });
+    for seg in segmented {
         delays.push(seg.delay_s);
         domains.push(seg.domains);
         ambiguities.push(seg.ambiguities);

@@ -21,6 +21,7 @@ use std::path::Path;
 use nalgebra::{Point2, Point3};
 
 use super::csv::read_leading_comments;
+use super::decimal;
 use super::error::DemoError;
 use super::frame::{Demonstration, Frame, SCHEMA_VERSION};
 use super::gaps::{is_angle_column, wrap_angle, COLUMNS, NUM_COLUMNS};
@@ -264,6 +265,56 @@ impl FrameSink {
         Some(())
     }
 
+    /// Appends the frames of `next`, read after this sink's: the same
+    /// frames, missing cells and runs as if `next`'s rows had been pushed
+    /// here; `None` when time does not increase across the seam. Gives
+    /// back `next`'s frame vector, emptied, for reuse.
+    fn append(&mut self, next: FrameSink) -> Option<Vec<Frame>> {
+        let Some(first) = next.frames.first() else {
+            return Some(next.frames);
+        };
+        if first.t.partial_cmp(&self.previous_t) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        self.previous_t = next.previous_t;
+        let offset = self.frames.len();
+        // Columns whose run open here goes on into `next`'s first frame.
+        let mut carried = [false; NUM_COLUMNS];
+        for (c, carry) in carried.iter_mut().enumerate().skip(1) {
+            self.present[c] |= next.present[c];
+            let Some(start) = self.open[c] else {
+                continue;
+            };
+            *carry = true;
+            if next.open[c] == Some(0) {
+                continue; // missing all through `next`: still open
+            }
+            let end = next
+                .runs
+                .iter()
+                .find(|&&(rc, a, _)| rc == c && a == 0)
+                .map_or(0, |&(_, _, b)| b);
+            self.runs.push((c, start, offset + end));
+            self.open[c] = None;
+        }
+        for &(c, a, b) in &next.runs {
+            if !(a == 0 && carried[c]) {
+                self.runs.push((c, offset + a, offset + b));
+            }
+        }
+        for (c, (&open, &carry)) in next.open.iter().zip(&carried).enumerate().skip(1) {
+            if let Some(a) = open {
+                if !(a == 0 && carry) {
+                    self.open[c] = Some(offset + a);
+                }
+            }
+        }
+        self.frames.extend_from_slice(&next.frames);
+        let mut emptied = next.frames;
+        emptied.clear();
+        Some(emptied)
+    }
+
     /// Fills the gaps as [`validate`](super::gaps::validate) does; `None`
     /// when it would refuse the table.
     fn finish(mut self, source: String, max_gap: usize) -> Option<Demonstration> {
@@ -401,12 +452,14 @@ fn read_csv_fast<R: Read>(
     Ok(sink.finish(source, options.max_gap))
 }
 
-/// Rows parsed from one chunk of whole lines: (value rows, bytes).
-type Parsed = Option<(Vec<[f64; NUM_COLUMNS]>, usize)>;
+/// The frames of one chunk of whole lines (time increasing within it,
+/// missing cells and their runs as [`FrameSink`] keeps them), and the
+/// chunk's length in bytes.
+type Parsed = Option<(FrameSink, usize)>;
 
-/// The data rows, chunk by chunk: with two or more cores, one worker
-/// thread parses every other chunk while this thread parses the next one
-/// (the rows are appended in file order either way).
+/// The data rows, chunk by chunk: with two or more cores, a worker thread
+/// parses chunks into frames while this one reads the next ones, parses
+/// those the worker cannot take yet and appends them all in file order.
 fn read_rows<R: Read>(
     input: &mut Input<R>,
     column_of: &[Option<usize>],
@@ -414,66 +467,125 @@ fn read_rows<R: Read>(
     size_hint: Option<u64>,
 ) -> std::io::Result<Option<()>> {
     let mut sized = size_hint.is_none();
-    let mut append = |sink: &mut FrameSink, parsed: Parsed, consumed: u64| -> Option<()> {
-        let (rows, bytes) = parsed?;
-        if !sized && !rows.is_empty() {
+    // Appends a chunk's frames; gives back its emptied frame vector.
+    let mut append = |sink: &mut FrameSink, parsed: Parsed, consumed: u64| {
+        let (part, bytes) = parsed?;
+        let rows = part.frames.len();
+        if !sized && rows > 0 {
             // Size the frames once from the first chunk's mean row length.
             sized = true;
-            let per_row = (bytes / rows.len()).max(1) as u64;
+            let per_row = (bytes / rows).max(1) as u64;
             let rest = size_hint.unwrap_or(0).saturating_sub(consumed);
-            sink.reserve(rows.len() as u64 + rest / per_row);
+            sink.reserve(rows as u64 + rest / per_row);
         }
-        for row in &rows {
-            sink.push(row)?;
-        }
-        Some(())
+        sink.append(part)
     };
+    // The chunks' byte and frame vectors are reused, so that their pages
+    // are faulted in once rather than once a chunk.
+    let mut spare_bytes: Vec<Vec<u8>> = Vec::new();
+    let mut spare_frames: Vec<Vec<Frame>> = Vec::new();
     let parallel = std::thread::available_parallelism().map_or(1, |n| n.get()) > 1;
     if !parallel {
-        while let Some(chunk) = next_chunk(input)? {
+        while let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? {
             let chunk = need!(chunk.ok());
-            let parsed = parse_rows(&chunk, column_of);
-            need!(append(sink, parsed, input.consumed()));
+            let parsed = parse_rows(&chunk, column_of, spare_frames.pop().unwrap_or_default());
+            spare_bytes.push(chunk);
+            spare_frames.push(need!(append(sink, parsed, input.consumed())));
         }
         return Ok(Some(()));
     }
+    // A chunk goes to the worker when it is free to take it (one chunk
+    // parsing, one waiting), and is parsed here otherwise, so that the two
+    // threads share the parsing whatever reading and appending cost; the
+    // chunks are appended in file order.
+    enum Pending {
+        Here(Box<Parsed>),
+        Worker,
+    }
     std::thread::scope(|scope| {
-        let (to_worker, chunks) = std::sync::mpsc::sync_channel::<Vec<u8>>(1);
-        let (to_main, results) = std::sync::mpsc::sync_channel::<Parsed>(1);
+        use std::sync::mpsc::{Receiver, TryRecvError, TrySendError};
+        let (to_worker, chunks) = std::sync::mpsc::sync_channel::<(Vec<u8>, Vec<Frame>)>(1);
+        let (to_main, results) = std::sync::mpsc::channel::<(Parsed, Vec<u8>)>();
         scope.spawn(move || {
-            for chunk in chunks {
-                if to_main.send(parse_rows(&chunk, column_of)).is_err() {
+            for (chunk, frames) in chunks {
+                let parsed = parse_rows(&chunk, column_of, frames);
+                if to_main.send((parsed, chunk)).is_err() {
                     break;
                 }
             }
         });
-        loop {
-            let Some(first) = next_chunk(input)? else {
-                return Ok(Some(()));
-            };
-            let first = need!(first.ok());
-            if to_worker.send(first).is_err() {
-                return Ok(None);
+        let mut pending: std::collections::VecDeque<Pending> = Default::default();
+        // The front chunk's frames, once parsed (waiting for the worker's
+        // only when `wait`); `None` when there is none yet.
+        let take_front = |pending: &mut std::collections::VecDeque<Pending>,
+                          results: &Receiver<(Parsed, Vec<u8>)>,
+                          spare_bytes: &mut Vec<Vec<u8>>,
+                          wait: bool|
+         -> Option<Parsed> {
+            match pending.front()? {
+                Pending::Here(_) => match pending.pop_front() {
+                    Some(Pending::Here(parsed)) => Some(*parsed),
+                    _ => None,
+                },
+                Pending::Worker => {
+                    let got = if wait {
+                        results.recv().map_err(|_| TryRecvError::Disconnected)
+                    } else {
+                        results.try_recv()
+                    };
+                    match got {
+                        Ok((parsed, bytes)) => {
+                            pending.pop_front();
+                            spare_bytes.push(bytes);
+                            Some(parsed)
+                        }
+                        Err(TryRecvError::Empty) => None,
+                        // The worker is gone: the full reader decides.
+                        Err(TryRecvError::Disconnected) => {
+                            pending.pop_front();
+                            Some(None)
+                        }
+                    }
+                }
             }
-            let second = next_chunk(input)?;
-            let second = match second {
-                Some(chunk) => Some(parse_rows(&need!(chunk.ok()), column_of)),
-                None => None,
-            };
-            let Ok(parsed) = results.recv() else {
-                return Ok(None);
-            };
-            need!(append(sink, parsed, input.consumed()));
-            match second {
-                Some(parsed) => need!(append(sink, parsed, input.consumed())),
-                None => return Ok(Some(())),
+        };
+        while let Some(chunk) = next_chunk(input, spare_bytes.pop().unwrap_or_default())? {
+            let chunk = need!(chunk.ok());
+            let frames = spare_frames.pop().unwrap_or_default();
+            match to_worker.try_send((chunk, frames)) {
+                Ok(()) => pending.push_back(Pending::Worker),
+                Err(TrySendError::Full((chunk, frames))) => {
+                    let parsed = parse_rows(&chunk, column_of, frames);
+                    pending.push_back(Pending::Here(Box::new(parsed)));
+                    spare_bytes.push(chunk);
+                }
+                Err(TrySendError::Disconnected(_)) => return Ok(None),
+            }
+            // Append what is ready; never more than a few chunks behind.
+            loop {
+                let wait = pending.len() > 4;
+                match take_front(&mut pending, &results, &mut spare_bytes, wait) {
+                    Some(parsed) => {
+                        spare_frames.push(need!(append(sink, parsed, input.consumed())));
+                    }
+                    None => break,
+                }
             }
         }
+        drop(to_worker);
+        while let Some(parsed) = take_front(&mut pending, &results, &mut spare_bytes, true) {
+            spare_frames.push(need!(append(sink, parsed, input.consumed())));
+        }
+        Ok(Some(()))
     })
 }
 
-/// The next chunk of whole lines (`Some(Err(()))` for a line too long).
-fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Vec<u8>, ()>>> {
+/// The next chunk of whole lines, in `buffer` (`Some(Err(()))` for a line
+/// too long).
+fn next_chunk<R: Read>(
+    input: &mut Input<R>,
+    mut buffer: Vec<u8>,
+) -> std::io::Result<Option<Result<Vec<u8>, ()>>> {
     let eof = {
         let rest = input.fill(CHUNK / 2)?;
         if rest.is_empty() {
@@ -490,64 +602,130 @@ fn next_chunk<R: Read>(input: &mut Input<R>) -> std::io::Result<Option<Result<Ve
             None => return Ok(Some(Err(()))),
         }
     };
-    let chunk = rest[..cut].to_vec();
+    buffer.clear();
+    buffer.extend_from_slice(&rest[..cut]);
     input.pos += cut;
-    Ok(Some(Ok(chunk)))
+    Ok(Some(Ok(buffer)))
 }
 
-/// Parses whole data lines (`NaN` = missing cell); `None` when the full
-/// reader must decide: a blank line, a quote, a CR, a field count other
+/// Parses whole data lines into frames (`NaN` = missing cell, as
+/// [`FrameSink::push`] takes them), into `frames` (a spare vector, cleared
+/// first); `None` when the full reader must
+/// decide: time not increasing, a blank line, a quote, a CR, a field count other
 /// than the header's, a cell `str::parse` does not read as a finite
 /// number (spaces included), a missing time, non-UTF-8 text.
-fn parse_rows(chunk: &[u8], column_of: &[Option<usize>]) -> Parsed {
+///
+/// A row of plain decimals (the writer's layout) is read in one pass by
+/// [`plain_row`]; any other line by [`general_row`], whose rule it is.
+fn parse_rows(chunk: &[u8], column_of: &[Option<usize>], mut frames: Vec<Frame>) -> Parsed {
     let body = chunk.strip_suffix(b"\n").unwrap_or(chunk);
-    let mut rows = Vec::with_capacity(chunk.len() / 64);
-    for line in body.split(|&b| b == b'\n') {
-        match line.first() {
-            None => return None,
-            Some(b'#') => {
-                // A comment line: skipped, but must be UTF-8 and hold no CR.
-                if line.contains(&b'\r') {
-                    return None;
-                }
-                std::str::from_utf8(line).ok()?;
-                continue;
-            }
-            Some(_) => {}
+    frames.clear();
+    let mut rows = FrameSink::new();
+    rows.frames = frames;
+    rows.reserve(chunk.len() as u64 / 128);
+    let mut at = 0;
+    while at <= body.len() {
+        let rest = &body[at..];
+        if let Some((values, len)) = plain_row(rest, column_of) {
+            rows.push(&values)?;
+            at += len + 1;
+            continue;
         }
-        if line.iter().any(|&b| b == b'"' || b == b'\r') {
-            return None;
+        let len = rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
+        if let Some(values) = general_row(&rest[..len], column_of)? {
+            rows.push(&values)?;
         }
-        let text = std::str::from_utf8(line).ok()?;
-        let mut values = [f64::NAN; NUM_COLUMNS];
-        // Fields end at commas (ASCII, so every cut is a char boundary).
-        let bytes = text.as_bytes();
-        let mut start = 0;
-        let mut end = 0;
-        for (n, slot) in column_of.iter().enumerate() {
-            if n > 0 {
-                if end >= bytes.len() {
-                    return None; // fewer fields than the header
-                }
-                start = end + 1;
-            }
-            end = bytes[start..]
-                .iter()
-                .position(|&b| b == b',')
-                .map_or(bytes.len(), |i| start + i);
-            if let Some(c) = *slot {
-                let field = text.get(start..end)?;
-                if !field.is_empty() {
-                    values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
-                }
-            }
-        }
-        if end != bytes.len() || values[0].is_nan() {
-            return None; // more fields than the header, or no time
-        }
-        rows.push(values);
+        at += len + 1;
     }
     Some((rows, chunk.len()))
+}
+
+/// A data line of plain decimals and empty cells at the start of `text`
+/// (fields the header does not name: any ASCII but quotes and CRs), with
+/// its length up to the `\n` or the end; `None` for anything else, which
+/// [`general_row`] then decides. Gives exactly `general_row`'s values.
+#[inline]
+fn plain_row(text: &[u8], column_of: &[Option<usize>]) -> Option<([f64; NUM_COLUMNS], usize)> {
+    if text.first() == Some(&b'#') {
+        return None; // a comment line
+    }
+    let mut values = [f64::NAN; NUM_COLUMNS];
+    let mut i = 0;
+    for (n, slot) in column_of.iter().enumerate() {
+        if n > 0 {
+            if text.get(i) != Some(&b',') {
+                return None; // fewer fields than the header
+            }
+            i += 1;
+        }
+        let field = &text[i..];
+        match *slot {
+            Some(c) => {
+                let (v, len) = decimal::plain(field)?;
+                values[c] = v;
+                i += len;
+            }
+            None => {
+                let len = field
+                    .iter()
+                    .position(|&b| b == b',' || b == b'\n' || b == b'"' || b == b'\r' || b >= 0x80)
+                    .unwrap_or(field.len());
+                i += len;
+            }
+        }
+    }
+    if !matches!(text.get(i), None | Some(b'\n')) || values[0].is_nan() {
+        return None; // more fields than the header, another byte, or no time
+    }
+    Some((values, i))
+}
+
+/// One data line by the general rule (see [`parse_rows`]): `Some(None)`
+/// for a comment line, `None` when the full reader must decide.
+fn general_row(line: &[u8], column_of: &[Option<usize>]) -> Option<Option<[f64; NUM_COLUMNS]>> {
+    match line.first() {
+        None => return None,
+        Some(b'#') => {
+            // A comment line: skipped, but must be UTF-8 and hold no CR.
+            if line.contains(&b'\r') {
+                return None;
+            }
+            std::str::from_utf8(line).ok()?;
+            return Some(None);
+        }
+        Some(_) => {}
+    }
+    if line.iter().any(|&b| b == b'"' || b == b'\r') {
+        return None;
+    }
+    let text = std::str::from_utf8(line).ok()?;
+    let mut values = [f64::NAN; NUM_COLUMNS];
+    // Fields end at commas (ASCII, so every cut is a char boundary).
+    let bytes = text.as_bytes();
+    let mut start = 0;
+    let mut end = 0;
+    for (n, slot) in column_of.iter().enumerate() {
+        if n > 0 {
+            if end >= bytes.len() {
+                return None; // fewer fields than the header
+            }
+            start = end + 1;
+        }
+        end = bytes[start..]
+            .iter()
+            .position(|&b| b == b',')
+            .map_or(bytes.len(), |i| start + i);
+        if let Some(c) = *slot {
+            let field = text.get(start..end)?;
+            if !field.is_empty() {
+                values[c] = field.parse::<f64>().ok().filter(|v| v.is_finite())?;
+            }
+        }
+    }
+    if end != bytes.len() || values[0].is_nan() {
+        return None; // more fields than the header, or no time
+    }
+    Some(Some(values))
 }
 
 /// A JSON tokenizer over the refillable window, for the fast path: whole
