@@ -9,26 +9,8 @@
 //! the same mix of activity as a real recording.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use lrpd_core::demo::Demonstration;
 use playful::Library;
 use stand_sim::{scenario, Behavior, MocapNoise};
-
-fn tiled(base: &Demonstration, minutes: f64) -> Demonstration {
-    let period = base.frames.len();
-    let dt = (base.frames[period - 1].t - base.frames[0].t) / (period as f64 - 1.0);
-    let n = (minutes * 60.0 / dt).round() as usize;
-    let frames = (0..n)
-        .map(|i| {
-            let mut f = base.frames[i % period];
-            f.t = i as f64 * dt;
-            f
-        })
-        .collect();
-    Demonstration {
-        frames,
-        ..base.clone()
-    }
-}
 
 fn bench(c: &mut Criterion) {
     let lib = Library::pepper();
@@ -40,7 +22,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("learn");
     group.sample_size(10);
     for minutes in [1.0, 10.0, 60.0] {
-        let demo = tiled(&rec.demonstration, minutes);
+        let demo = scenario::tiled(&rec.demonstration, minutes);
         group.throughput(Throughput::Elements(demo.frames.len() as u64));
         group.bench_with_input(BenchmarkId::from_parameter(minutes), &demo, |b, demo| {
             b.iter(|| lrpd_core::learn(demo, &lib, &options).expect("learns"))

@@ -14,27 +14,8 @@
 //! thread. To compare two builds, run their binaries
 //! (`target/release/examples/learn_time`) in turn.
 
-use lrpd_core::demo::Demonstration;
 use playful::Library;
 use stand_sim::{scenario, Behavior, MocapNoise};
-
-/// The demonstration `base` tiled to `minutes` (as in `benches/learn.rs`).
-fn tiled(base: &Demonstration, minutes: f64) -> Demonstration {
-    let period = base.frames.len();
-    let dt = (base.frames[period - 1].t - base.frames[0].t) / (period as f64 - 1.0);
-    let n = (minutes * 60.0 / dt).round() as usize;
-    let frames = (0..n)
-        .map(|i| {
-            let mut f = base.frames[i % period];
-            f.t = i as f64 * dt;
-            f
-        })
-        .collect();
-    Demonstration {
-        frames,
-        ..base.clone()
-    }
-}
 
 /// This thread's CPU time so far, ns (`None` off Linux).
 fn thread_cpu_ns() -> Option<u64> {
@@ -78,7 +59,7 @@ fn main() {
         .expect("demonstration");
     let options = lrpd_core::LearnOptions::default();
     for &m in &minutes {
-        let demo = tiled(&rec.demonstration, m);
+        let demo = scenario::tiled(&rec.demonstration, m);
         let (mut walls, mut cpus) = (Vec::new(), Vec::new());
         for _ in 0..runs.max(1) {
             let wall = std::time::Instant::now();

@@ -579,13 +579,18 @@ mod tests {
     use crate::demo::{Demonstration, Frame};
     use nalgebra::{Point2, Point3};
 
-    /// 2 s at 100 Hz; `make(t)` gives each frame. Returns the middle frame's features.
-    fn mid(make: impl Fn(f64) -> Frame) -> FrameFeatures {
-        let demo = Demonstration {
+    /// `n` frames at 100 Hz; `make(t)` gives each frame.
+    fn recording(n: usize, make: impl Fn(f64) -> Frame) -> Demonstration {
+        Demonstration {
             version: 1,
             source: String::new(),
-            frames: (0..200).map(|i| make(i as f64 * 0.01)).collect(),
-        };
+            frames: (0..n).map(|i| make(i as f64 * 0.01)).collect(),
+        }
+    }
+
+    /// 2 s at 100 Hz; `make(t)` gives each frame. Returns the middle frame's features.
+    fn mid(make: impl Fn(f64) -> Frame) -> FrameFeatures {
+        let demo = recording(200, make);
         crate::features::compute(&demo)[100]
     }
 
@@ -708,11 +713,7 @@ mod tests {
             body_yaw: std::f64::consts::PI,
             ..still(t)
         };
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..300).map(|i| walk_then_stand(i as f64 * 0.01)).collect(),
-        };
+        let demo = recording(300, walk_then_stand);
         let f = crate::features::compute(&demo)[250];
         assert_eq!(f.walked_toward, 0b001);
         let go = r(Primitive::GoToward, Some(0), &f);
@@ -744,11 +745,7 @@ mod tests {
                 visitor,
                 ..still(t)
             };
-            let demo = Demonstration {
-                version: 1,
-                source: String::new(),
-                frames: (0..6000).map(|i| make(i as f64 * 0.01)).collect(),
-            };
+            let demo = recording(6000, make);
             let features = crate::features::compute(&demo);
             let intercept = 1 << Target::Intercept.index();
             assert_eq!(features[500].walked_toward, intercept);
@@ -827,11 +824,7 @@ mod tests {
                 ..still(t)
             }
         };
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..200).map(|i| at(i as f64 * 0.01)).collect(),
-        };
+        let demo = recording(200, at);
         let f = crate::features::compute(&demo)[125];
         assert!(f.hand_motion < 0.02, "{}", f.hand_motion);
         assert!(r(Primitive::Waving, None, &f) > 1.5);
@@ -856,11 +849,7 @@ mod tests {
                 ..still(t)
             }
         };
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..300).map(|i| at(i as f64 * 0.01)).collect(),
-        };
+        let demo = recording(300, at);
         let features = crate::features::compute(&demo);
         // Mid-wave the swings go on; after the last one they do not.
         assert!(features[60].hand_waves_on);
@@ -895,11 +884,7 @@ mod tests {
         };
         let start = std::f64::consts::PI - 0.3;
         let at = step(start, wrap(bearing - start), 4.0);
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..400).map(|i| at(i as f64 * 0.01)).collect(),
-        };
+        let demo = recording(400, at);
         let features = crate::features::compute(&demo);
         let f = &features[110];
         assert!(f.yaw_rate.abs() < 0.1, "{}", f.yaw_rate);
@@ -913,12 +898,7 @@ mod tests {
         // nearly ahead shows by its rate, and 0.3 s before it the body
         // facing 0.5 rad off a fixed target is not turning to it.
         let near = step(bearing - 0.5, 0.5, 0.6);
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..300).map(|i| near(i as f64 * 0.01)).collect(),
-        };
-        let near = crate::features::compute(&demo)[70];
+        let near = crate::features::compute(&recording(300, near))[70];
         assert!(near.yaw_ahead > p.turn_deadband);
         assert!(r(Primitive::TurnToward, Some(1), &near) > p.step_residual);
     }

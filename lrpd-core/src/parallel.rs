@@ -2,7 +2,6 @@
 //! over independent jobs (one per resource) on two threads whose results
 //! come back in the jobs' order, so that they are the one-thread results.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 
 /// Whether a second thread can run beside this one (two cores or more in
@@ -19,32 +18,7 @@ pub(crate) fn map_jobs<T: Send>(
     parallel: bool,
     job: impl Fn(usize) -> T + Sync,
 ) -> Vec<T> {
-    if !parallel || n < 2 {
-        return (0..n).map(job).collect();
-    }
-    let next = AtomicUsize::new(0);
-    let run = || {
-        let mut done = Vec::new();
-        loop {
-            let i = next.fetch_add(1, Ordering::Relaxed);
-            if i >= n {
-                return done;
-            }
-            done.push((i, job(i)));
-        }
-    };
-    let (mut all, theirs) = std::thread::scope(|scope| {
-        let worker = scope.spawn(run);
-        let mine = run();
-        let theirs = match worker.join() {
-            Ok(v) => v,
-            Err(panic) => std::panic::resume_unwind(panic),
-        };
-        (mine, theirs)
-    });
-    all.extend(theirs);
-    all.sort_by_key(|(i, _)| *i);
-    all.into_iter().map(|(_, v)| v).collect()
+    map_items_with((0..n).collect(), parallel, &mut (), |_, i| job(i))
 }
 
 /// `job(state, item)` for each of `items`, the results in the items'

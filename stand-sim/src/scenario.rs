@@ -367,3 +367,29 @@ pub fn demonstrate_as<V: VisitorMotion + ?Sized>(
         }
     }
 }
+
+/// `base` played end to end, again and again, to `minutes` of
+/// demonstration (the frames repeated, time running on): a long recording
+/// for the learner's benchmarks. An empty `base` gives an empty one.
+pub fn tiled(
+    base: &lrpd_core::demo::Demonstration,
+    minutes: f64,
+) -> lrpd_core::demo::Demonstration {
+    let period = base.frames.len();
+    if period < 2 {
+        return base.clone();
+    }
+    let dt = (base.frames[period - 1].t - base.frames[0].t) / (period as f64 - 1.0);
+    let n = (minutes * 60.0 / dt).round() as usize;
+    let frames = (0..n)
+        .map(|i| {
+            let mut f = base.frames[i % period];
+            f.t = i as f64 * dt;
+            f
+        })
+        .collect();
+    lrpd_core::demo::Demonstration {
+        frames,
+        ..base.clone()
+    }
+}
