@@ -241,8 +241,24 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// walking speed) turns in steps: a step toward T at any rate fits at
 /// `step_residual`, and a pause between steps with the error beyond the
 /// dead-band at σ_pause (within it, standing still fits exactly as well as
-/// `turn_stop`, so persistence decides).
+/// `turn_stop`, so persistence decides). A visitor within `safety_person`
+/// of the body (one who walked up against the person) fits holding the
+/// heading as well as `turn_stop` does: so close, the bearing says nothing.
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    let r = turn_toward_far(f, t, p);
+    if t == Target::Visitor.index() && f.distance(t) < p.safety_person {
+        // A visitor within arm's reach (one who walked up against the
+        // person) has no bearing worth turning to: holding the heading
+        // explains it as well as stopping, and the association the body
+        // had goes on (persistence decides).
+        r.min(turn_stop(f, p))
+    } else {
+        r
+    }
+}
+
+/// [`turn_toward`] by the target's bearing alone (see there).
+fn turn_toward_far(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
     let rate = (f.yaw_rate - ideal) / (p.sigma_yaw_rate + 0.5 * ideal.abs());
@@ -634,6 +650,29 @@ mod tests {
         assert!(r(Primitive::TurnStop, None, &f) > 5.0);
         let s = mid(still);
         assert!(r(Primitive::TurnStop, None, &s) < 0.5);
+    }
+
+    #[test]
+    fn a_visitor_against_the_person_needs_no_turning() {
+        // The visitor stands 0.1 m from the body, 90° off its heading: a
+        // bearing that small shuffles swing says nothing; holding the
+        // heading is turning toward them as much as stopping. Turning
+        // toward them still fits (a step onto them).
+        let f = mid(|t| Frame {
+            visitor: Point2::new(2.0, 1.6),
+            ..still(t)
+        });
+        let (toward, stop) = (
+            r(Primitive::TurnToward, Some(0), &f),
+            r(Primitive::TurnStop, None, &f),
+        );
+        assert!((toward - stop).abs() < 1e-9, "{toward} {stop}");
+        // At 2 m, 90° off, it is not.
+        let far = mid(|t| Frame {
+            visitor: Point2::new(2.0, 3.5),
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(0), &far) > 3.0);
     }
 
     #[test]
