@@ -509,18 +509,16 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         let (hand_spread, hand_motion, hand_reversals) = if !hand {
             (f64::NAN, f64::NAN, f64::NAN)
         } else {
-            let a = i.saturating_sub(w / 2) - lo;
-            let b = (i + w / 2).min(n - 1) - lo;
-            let count = (b - a + 1) as f64;
-            let mean = (pos[b + 1] - pos[a]) / count;
-            let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
-            let hand_spread = var.max(0.0).sqrt();
-            let a = i.saturating_sub(sw / 2) - lo;
-            let b = (i + sw / 2).min(n - 1) - lo;
-            let count = (b - a + 1) as f64;
-            let mean = (pos[b + 1] - pos[a]) / count;
-            let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
-            let hand_motion = var.max(0.0).sqrt();
+            // RMS distance from the mean over the centred window of `width`.
+            let spread = |width: usize| {
+                let a = i.saturating_sub(width / 2) - lo;
+                let b = (i + width / 2).min(n - 1) - lo;
+                let count = (b - a + 1) as f64;
+                let mean = (pos[b + 1] - pos[a]) / count;
+                let var = (pos_sq[b + 1] - pos_sq[a]) / count - mean.norm_squared();
+                var.max(0.0).sqrt()
+            };
+            let (hand_spread, hand_motion) = (spread(w), spread(sw));
             let (a, b) = (i.saturating_sub(dw / 2) - lo, (i + dw / 2).min(n - 1) - lo);
             let mut count = reversals[b + 1] - reversals[a];
             if let Some(&f) = next_event.get(a) {

@@ -332,11 +332,7 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
     let dist = f.distance(t);
-    let safety = if t == 0 {
-        p.safety_person
-    } else {
-        p.safety_point
-    };
+    let safety = safety_of(t, p);
     if dist < 1e-9 {
         return f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
             + p.arrival_penalty * p.arrival_penalty;
@@ -382,14 +378,17 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 
 /// Whether the body stands within the arrival band of a target other than `t`.
 fn arrived_elsewhere(f: &FrameFeatures, t: usize, p: &InverseParams) -> bool {
-    (0..Target::ALL.len()).any(|u| {
-        let safety = if u == Target::Visitor.index() {
-            p.safety_person
-        } else {
-            p.safety_point
-        };
-        u != t && f.distance(u) <= safety + p.arrival_band[u.min(2)]
-    })
+    (0..Target::ALL.len())
+        .any(|u| u != t && f.distance(u) <= safety_of(u, p) + p.arrival_band[u.min(2)])
+}
+
+/// The distance `go_toward` keeps to target `t`: a person's or a point's.
+fn safety_of(t: usize, p: &InverseParams) -> f64 {
+    if t == Target::Visitor.index() {
+        p.safety_person
+    } else {
+        p.safety_point
+    }
 }
 
 /// A walker changing velocity toward `change` (the desired velocity less

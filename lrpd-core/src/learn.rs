@@ -387,11 +387,9 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         // every other resource is consistent with all the others.
         let follows_gaze = gaze.filter(|&g| g != r && drives(ra, Primitive::TurnToward));
         let mut params = *params;
-        if follows_gaze.is_some() {
-            params.branch_cost = params.gaze_cost;
-        }
         if let Some(g) = follows_gaze {
             // Whichever of its candidates the head looks at.
+            params.branch_cost = params.gaze_cost;
             others = candidate_targets(&p.acts[g]);
         } else {
             for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
