@@ -211,6 +211,57 @@ fn embedded_demonstration_regenerates_with_the_same_seed() {
     );
 }
 
+/// `--human wide`: a person of the wide population, said so in the summary;
+/// an unknown kind is a usage error that names the three.
+#[test]
+fn demonstrate_draws_a_person_of_the_wide_population() {
+    let dir = tmp();
+    let out = dir.path().join("wide.csv");
+    let args = |human: &'static str, out: &std::path::Path| {
+        let mut a = vec![
+            "demonstrate".to_string(),
+            scripts("greeter.pf").display().to_string(),
+        ];
+        for x in [
+            "--human",
+            human,
+            "--visitor",
+            "approach",
+            "--seed",
+            "2",
+            "-o",
+        ] {
+            a.push(x.to_string());
+        }
+        a.push(out.display().to_string());
+        a
+    };
+    let a = args("wide", &out);
+    let o = run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_status(&o, 0);
+    assert!(stdout(&o).contains("(wide demonstrator,"), "{}", stdout(&o));
+    let typical = dir.path().join("typical.csv");
+    let a = args("realistic", &typical);
+    assert_status(&run(&a.iter().map(String::as_str).collect::<Vec<_>>()), 0);
+    let (w, t) = (
+        std::fs::read_to_string(&out).unwrap_or_default(),
+        std::fs::read_to_string(&typical).unwrap_or_default(),
+    );
+    assert!(
+        w.lines().count() > 2000 && w != t,
+        "{} lines",
+        w.lines().count()
+    );
+    let a = args("perfect", &dir.path().join("x.csv"));
+    let o = run(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_status(&o, 2);
+    assert!(
+        stderr(&o).contains("expected `realistic`, `ideal` or `wide`, found `perfect`"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 #[test]
 fn check_accepts_good_scripts() {
     for f in ["listing2.pf", "listing3-stand.pf"] {

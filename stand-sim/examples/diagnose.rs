@@ -3,7 +3,7 @@
 //! confusions; then the learned script and its reaction delays.
 //!
 //! ```text
-//! cargo run --release -p stand-sim --example diagnose -- SCRIPT.pf [realistic|ideal] [SEED]
+//! cargo run --release -p stand-sim --example diagnose -- SCRIPT.pf [realistic|ideal|wide] [SEED]
 //! ```
 //!
 //! Environment:
@@ -28,10 +28,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let path = args
         .first()
-        .ok_or("usage: diagnose SCRIPT.pf [realistic|ideal] [SEED]")?;
+        .ok_or("usage: diagnose SCRIPT.pf [realistic|ideal|wide] [SEED]")?;
     let kind = args
         .get(1)
-        .map(|k| HumanKind::from_name(k).ok_or("realistic or ideal"))
+        .map(|k| HumanKind::from_name(k).ok_or("realistic, ideal or wide"))
         .transpose()?
         .unwrap_or_default();
     let seed: u64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(1);

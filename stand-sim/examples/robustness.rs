@@ -6,7 +6,7 @@
 //!
 //! ```text
 //! cargo run --release -p stand-sim --example robustness -- \
-//!     [--human realistic|ideal|both] [--seeds N] [--tracks N] [--threads N] \
+//!     [--human realistic|ideal|wide|both] [--seeds N] [--tracks N] [--threads N] \
 //!     [--script NAME]... [--out FILE.json] [--cases] [--pool]
 //! ```
 //!
@@ -74,7 +74,7 @@ fn args() -> Result<Args, String> {
                 a.kinds = match v.as_str() {
                     "both" => HumanKind::ALL.to_vec(),
                     other => vec![HumanKind::from_name(other).ok_or(format!(
-                        "--human {other}: expected realistic, ideal or both"
+                        "--human {other}: expected realistic, ideal, wide or both"
                     ))?],
                 };
             }
@@ -111,7 +111,7 @@ fn load(name: &str) -> Result<Truth, String> {
 fn setup(kind: HumanKind, truth: &Program, seed: u64) -> Result<DemonstratorSetup, String> {
     let world = WorldConfig::default();
     match kind {
-        HumanKind::Realistic => {
+        HumanKind::Realistic | HumanKind::Wide => {
             scenario::default_setup(kind, truth, &world, seed).map_err(|e| e.to_string())
         }
         HumanKind::Ideal => Ok(match first_walk(truth).map_err(|e| e.to_string())? {

@@ -83,6 +83,7 @@ pub use error::{ConfigError, OutputError, PlotError, TrackError};
 pub use human::{HumanModel, Imperfection, MAX_REACTION_DELAY};
 pub use nodes::{ActiveNode, DefaultNode, ExtraNodes, FlagSource, Flags, Schedule};
 pub use pedestrian::{Pedestrian, PedestrianParams};
+pub use person::traits::Population;
 pub use person::{PersonRun, PersonTraits};
 pub use plot::{
     plot_timeline, plot_top_down, top_down_size, Timeline, TimelineSample, TopDown, TIMELINE_SIZE,

@@ -8,7 +8,9 @@
 //! ([`Pedestrian`]) and the human mocap preset
 //! ([`MocapNoise::human`]), and the ideal demonstrator (the robot's
 //! controllers plus a constant delay, [`HumanModel`](crate::HumanModel)) with today's slow
-//! scripted visitor. [`demonstrate_as`] runs either.
+//! scripted visitor. [`demonstrate_as`] runs either. A third kind,
+//! [`HumanKind::Wide`], is the realistic person drawn from trait ranges
+//! twice as wide ([`Population::Wide`]): people the learner was not tuned on.
 //!
 //! Stop rule of a realistic demonstration ([`realistic_limits`]): 4 s after
 //! the visitor is within 0.65 m of the stand (the realistic visitor stops
@@ -25,6 +27,7 @@ use crate::sim::Observation;
 use crate::sim::{simulate, AgentConfig, Policy, StopRule, Trajectory};
 use crate::visitor::{Behavior, ScriptedVisitor, VisitorMotion, VisitorParams, VisitorVariation};
 use crate::world::WorldConfig;
+use crate::Population;
 use playful::Program;
 
 /// Errors of a scenario run.
@@ -202,23 +205,40 @@ pub enum HumanKind {
     /// The ideal demonstrator: the robot's controllers plus a constant
     /// reaction delay and velocity noise ([`HumanModel`](crate::HumanModel)).
     Ideal,
+    /// The realistic person drawn from [`Population::Wide`]: every trait
+    /// range twice as wide (a held-out population for the learner).
+    Wide,
 }
 
 impl HumanKind {
-    /// Both kinds, realistic first.
+    /// The two demonstrator models, realistic first.
     pub const ALL: [HumanKind; 2] = [HumanKind::Realistic, HumanKind::Ideal];
 
-    /// Canonical name: `realistic` or `ideal`.
+    /// Every kind: the two models and the wide population.
+    pub const KNOWN: [HumanKind; 3] = [HumanKind::Realistic, HumanKind::Ideal, HumanKind::Wide];
+
+    /// Canonical name: `realistic`, `ideal` or `wide`.
     pub fn name(self) -> &'static str {
         match self {
             HumanKind::Realistic => "realistic",
             HumanKind::Ideal => "ideal",
+            HumanKind::Wide => "wide",
         }
     }
 
     /// The kind with this canonical name.
     pub fn from_name(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
+        Self::KNOWN.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The population a person of this kind is drawn from (`None`: the
+    /// ideal demonstrator, who is no person).
+    pub fn population(self) -> Option<Population> {
+        match self {
+            HumanKind::Realistic => Some(Population::Typical),
+            HumanKind::Wide => Some(Population::Wide),
+            HumanKind::Ideal => None,
+        }
     }
 }
 
@@ -231,7 +251,9 @@ pub fn visitor_for(
     seed: u64,
 ) -> Result<Box<dyn VisitorMotion>, ConfigError> {
     Ok(match kind {
-        HumanKind::Realistic => Box::new(Pedestrian::sampled(behavior, world, seed)?),
+        HumanKind::Realistic | HumanKind::Wide => {
+            Box::new(Pedestrian::sampled(behavior, world, seed)?)
+        }
         HumanKind::Ideal => Box::new(demonstration_visitor(behavior, world, seed)?),
     })
 }
@@ -284,9 +306,9 @@ pub fn default_setup(
 ) -> Result<DemonstratorSetup, ScenarioError> {
     world.validate()?;
     let beside = DemonstratorSetup::beside_stand(world);
-    Ok(match kind {
-        HumanKind::Ideal => beside,
-        HumanKind::Realistic => {
+    Ok(match kind.population() {
+        None => beside,
+        Some(population) => {
             let start = match first_walk(truth)? {
                 Some(Target::Stand | Target::Intercept) => {
                     DemonstratorSetup::from_entrance(world).start
@@ -295,7 +317,7 @@ pub fn default_setup(
             };
             DemonstratorSetup {
                 start,
-                pace: PersonTraits::draw(seed).peak_speed,
+                pace: PersonTraits::draw_from(seed, population).peak_speed,
             }
         }
     })
@@ -310,13 +332,29 @@ pub fn realistic_run<V: VisitorMotion + ?Sized>(
     setup: Option<&DemonstratorSetup>,
     seed: u64,
 ) -> Result<PersonRun, ScenarioError> {
+    person_run(Population::Typical, truth, world, visitor, setup, seed)
+}
+
+/// [`realistic_run`] for a person of `population`.
+pub fn person_run<V: VisitorMotion + ?Sized>(
+    population: Population,
+    truth: &Program,
+    world: &WorldConfig,
+    visitor: &mut V,
+    setup: Option<&DemonstratorSetup>,
+    seed: u64,
+) -> Result<PersonRun, ScenarioError> {
+    let kind = match population {
+        Population::Typical => HumanKind::Realistic,
+        Population::Wide => HumanKind::Wide,
+    };
     let setup = match setup {
         Some(s) => *s,
-        None => default_setup(HumanKind::Realistic, truth, world, seed)?,
+        None => default_setup(kind, truth, world, seed)?,
     };
     // The same checks as the ideal demonstrator's (pace, pose inside).
     setup.agent(world, seed)?;
-    let mut person = PersonTraits::draw(seed);
+    let mut person = PersonTraits::draw_from(seed, population);
     person.peak_speed = setup.pace;
     let mut policy = ScriptPolicy::new(truth.clone())?;
     Ok(crate::person::simulate(
@@ -343,8 +381,8 @@ pub fn demonstrate_as<V: VisitorMotion + ?Sized>(
     setup: Option<&DemonstratorSetup>,
     seed: u64,
 ) -> Result<Recording, ScenarioError> {
-    match kind {
-        HumanKind::Ideal => {
+    match kind.population() {
+        None => {
             let setup = setup
                 .copied()
                 .unwrap_or(DemonstratorSetup::beside_stand(world));
@@ -357,12 +395,15 @@ pub fn demonstrate_as<V: VisitorMotion + ?Sized>(
                 &MocapNoise::seeded(seed),
             )
         }
-        HumanKind::Realistic => {
-            let run = realistic_run(truth, world, visitor, setup, seed)?;
+        Some(population) => {
+            let run = person_run(population, truth, world, visitor, setup, seed)?;
             Ok(record(
                 &run.trajectory,
                 &MocapNoise::human(seed),
-                format!("simulated demonstration (realistic human), seed {seed}"),
+                format!(
+                    "simulated demonstration ({} human), seed {seed}",
+                    kind.name()
+                ),
             )?)
         }
     }

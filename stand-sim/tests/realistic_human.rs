@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 
 use playful::{compile_str, Library, Program};
 use stand_sim::scenario::{self, DemonstratorSetup, HumanKind};
+use stand_sim::Population;
 use stand_sim::Resource;
 use stand_sim::{
     record, wrap_angle, Arm, Behavior, MocapNoise, Pedestrian, PersonRun, Pose, Trajectory,
@@ -511,9 +512,11 @@ fn ideal_kind_is_todays_demonstrator() {
         assert_eq!(a, expected);
     }
     assert_eq!(HumanKind::default(), HumanKind::Realistic);
-    for k in HumanKind::ALL {
+    for k in HumanKind::KNOWN {
         assert_eq!(HumanKind::from_name(k.name()), Some(k));
     }
+    assert_eq!(HumanKind::Ideal.population(), None);
+    assert_eq!(HumanKind::Wide.population(), Some(Population::Wide));
     assert_eq!(HumanKind::from_name("perfect"), None);
 }
 
@@ -545,6 +548,32 @@ fn set_ups_are_checked_and_other_rates_work() {
     }
     let world = WorldConfig::with_dt(f64::NAN);
     assert!(Pedestrian::sampled(Behavior::Approach, &world, 1).is_err());
+}
+
+#[test]
+fn a_wide_population_person_demonstrates_end_to_end() {
+    // The same script, seed and visitor: a person of the wide population
+    // is another person (own pace, own delays), and the recording says so.
+    let p = program("targeting stand: go_toward\ntargeting visitor: look_at\nwaving\n");
+    let world = WorldConfig::default();
+    let run = |kind| {
+        let mut v = scenario::visitor_for(kind, Behavior::Approach, &world, 4).unwrap();
+        scenario::demonstrate_as(kind, &p, &world, &mut *v, None, 4).unwrap()
+    };
+    let (typical, wide) = (run(HumanKind::Realistic), run(HumanKind::Wide));
+    assert!(
+        wide.demonstration.source.contains("wide human"),
+        "{}",
+        wide.demonstration.source
+    );
+    assert!(typical.demonstration.source.contains("realistic human"));
+    assert_ne!(typical.demonstration.frames, wide.demonstration.frames);
+    assert!(wide.demonstration.frames.len() as f64 * world.dt >= 20.0);
+    assert!(wide
+        .demonstration
+        .frames
+        .iter()
+        .all(|x| x.body.x.is_finite() && x.hand.z.is_finite()));
 }
 
 /// Every `examples/scripts/*.pf` that checks against the Pepper library.

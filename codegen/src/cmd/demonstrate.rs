@@ -19,7 +19,9 @@ use crate::output;
 /// delays and moves with human walking, turning, gaze, arm and gait, for a
 /// realistic pedestrian visitor (0.3-1.3 m/s). `--human ideal`: the robot's
 /// controllers plus a constant reaction delay and noise, for a slow scripted
-/// visitor. The run is captured with motion-capture noise and dropouts
+/// visitor. `--human wide`: the realistic person drawn from trait ranges
+/// twice as wide (slower and quicker reactions, walkers, wavers; a held-out
+/// population for the learner). The run is captured with motion-capture noise and dropouts
 /// (empty cells) and written as a demonstration CSV. Everything is seeded:
 /// one seed, one file.
 #[derive(Debug, Parser)]
@@ -51,7 +53,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
     /// Which demonstrator model: `realistic` (default) or `ideal`.
-    #[arg(long, value_parser = parse_human, default_value = "realistic", value_name = "realistic|ideal")]
+    #[arg(long, value_parser = parse_human, default_value = "realistic", value_name = "realistic|ideal|wide")]
     pub human: HumanKind,
     /// Where the demonstrator starts, `x,y,yaw` (metres, radians; default:
     /// ideal: beside the stand, `4.7,2.2,0`; realistic: the entrance side,
@@ -67,7 +69,8 @@ pub struct Args {
 
 /// clap value parser for `--human`.
 fn parse_human(s: &str) -> std::result::Result<HumanKind, String> {
-    HumanKind::from_name(s).ok_or_else(|| format!("expected `realistic` or `ideal`, found `{s}`"))
+    HumanKind::from_name(s)
+        .ok_or_else(|| format!("expected `realistic`, `ideal` or `wide`, found `{s}`"))
 }
 
 /// clap value parser for `--start`: three comma-separated finite numbers.

@@ -13,6 +13,34 @@ use crate::error::ConfigError;
 /// draws of the same seed, see [`crate::person`]).
 pub(crate) const TRAIT_STREAM: u64 = 11;
 
+/// Which people the traits are drawn from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Population {
+    /// The documented ranges (the realistic demonstrator).
+    #[default]
+    Typical,
+    /// Every documented range twice as wide about its centre, never below
+    /// half its low end (so every value keeps its sign), and the walking
+    /// pace no faster than the walking body's 1.3 m/s: slower and quicker
+    /// reactions, slower walkers, slower and faster wavers and turners,
+    /// wider dead-bands, a noisier judgement of `d`. People the learner was
+    /// not tuned on.
+    Wide,
+}
+
+impl Population {
+    /// The range a documented range `lo..=hi` becomes.
+    pub fn range(self, lo: f64, hi: f64) -> (f64, f64) {
+        match self {
+            Population::Typical => (lo, hi),
+            Population::Wide => {
+                let (centre, width) = ((lo + hi) / 2.0, hi - lo);
+                ((centre - width).max(lo / 2.0), centre + width)
+            }
+        }
+    }
+}
+
 /// Every constant of one person. Angles in radians, distances in metres,
 /// times in seconds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -96,17 +124,35 @@ pub struct PersonTraits {
 impl PersonTraits {
     /// One person drawn from the documented ranges under `seed`.
     pub fn draw(seed: u64) -> Self {
+        Self::draw_from(seed, Population::Typical)
+    }
+
+    /// One person of `population` under `seed`: [`Population::Typical`] is
+    /// [`PersonTraits::draw`].
+    pub fn draw_from(seed: u64, population: Population) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(TRAIT_STREAM);
-        let mut u = |lo: f64, hi: f64| rng.gen_range(lo..=hi);
+        let rng = std::cell::RefCell::new(rng);
+        // A trait in its (population's) range; a fair coin.
+        let u = |lo: f64, hi: f64| {
+            let (lo, hi) = population.range(lo, hi);
+            rng.borrow_mut().gen_range(lo..=hi)
+        };
+        let coin = || rng.borrow_mut().gen_range(0.0..=1.0) < 0.5;
+        // A walker's pace stops at the walking body's top speed.
+        let top = crate::body::BodyParams::human().max_speed;
+        let pace = |lo: f64, hi: f64| {
+            let (lo, hi) = population.range(lo, hi);
+            rng.borrow_mut().gen_range(lo..=hi.min(top))
+        };
         let deg = |d: f64| d.to_radians();
         let head = u(0.18, 0.26);
         let rotation = head + u(0.02, 0.10);
         let translation = head + u(0.02, 0.10);
         let arm = head + u(0.05, 0.12);
-        let mut sign_bias = |lo: f64, hi: f64| {
+        let sign_bias = |lo: f64, hi: f64| {
             let m = u(lo, hi);
-            if u(0.0, 1.0) < 0.5 {
+            if coin() {
                 -m
             } else {
                 m
@@ -123,7 +169,7 @@ impl PersonTraits {
             d_error_tau: u(3.0, 8.0),
             reaction_median: [rotation, translation, head, arm],
             reaction_spread: u(0.2, 0.3),
-            peak_speed: u(0.6, 1.3),
+            peak_speed: pace(0.6, 1.3),
             accel: u(0.5, 1.0),
             brake: u(0.4, 0.8),
             side_factor: u(0.5, 0.7),
@@ -297,5 +343,38 @@ mod tests {
         let mut bad = a;
         bad.peak_speed = f64::NAN;
         assert!(bad.validate().is_err());
+    }
+
+    #[test]
+    fn the_wide_population_spreads_twice_as_far_and_stays_valid() {
+        assert_eq!(Population::Typical.range(0.6, 1.3), (0.6, 1.3));
+        let (lo, hi) = Population::Wide.range(0.6, 1.3);
+        assert!((lo - 0.3).abs() < 1e-12 && (hi - 1.65).abs() < 1e-12);
+        let (lo, hi) = Population::Wide.range(0.18, 0.26);
+        assert!((lo - 0.14).abs() < 1e-12 && (hi - 0.30).abs() < 1e-12);
+        // Typical is `draw`, bit for bit; wide people are other people.
+        assert_eq!(
+            PersonTraits::draw_from(5, Population::Typical),
+            PersonTraits::draw(5)
+        );
+        assert_ne!(
+            PersonTraits::draw_from(5, Population::Wide),
+            PersonTraits::draw(5)
+        );
+        let (mut slow, mut fast, mut late, mut negative) = (0, 0, 0, 0);
+        for seed in 0..400 {
+            let p = PersonTraits::draw_from(seed, Population::Wide);
+            p.validate().unwrap();
+            assert!((0.3..=1.3).contains(&p.peak_speed));
+            slow += usize::from(p.peak_speed < 0.6);
+            fast += usize::from(p.wave_frequency > 2.0);
+            late += usize::from(p.reaction_median[2] > 0.26);
+            negative += usize::from(p.gaze_bias[0] < 0.0);
+        }
+        // Outside the typical ranges on both sides, about a quarter each
+        // (slow walkers are clamped at half the low end); the gaze bias's
+        // sign is still a fair coin.
+        assert!(slow > 40 && fast > 70 && late > 70, "{slow} {fast} {late}");
+        assert!((150..250).contains(&negative), "{negative}");
     }
 }
