@@ -134,6 +134,14 @@ pub struct InverseParams {
     /// there (`arm_freeze`, the hand held in the body frame) stays frozen,
     /// a pointing arm held still stays pointing.
     pub freeze_aimed_penalty: f64,
+    /// Residual (r²) added to `look_at` a floor point (the intercept) the
+    /// person is not walking to: people fixate people and objects, and a
+    /// point on the floor as where they walk (gaze leads locomotion). When
+    /// a visitor walks straight at the person along the line through the
+    /// intercept, both bearings agree for the whole approach and a few
+    /// degrees of the person's own gaze bias would otherwise decide; 0.5
+    /// (a quarter of a nat) only breaks such near ties.
+    pub floor_gaze_penalty: f64,
     /// Constant residual of each resource's extra *idle* state, which
     /// explains motion no association explains (a resource left free, a
     /// transient between primitives); frames decoded idle belong to no
@@ -182,6 +190,7 @@ impl Default for InverseParams {
             waving_motion: 0.025,
             sigma_motion: 0.008,
             freeze_aimed_penalty: 1.0,
+            floor_gaze_penalty: 0.5,
             idle_residual: 3.0,
         }
     }
@@ -421,7 +430,8 @@ const BEHIND: f64 = 0.35;
 /// round than a person's neck turns (`neck_limit`) is looked at with the
 /// head at that limit, or at the bearing itself (a robot's head turns
 /// further), whichever is nearer; a target within `BEHIND` of straight
-/// behind, over either shoulder.
+/// behind, over either shoulder. The intercept, a point on the floor, pays
+/// `floor_gaze_penalty` unless the last walk went toward it.
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
     let head = wrap(f.head_yaw - f.body_yaw);
@@ -445,7 +455,15 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
             bearing
         }
     };
-    (e / p.sigma_head).powi(2)
+    let r2 = (e / p.sigma_head).powi(2);
+    // People fixate people and objects; a floor point, only as where
+    // they walk to (gaze leads locomotion).
+    let floor_point = t == Target::Intercept.index();
+    if floor_point && f.walked_toward & (1 << t.min(7)) == 0 {
+        r2 + p.floor_gaze_penalty
+    } else {
+        r2
+    }
 }
 
 /// `point_toward T`. Geometry: the horizontal direction of the
@@ -991,6 +1009,40 @@ mod tests {
         });
         assert!(r(Primitive::LookAt, Some(0), &f) < 0.1);
         assert!(r(Primitive::LookAt, Some(1), &f) > 5.0);
+    }
+
+    #[test]
+    fn a_floor_point_in_line_with_the_visitor_is_not_what_is_looked_at() {
+        // The visitor stands beyond the intercept (the stand's corner point,
+        // (4.0, 2.0)), on the same bearing: both explain the gaze exactly,
+        // and the person, who is not walking there, looks at the visitor.
+        let body = Point2::new(2.0f64, 1.5);
+        let intercept = Point2::new(4.0f64, 2.0);
+        let dir = (intercept - body).normalize();
+        let aligned = |t| Frame {
+            head_yaw: dir.y.atan2(dir.x),
+            visitor: intercept + dir * 2.0,
+            ..still(t)
+        };
+        let f = mid(aligned);
+        let (visitor, point) = (
+            r(Primitive::LookAt, Some(0), &f),
+            r(Primitive::LookAt, Some(2), &f),
+        );
+        let p = InverseParams::default();
+        assert!(visitor < 0.05, "{visitor}");
+        assert!((point * point - visitor * visitor - p.floor_gaze_penalty).abs() < 0.01);
+        // Within the aliasing margin (a quarter of a nat): still an explanation.
+        assert!(point * point - visitor * visitor < 2.0 * crate::evaluate::segment::ALIAS_NATS);
+        // Walking to the intercept, looking where one goes (the visitor
+        // behind, at (0, 1.5)): no penalty.
+        let walking = mid(|t| Frame {
+            body: body + dir * (0.8 * t - 0.8),
+            head_yaw: dir.y.atan2(dir.x),
+            ..still(t)
+        });
+        assert!(walking.walked_toward & (1 << 2) != 0);
+        assert!(r(Primitive::LookAt, Some(2), &walking) < 0.05);
     }
 
     #[test]
