@@ -134,14 +134,16 @@ pub struct InverseParams {
     /// there (`arm_freeze`, the hand held in the body frame) stays frozen,
     /// a pointing arm held still stays pointing.
     pub freeze_aimed_penalty: f64,
-    /// Residual (r²) added to `look_at` a floor point (the intercept) the
-    /// person is not walking to: people fixate people and objects, and a
-    /// point on the floor as where they walk (gaze leads locomotion). When
-    /// a visitor walks straight at the person along the line through the
-    /// intercept, both bearings agree for the whole approach and a few
-    /// degrees of the person's own gaze bias would otherwise decide; 0.5
-    /// (a quarter of a nat) only breaks such near ties.
-    pub floor_gaze_penalty: f64,
+    /// Residual (r²) added to `look_at` and `turn_toward` a floor point
+    /// (the intercept) the person's last walk did not go toward: people
+    /// face and fixate people and objects, and a point on the floor as
+    /// where they walk (gaze and heading lead locomotion). When a visitor
+    /// walks straight at the person along the line through the intercept,
+    /// or walks away along it, both bearings agree for the whole stretch
+    /// and a few degrees of the person's own gaze bias or heading sway
+    /// would otherwise decide; 0.5 (a quarter of a nat, inside the
+    /// aliasing margin) only breaks such near ties.
+    pub floor_point_penalty: f64,
     /// Constant residual of each resource's extra *idle* state, which
     /// explains motion no association explains (a resource left free, a
     /// transient between primitives); frames decoded idle belong to no
@@ -190,7 +192,7 @@ impl Default for InverseParams {
             waving_motion: 0.025,
             sigma_motion: 0.008,
             freeze_aimed_penalty: 1.0,
-            floor_gaze_penalty: 0.5,
+            floor_point_penalty: 0.5,
             idle_residual: 3.0,
         }
     }
@@ -253,6 +255,8 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// `turn_stop`, so persistence decides). A visitor within `safety_person`
 /// of the body (one who walked up against the person) fits holding the
 /// heading as well as `turn_stop` does: so close, the bearing says nothing.
+/// The intercept, a point on the floor, pays `floor_point_penalty` unless
+/// the last walk went toward it.
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let r = turn_toward_far(f, t, p);
     if t == Target::Visitor.index() && f.distance(t) < p.safety_person {
@@ -262,7 +266,19 @@ pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         // had goes on (persistence decides).
         r.min(turn_stop(f, p))
     } else {
-        r
+        r + floor_point(f, t, p)
+    }
+}
+
+/// The price of facing or looking at target `t` when it is a point on the
+/// floor (the intercept) the person is not walking to:
+/// [`InverseParams::floor_point_penalty`], else 0.
+#[inline(always)]
+fn floor_point(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    if t == Target::Intercept.index() && f.walked_toward & (1 << t.min(7)) == 0 {
+        p.floor_point_penalty
+    } else {
+        0.0
     }
 }
 
@@ -431,7 +447,7 @@ const BEHIND: f64 = 0.35;
 /// head at that limit, or at the bearing itself (a robot's head turns
 /// further), whichever is nearer; a target within `BEHIND` of straight
 /// behind, over either shoulder. The intercept, a point on the floor, pays
-/// `floor_gaze_penalty` unless the last walk went toward it.
+/// `floor_point_penalty` unless the last walk went toward it.
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
     let head = wrap(f.head_yaw - f.body_yaw);
@@ -455,15 +471,9 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
             bearing
         }
     };
-    let r2 = (e / p.sigma_head).powi(2);
     // People fixate people and objects; a floor point, only as where
     // they walk to (gaze leads locomotion).
-    let floor_point = t == Target::Intercept.index();
-    if floor_point && f.walked_toward & (1 << t.min(7)) == 0 {
-        r2 + p.floor_gaze_penalty
-    } else {
-        r2
-    }
+    (e / p.sigma_head).powi(2) + floor_point(f, t, p)
 }
 
 /// `point_toward T`. Geometry: the horizontal direction of the
@@ -1012,15 +1022,17 @@ mod tests {
     }
 
     #[test]
-    fn a_floor_point_in_line_with_the_visitor_is_not_what_is_looked_at() {
+    fn a_floor_point_in_line_with_the_visitor_is_not_what_is_faced_or_looked_at() {
         // The visitor stands beyond the intercept (the stand's corner point,
-        // (4.0, 2.0)), on the same bearing: both explain the gaze exactly,
-        // and the person, who is not walking there, looks at the visitor.
+        // (4.0, 2.0)), on the same bearing: both explain the gaze and the
+        // heading exactly, and the person, who is not walking there, looks
+        // at and faces the visitor.
         let body = Point2::new(2.0f64, 1.5);
         let intercept = Point2::new(4.0f64, 2.0);
         let dir = (intercept - body).normalize();
         let aligned = |t| Frame {
             head_yaw: dir.y.atan2(dir.x),
+            body_yaw: dir.y.atan2(dir.x),
             visitor: intercept + dir * 2.0,
             ..still(t)
         };
@@ -1031,9 +1043,17 @@ mod tests {
         );
         let p = InverseParams::default();
         assert!(visitor < 0.05, "{visitor}");
-        assert!((point * point - visitor * visitor - p.floor_gaze_penalty).abs() < 0.01);
+        assert!((point * point - visitor * visitor - p.floor_point_penalty).abs() < 0.01);
         // Within the aliasing margin (a quarter of a nat): still an explanation.
         assert!(point * point - visitor * visitor < 2.0 * crate::evaluate::segment::ALIAS_NATS);
+        let (facing_visitor, facing_point) = (
+            r(Primitive::TurnToward, Some(0), &f),
+            r(Primitive::TurnToward, Some(2), &f),
+        );
+        assert!(
+            (facing_point.powi(2) - facing_visitor.powi(2) - p.floor_point_penalty).abs() < 0.01,
+            "{facing_visitor} {facing_point}"
+        );
         // Walking to the intercept, looking where one goes (the visitor
         // behind, at (0, 1.5)): no penalty.
         let walking = mid(|t| Frame {
@@ -1043,6 +1063,12 @@ mod tests {
         });
         assert!(walking.walked_toward & (1 << 2) != 0);
         assert!(r(Primitive::LookAt, Some(2), &walking) < 0.05);
+        let walking_turn = mid(|t| Frame {
+            body: body + dir * (0.8 * t - 0.8),
+            body_yaw: dir.y.atan2(dir.x),
+            ..still(t)
+        });
+        assert!(r(Primitive::TurnToward, Some(2), &walking_turn) < 0.1);
     }
 
     #[test]
