@@ -33,6 +33,12 @@ pub const WAVE_AHEAD_S: f64 = 0.5;
 /// large one (2–4 s at 60–120 °/s) turns the body only a few degrees.
 pub const TURN_AHEAD_S: f64 = 1.0;
 
+/// How far ahead [`FrameFeatures::velocity_ahead`] looks, seconds: long
+/// enough that a braking walker who turns back (a reversal with a pause of
+/// a second or so) is walking again by then, while one who stops still
+/// stands.
+pub const STOP_AHEAD_S: f64 = 2.0;
+
 /// The sideways hand speed a reversal must cross in both directions, m/s
 /// (well above the ~0.07 m/s a 1 cm mocap noise gives the differentiated
 /// position, well below the 0.75–2.5 m/s of a wave's peak).
@@ -104,6 +110,9 @@ pub struct FrameFeatures {
     /// How far the body turns over the next `TURN_AHEAD_S`, rad (wrapped;
     /// 0 at the recording's end): a step that has begun but barely shows.
     pub yaw_ahead: f64,
+    /// The body's velocity `STOP_AHEAD_S` later (zero past the recording's
+    /// end), m/s: whether a braking walker comes to rest or walks on.
+    pub velocity_ahead: Vector2<f64>,
     /// Head heading (world frame).
     pub head_yaw: f64,
     /// Positions of the targets (visitor, stand, intercept).
@@ -281,6 +290,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
     let sw = ((MOTION_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let turn_ahead = ((TURN_AHEAD_S / dt.max(1e-6)).round() as usize).max(1);
+    let stop_ahead = ((STOP_AHEAD_S / dt.max(1e-6)).round() as usize).max(1);
     let ahead = ((WAVE_AHEAD_S / dt.max(1e-6)).round() as usize).clamp(1, dw / 2);
     // Frames lo..hi feed the sliding windows of start..end.
     // The reversal count of a frame reads velocities `half` further out.
@@ -531,6 +541,11 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         let yaw_ahead = frames
             .get(i + turn_ahead)
             .map_or(0.0, |g| wrap(g.body_yaw - f.body_yaw));
+        let velocity_ahead = if i + stop_ahead < n {
+            velocity_of(i + stop_ahead)
+        } else {
+            Vector2::zeros()
+        };
         let hand_waves_on = !hand
             || i + ahead >= n
             || next_event
@@ -545,6 +560,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             acceleration,
             yaw_rate,
             yaw_ahead,
+            velocity_ahead,
             head_yaw: f.head_yaw,
             targets,
             arm,

@@ -344,7 +344,8 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// point) plus `arrival_band` (people stop 0.5–1.1 m short of a target) it
 /// either stands still (σ_stop, plus `arrival_penalty`, so that standing is
 /// `go_stop` unless the walk explains it better) or still walks in, at a
-/// speed ramping down to 0 at the safety distance (`braking_gain`). Where
+/// speed ramping down to 0 at the safety distance (`braking_gain`), or
+/// brakes to rest there as `go_stop` does ([`braking_to_rest`]). Where
 /// the last walk went toward T ([`FrameFeatures::walked_toward`]), standing
 /// is arriving: no `arrival_penalty`, and the band is `sloppy_stop` wider,
 /// so that `go_toward` and `go_stop` explain the stop alike and the
@@ -383,7 +384,9 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         let walking = (across / p.sigma_lateral).powi(2)
             + ((expected - along).max(0.0) / p.sigma_forward).powi(2)
             + p.arrival_penalty * p.arrival_penalty;
-        return standing.min(walking);
+        // Braking to rest here is arriving, as well as `go_stop` explains it.
+        let braking = braking_to_rest(f, p) + penalty * penalty;
+        return standing.min(walking).min(braking);
     }
     let short = (p.approach_speed - along).max(0.0);
     let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
@@ -421,20 +424,54 @@ fn safety_of(t: usize, p: &InverseParams) -> f64 {
 /// of it, while it is still more than 0.3 m/s away. Starting, braking and
 /// curving onto a new target belong to the primitive they lead to.
 fn walk_transient(f: &FrameFeatures, change: nalgebra::Vector2<f64>, p: &InverseParams) -> f64 {
-    let (gap, a) = (change.norm(), f.acceleration.norm());
-    if gap > 0.3 && a >= p.transient_accel && f.acceleration.dot(&change) >= 0.707 * gap * a {
+    transient_from(f, change, WALK_GAP, p)
+}
+
+/// [`walk_transient`] while the change left is more than `gap` m/s.
+#[inline(always)]
+fn transient_from(
+    f: &FrameFeatures,
+    change: nalgebra::Vector2<f64>,
+    gap: f64,
+    p: &InverseParams,
+) -> f64 {
+    let (left, a) = (change.norm(), f.acceleration.norm());
+    if left > gap && a >= p.transient_accel && f.acceleration.dot(&change) >= 0.707 * left * a {
         p.walk_transient_residual * p.walk_transient_residual
     } else {
         f64::INFINITY
     }
 }
 
+/// Speed from which a walker counts as still changing toward a new walk's
+/// velocity, m/s.
+const WALK_GAP: f64 = 0.3;
+
+/// Speed down to which a walker who brakes to rest counts as stopping,
+/// m/s: a person brakes at 0.4–0.8 m/s², over 1–2 s from a walk, and the
+/// last, slow steps are still the stop.
+const STOP_GAP: f64 = 0.1;
+
+/// Speed below which the body counts as at rest `STOP_AHEAD_S` later, m/s.
+const REST_SPEED: f64 = 0.15;
+
+/// A walker braking (at `transient_accel` or more, down to `STOP_GAP`) who
+/// stands still `STOP_AHEAD_S` later ([`FrameFeatures::velocity_ahead`]):
+/// `walk_transient_residual`. A braking walker who walks on, or turns back
+/// after a pause, is changing to another walk instead.
+#[inline(always)]
+fn braking_to_rest(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    if f.velocity_ahead.norm_squared() > REST_SPEED * REST_SPEED {
+        return f64::INFINITY;
+    }
+    transient_from(f, -f.velocity, STOP_GAP, p)
+}
+
 /// `go_stop`. Geometry: the body's speed |v|; ideal 0; r = |v| / σ_stop.
-/// Braking to a stop (decelerating at `transient_accel` or more) fits at
-/// `walk_transient_residual`.
+/// Braking to rest ([`braking_to_rest`]) fits at `walk_transient_residual`.
 pub fn go_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let steady = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop);
-    steady.min(walk_transient(f, -f.velocity, p))
+    steady.min(braking_to_rest(f, p))
 }
 
 /// How far off straight behind a target may be sought over either
@@ -877,6 +914,48 @@ mod tests {
         });
         assert!(r(Primitive::GoToward, Some(1), &brake) <= 1.0 + 1e-9);
         assert!(r(Primitive::GoStop, None, &brake) <= 1.0 + 1e-9);
+    }
+
+    #[test]
+    fn braking_to_rest_is_the_stop_or_the_arrival_turning_back_is_neither() {
+        // Walking along +x at 0.9 m/s, braking at 0.6 m/s² from 1 s: at
+        // rest from 2.5 s (x = 2.575). The stand is 0.725 m beyond.
+        let braking = |back: bool| {
+            move |t: f64| {
+                let b = (t - 1.0).clamp(0.0, 1.5);
+                let mut x = 1.0 + 0.9 * t.min(1.0) + 0.9 * b - 0.3 * b * b;
+                if back && t > 3.0 {
+                    // After half a second's pause, back the way it came.
+                    x -= 0.25 * (t - 3.0).powi(2);
+                }
+                Frame {
+                    body: Point2::new(x, 1.5),
+                    stand: Point2::new(3.3, 1.5),
+                    ..still(t)
+                }
+            }
+        };
+        let at = |back: bool, t: f64| {
+            crate::features::compute(&recording(600, braking(back)))[(t * 100.0) as usize]
+        };
+        // At 2.2 s, 0.18 m/s and still braking: the last slow steps of a stop.
+        let stop = at(false, 2.2);
+        assert!(stop.velocity.norm() > 0.1 && stop.velocity.norm() < WALKING_SPEED_FOR_TESTS);
+        assert!(r(Primitive::GoStop, None, &stop) <= 1.0 + 1e-9);
+        // Within the stand's arrival band, the walk toward it arrives alike.
+        assert!(stop.walked_toward & (1 << 1) != 0);
+        assert!(r(Primitive::GoToward, Some(1), &stop) <= 1.0 + 1e-9);
+        // The same braking that turns back 2 s later is no stop.
+        let turn = at(true, 2.2);
+        assert!(
+            turn.velocity_ahead.norm() > 0.3,
+            "{:?}",
+            turn.velocity_ahead
+        );
+        assert!(r(Primitive::GoStop, None, &turn) > 2.0);
+        let p = InverseParams::default();
+        assert!(braking_to_rest(&stop, &p).is_finite());
+        assert!(braking_to_rest(&turn, &p).is_infinite());
     }
 
     #[test]
