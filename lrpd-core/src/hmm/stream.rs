@@ -10,10 +10,18 @@
 
 use super::error::HmmError;
 use super::model::{check_log_probs, structured_log_probs, Emissions, Transitions, ViterbiPath};
-use super::structured::{finish_small, first_small, steps_small, viterbi_structured};
+use super::structured::{finish_packed, first_small, steps_small, viterbi_structured};
 
-/// The largest K decoded in streaming; others are buffered.
+/// The largest K decoded in streaming (a step's K one-byte backpointers
+/// in one `usize`); others are buffered.
 const STREAM_MAX_K: usize = 8;
+
+/// The largest K streamed on this target: as many as a `usize` has bytes.
+const STREAM_MAX_K_HERE: usize = if usize::BITS as usize / 8 < STREAM_MAX_K {
+    usize::BITS as usize / 8
+} else {
+    STREAM_MAX_K
+};
 
 /// A Viterbi decoder for [`Transitions::Uniform`] or [`Transitions::Sticky`]
 /// fed one block of emission rows at a time.
@@ -30,10 +38,12 @@ pub struct StreamingViterbi {
 
 #[derive(Debug, Clone)]
 enum State {
-    /// 3 ≤ K ≤ 8: the scores (first K used) and one byte per state and step.
+    /// 3 ≤ K ≤ 8: the scores (first K used) and one byte per state and
+    /// step, a step's bytes packed in one word (which the traceback turns
+    /// into the path's state in place).
     Streaming {
         delta: [f64; STREAM_MAX_K],
-        back: Vec<u8>,
+        back: Vec<usize>,
     },
     /// Other K: the rows, decoded at the end.
     Buffered { rows: Vec<f64> },
@@ -56,10 +66,11 @@ impl StreamingViterbi {
         }
         check_log_probs("log_pi", log_pi)?;
         let (stay, other) = structured_log_probs(transitions, k)?;
-        let state = if (3..=STREAM_MAX_K).contains(&k) {
+        let state = if (3..=STREAM_MAX_K_HERE).contains(&k) {
             State::Streaming {
                 delta: [f64::NEG_INFINITY; STREAM_MAX_K],
-                back: Vec::with_capacity(expected_t.saturating_sub(1).saturating_mul(k)),
+                // One word more than the steps: the path's last state.
+                back: Vec::with_capacity(expected_t),
             }
         } else {
             State::Buffered {
@@ -151,7 +162,7 @@ impl StreamingViterbi {
                             $($n => {
                                 let mut d = [0.0; $n];
                                 d.copy_from_slice(&delta[..$n]);
-                                return Ok(finish_small::<$n>(d, &back, self.t));
+                                return Ok(finish_packed::<$n>(d, back, self.t));
                             })*
                             _ => {}
                         }

@@ -148,13 +148,42 @@ pub(crate) fn first_small<const K: usize>(log_pi: &[f64], first: &[f64]) -> [f64
     delta
 }
 
+/// Where the small kernels put each step's K one-byte backpointers.
+pub(crate) trait BackSink {
+    /// Appends one step's backpointers.
+    fn push_step<const K: usize>(&mut self, bp: [u8; K]);
+}
+
+/// One byte per state and step, in order.
+impl BackSink for Vec<u8> {
+    #[inline(always)]
+    fn push_step<const K: usize>(&mut self, bp: [u8; K]) {
+        self.extend_from_slice(&bp);
+    }
+}
+
+/// One word per step, state `j`'s backpointer in byte `j` (little end
+/// first; K ≤ 8 on a 64-bit target): the traceback turns the words into
+/// the path in place ([`finish_packed`]).
+impl BackSink for Vec<usize> {
+    #[inline(always)]
+    fn push_step<const K: usize>(&mut self, bp: [u8; K]) {
+        let mut bytes = [0u8; 8];
+        for (b, &p) in bytes.iter_mut().zip(&bp) {
+            *b = p;
+        }
+        // Only used where a usize holds K bytes (see `finish_packed`).
+        self.push(u64::from_le_bytes(bytes) as usize);
+    }
+}
+
 /// The forward steps of [`decode_small`] over `rows` (K values each),
 /// appending K one-byte backpointers per step to `back`.
 #[inline(always)]
 pub(crate) fn steps_small<const K: usize>(
     rows: std::slice::ChunksExact<'_, f64>,
     delta: &mut [f64; K],
-    back: &mut Vec<u8>,
+    back: &mut impl BackSink,
     stay: f64,
     other: f64,
 ) {
@@ -210,7 +239,7 @@ pub(crate) fn steps_small<const K: usize>(
             bp[j] = index as u8;
         }
         delta_now = next;
-        back.extend_from_slice(&bp);
+        back.push_step(bp);
     }
     *delta = delta_now;
 }
@@ -226,7 +255,7 @@ pub(crate) fn steps_small<const K: usize>(
 fn sticky_steps<const K: usize>(
     rows: std::slice::ChunksExact<'_, f64>,
     delta: &mut [f64; K],
-    back: &mut Vec<u8>,
+    back: &mut impl BackSink,
     stay: f64,
     other: f64,
 ) {
@@ -253,7 +282,7 @@ fn sticky_steps<const K: usize>(
             *p = if moves { j1 as u8 } else { j as u8 };
         }
         *delta = next;
-        back.extend_from_slice(&bp);
+        back.push_step(bp);
     }
 }
 
@@ -282,6 +311,35 @@ pub(crate) fn finish_small<const K: usize>(
     }
     ViterbiPath {
         states,
+        log_prob: best,
+    }
+}
+
+/// [`finish_small`] for backpointers packed one word per step
+/// ([`BackSink`] for `Vec<usize>`, `t_len - 1` words): the path is traced
+/// back in the words' own memory (step `t`'s word is read just before
+/// frame `t`'s state overwrites it), so it costs no second buffer.
+pub(crate) fn finish_packed<const K: usize>(
+    delta: [f64; K],
+    mut back: Vec<usize>,
+    t_len: usize,
+) -> ViterbiPath {
+    let (mut last, mut best) = (0usize, delta[0]);
+    for (i, &d) in delta.iter().enumerate().skip(1) {
+        if d > best {
+            (last, best) = (i, d);
+        }
+    }
+    back.truncate(t_len.saturating_sub(1));
+    back.resize(t_len, last);
+    let mut state = last;
+    for slot in back.iter_mut().rev().skip(1) {
+        // state < K ≤ 8, within the word's bytes.
+        state = ((*slot as u64 >> (8 * state)) & 0xff) as usize;
+        *slot = state;
+    }
+    ViterbiPath {
+        states: back,
         log_prob: best,
     }
 }
