@@ -257,6 +257,7 @@ pub fn residual_sq(a: Association, f: &FrameFeatures, p: &InverseParams) -> f64 
 /// heading as well as `turn_stop` does: so close, the bearing says nothing.
 /// The intercept, a point on the floor, pays `floor_point_penalty` unless
 /// the last walk went toward it.
+#[inline(always)]
 pub fn turn_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let r = turn_toward_far(f, t, p);
     if t == Target::Visitor.index() && f.distance(t) < p.safety_person {
@@ -354,6 +355,7 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// (starting, braking out of another walk, curving onto T) fits at
 /// `walk_transient_residual`, so a switch shows when the walk starts to
 /// change, not only once it has.
+#[inline(always)]
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
     let dist = f.distance(t);
@@ -448,6 +450,7 @@ const BEHIND: f64 = 0.35;
 /// further), whichever is nearer; a target within `BEHIND` of straight
 /// behind, over either shoulder. The intercept, a point on the floor, pays
 /// `floor_point_penalty` unless the last walk went toward it.
+#[inline(always)]
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
     let head = wrap(f.head_yaw - f.body_yaw);
@@ -485,6 +488,7 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 /// more toward the pointing pose (the arm held out horizontally toward T
 /// at `point_reach` plus 0.15 m), within 45° — is pointing too, at
 /// `arm_transient_residual`: the raise belongs to the pointing it leads to.
+#[inline(always)]
 pub fn point_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.shoulder_bearing(t) - f.arm_azimuth);
     let short = (p.point_reach - f.arm_reach).max(0.0);
@@ -526,6 +530,7 @@ fn arm_transient(f: &FrameFeatures, toward: nalgebra::Vector3<f64>, p: &InverseP
 /// A hand rising toward waving height (0.2 m above the shoulder) is waving
 /// too, at `arm_transient_residual` (see [`point_toward`]): a wave too
 /// brief to oscillate is still the raise it began with.
+#[inline(always)]
 pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
     let low = (-0.3 - f.arm.z).max(0.0);
@@ -553,6 +558,7 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// better explained by `point_toward`, so it adds `freeze_aimed_penalty`
 /// weighted by how well it is aimed (the two stay aliases: persistence
 /// decides, see [`InverseParams::freeze_aimed_penalty`]).
+#[inline(always)]
 pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let still = f.hand_motion / p.sigma_spread;
     let mut aimed = 0.0f64;
