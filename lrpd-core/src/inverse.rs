@@ -284,6 +284,7 @@ fn floor_point(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 }
 
 /// [`turn_toward`] by the target's bearing alone (see there).
+#[inline(always)]
 fn turn_toward_far(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let e = wrap(f.bearing(t) - f.body_yaw);
     let ideal = (p.turn_gain * e).clamp(-p.max_yaw_rate, p.max_yaw_rate);
