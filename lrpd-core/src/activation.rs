@@ -287,8 +287,10 @@ impl Decoder<'_> {
             &mut self.rejected,
             &mut self.fallback,
         );
+        // The rows are finite: the idle score is checked, and every
+        // association's is `emission_of`'s (finite, or a finite penalty).
         self.stream
-            .push(rows)
+            .push_finite(rows)
             .map_err(|e| ((0, at.0, at.1, self.resource), e))
     }
 

@@ -103,6 +103,20 @@ impl StreamingViterbi {
     /// multiple of K or a value is NaN or +∞; `index` in the error counts
     /// from the start of `rows`.
     pub fn push(&mut self, rows: &[f64]) -> Result<(), HmmError> {
+        self.push_checked(rows, true)
+    }
+
+    /// [`Self::push`] of rows the caller knows hold no NaN and no +∞ (the
+    /// learner's emission rows: finite by construction), without the pass
+    /// that checks them (still made in debug builds).
+    pub(crate) fn push_finite(&mut self, rows: &[f64]) -> Result<(), HmmError> {
+        debug_assert!(check_log_probs("emissions", rows).is_ok());
+        self.push_checked(rows, false)
+    }
+
+    /// [`Self::push`], checking the values only with `check`.
+    #[inline(always)]
+    fn push_checked(&mut self, rows: &[f64], check: bool) -> Result<(), HmmError> {
         let k = self.k;
         if !rows.len().is_multiple_of(k) {
             return Err(HmmError::DimensionMismatch {
@@ -111,7 +125,9 @@ impl StreamingViterbi {
                 found: rows.len(),
             });
         }
-        check_log_probs("emissions", rows)?;
+        if check {
+            check_log_probs("emissions", rows)?;
+        }
         let (stay, other) = (self.stay, self.other);
         match &mut self.state {
             State::Buffered { rows: kept } => kept.extend_from_slice(rows),
