@@ -555,7 +555,7 @@ fn emission_rows(
     rows.clear();
     rows.resize(block.len() * k, idle);
     for (j, (_, a)) in states.iter().enumerate() {
-        let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
+        let column = rows.iter_mut().skip(j).step_by(k);
         log_emissions_into(*a, block, params, column);
     }
 }
