@@ -554,9 +554,18 @@ fn emission_rows(
     let k = states.len() + 1;
     rows.clear();
     rows.resize(block.len() * k, idle);
-    for (j, (_, a)) in states.iter().enumerate() {
-        let column = rows.iter_mut().skip(j).step_by(k);
-        log_emissions_into(*a, block, params, column);
+    // A column at a time into a short contiguous buffer (a loop without
+    // per-cell iterator checks), then spread over the rows.
+    let mut buffer = [0.0f64; SUB_BLOCK_FRAMES];
+    let sub_rows = rows.chunks_mut(SUB_BLOCK_FRAMES * k);
+    for (frames, sub_rows) in block.chunks(SUB_BLOCK_FRAMES).zip(sub_rows) {
+        let column = &mut buffer[..frames.len()];
+        for (j, (_, a)) in states.iter().enumerate() {
+            log_emissions_into(*a, frames, params, column.iter_mut());
+            for (row, &c) in sub_rows.chunks_exact_mut(k).zip(column.iter()) {
+                row[j] = c;
+            }
+        }
     }
 }
 
