@@ -633,11 +633,7 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     }
     let best = if best_assoc > idle { best_assoc } else { idle };
     let (alias, reject) = (best - ALIAS_NATS, best - REJECT_NATS);
-    let (mut m, mut r) = (0u32, 0u32);
-    for (j, &x) in assoc.iter().enumerate().take(32) {
-        m |= u32::from(x >= alias) << j;
-        r |= u32::from(x < reject) << j;
-    }
+    let (m, mut r) = masks_of(assoc, alias, reject);
     // Idle (no statement) is rejected where an association explains
     // the frame clearly better than the idle state does, and where the
     // resource moves (a stop state rejected) with an association close
@@ -655,6 +651,39 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
         r |= idle_bit;
     }
     (m, r, f)
+}
+
+/// The bits `j < 32` of the entries of `assoc` at least `alias` and of
+/// those below `reject` (false for a NaN either way).
+#[inline(always)]
+fn masks_of(assoc: &[f64], alias: f64, reject: f64) -> (u32, u32) {
+    let (mut m, mut r) = (0u32, 0u32);
+    let mut j = 0;
+    // Two entries per SSE2 compare (the same ordered comparisons).
+    #[cfg(target_arch = "x86_64")]
+    let assoc = {
+        use std::arch::x86_64::{
+            _mm_cmpge_pd, _mm_cmplt_pd, _mm_movemask_pd, _mm_set1_pd, _mm_set_pd,
+        };
+        // SAFETY: SSE2 is part of the x86_64 baseline, so these
+        // register-only intrinsics are always available.
+        unsafe {
+            let (a, b) = (_mm_set1_pd(alias), _mm_set1_pd(reject));
+            for &[x0, x1] in assoc.as_chunks::<2>().0.iter().take(16) {
+                let x = _mm_set_pd(x1, x0);
+                m |= (_mm_movemask_pd(_mm_cmpge_pd(x, a)) as u32) << j;
+                r |= (_mm_movemask_pd(_mm_cmplt_pd(x, b)) as u32) << j;
+                j += 2;
+            }
+        }
+        &assoc[j.min(assoc.len())..]
+    };
+    for &x in assoc.iter().take(32usize.saturating_sub(j)) {
+        m |= u32::from(x >= alias) << j;
+        r |= u32::from(x < reject) << j;
+        j += 1;
+    }
+    (m, r)
 }
 
 /// The `[start, end)` frame ranges of the segments of `path` shorter than
