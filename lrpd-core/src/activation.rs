@@ -592,11 +592,18 @@ fn alias_masks(
         ($($n:literal)*) => {
             match k {
                 $($n => {
-                    for row in rows.as_chunks::<$n>().0 {
-                        let (m, r, f) = alias_row(row, stops);
-                        out.push(m);
-                        rejected.push(r);
-                        fallback.push(f);
+                    // A sub-block's rows at a time into arrays, appended
+                    // in one go (no capacity check per row).
+                    const AT_ONCE: usize = SUB_BLOCK_FRAMES;
+                    let (mut ms, mut rs, mut fs) = ([0u32; AT_ONCE], [0u32; AT_ONCE], [0u8; AT_ONCE]);
+                    for chunk in rows.as_chunks::<$n>().0.chunks(AT_ONCE) {
+                        for (i, row) in chunk.iter().enumerate() {
+                            (ms[i], rs[i], fs[i]) = alias_row(row, stops);
+                        }
+                        let len = chunk.len();
+                        out.extend_from_slice(&ms[..len]);
+                        rejected.extend_from_slice(&rs[..len]);
+                        fallback.extend_from_slice(&fs[..len]);
                     }
                     return;
                 })*
