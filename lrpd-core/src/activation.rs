@@ -631,13 +631,19 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     // NaN never wins either comparison, as it never wins `f64::max`, and
     // the sign of a zero best does not matter below (only `best - c` with
     // c > 0 is read).
-    let (mut best_assoc, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
-    for (j, &x) in assoc.iter().enumerate() {
-        if x > best_assoc {
-            best_assoc = x;
-            best_j = j.min(usize::from(NO_FALLBACK)) as u8;
+    // The value here, its index only where the fallback reads it.
+    let best_assoc = assoc
+        .iter()
+        .fold(f64::NEG_INFINITY, |b, &x| if x > b { x } else { b });
+    // The first entry equal to the best is the one the strict `>` scan
+    // keeps (none when nothing beat −∞).
+    let best_j = || {
+        if best_assoc == f64::NEG_INFINITY {
+            return NO_FALLBACK;
         }
-    }
+        let j = assoc.iter().position(|&x| x == best_assoc).unwrap_or(0);
+        j.min(usize::from(NO_FALLBACK)) as u8
+    };
     let best = if best_assoc > idle { best_assoc } else { idle };
     let (alias, reject) = (best - ALIAS_NATS, best - REJECT_NATS);
     let (m, mut r) = masks_of(assoc, alias, reject);
@@ -650,7 +656,7 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     let moving = r & stops != 0;
     let f = if moving && best_assoc >= idle - FALLBACK_NATS {
         r |= idle_bit;
-        best_j
+        best_j()
     } else {
         NO_FALLBACK
     };
