@@ -210,16 +210,73 @@ pub(crate) fn build(
     // Replay the script on the demonstration's d: per frame, the command
     // of each resource as (motor, target index into Target::ALL).
     let replay = Replay::new(program, ds);
-    let mut hint = 0;
-    let cells: Vec<usize> = ds
+    // Whether state `s` of `ra` agrees with row `cell`'s command.
+    let agrees = |ra: &ResourceActivations, s: usize, cell: usize| {
+        let commanded = replay.at(cell, ra.resource);
+        match commanded {
+            Some((m, t)) => ra
+                .states
+                .get(s)
+                .is_some_and(|(sm, a)| *sm == m && a.target == t),
+            None => s == ra.states.len(),
+        }
+    };
+    // Few cells (a piecewise replay): whether each state agrees with each
+    // cell's command, once per resource.
+    let tables: Vec<Vec<bool>> = acts
         .iter()
-        .enumerate()
-        .map(|(i, &d)| replay.cell_near(i, d, &mut hint))
+        .map(|ra| {
+            let width = ra.states.len() + 1;
+            match replay.cells() {
+                Some(c) if c.saturating_mul(width) <= 1 << 16 => (0..c)
+                    .flat_map(|cell| (0..width).map(move |s| (s, cell)))
+                    .map(|(s, cell)| agrees(ra, s, cell))
+                    .collect(),
+                _ => Vec::new(),
+            }
+        })
         .collect();
+    // The frames' cells a few thousand at a time (no vector of every
+    // frame's cell), and how many of each resource's decoded states agree.
+    const CHUNK: usize = 4096;
+    let mut agreeing = vec![0usize; acts.len()];
+    let mut cells = Vec::with_capacity(CHUNK.min(ds.len()));
+    let mut hint = 0;
+    for (c, chunk) in ds.chunks(CHUNK).enumerate() {
+        let first = c * CHUNK;
+        cells.clear();
+        cells.extend(
+            chunk
+                .iter()
+                .enumerate()
+                .map(|(i, &d)| replay.cell_near(first + i, d, &mut hint)),
+        );
+        for ((ra, table), agree) in acts.iter().zip(&tables).zip(&mut agreeing) {
+            let path = ra.path.get(first..).unwrap_or_default();
+            let width = ra.states.len() + 1;
+            *agree += if table.is_empty() {
+                path.iter()
+                    .zip(&cells)
+                    .filter(|(s, cell)| agrees(ra, **s, **cell))
+                    .count()
+            } else {
+                path.iter()
+                    .zip(&cells)
+                    .filter(|(&s, &cell)| {
+                        if s < width {
+                            table[cell * width + s]
+                        } else {
+                            agrees(ra, s, cell)
+                        }
+                    })
+                    .count()
+            };
+        }
+    }
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
-    for ra in acts {
+    for (ra, &agree) in acts.iter().zip(&agreeing) {
         let mut names: Vec<String> = ra.states.iter().map(|(m, a)| label(*m, a.target)).collect();
         names.push(IDLE.to_string());
         let mut segments = Vec::new();
@@ -233,45 +290,6 @@ pub(crate) fn build(
                 association: names.get(ra.path[start]).cloned().unwrap_or_default(),
             });
         }
-        let agrees = |s: usize, cell: usize| {
-            let commanded = replay.at(cell, ra.resource);
-            match commanded {
-                Some((m, t)) => ra
-                    .states
-                    .get(s)
-                    .is_some_and(|(sm, a)| *sm == m && a.target == t),
-                None => s == ra.states.len(),
-            }
-        };
-        // Few cells (a piecewise replay): whether each state agrees with
-        // each cell's command, once.
-        let width = ra.states.len() + 1;
-        let table: Vec<bool> = match replay.cells() {
-            Some(c) if c.saturating_mul(width) <= 1 << 16 => (0..c)
-                .flat_map(|cell| (0..width).map(move |s| (s, cell)))
-                .map(|(s, cell)| agrees(s, cell))
-                .collect(),
-            _ => Vec::new(),
-        };
-        let agree = if table.is_empty() {
-            ra.path
-                .iter()
-                .zip(&cells)
-                .filter(|(s, cell)| agrees(**s, **cell))
-                .count()
-        } else {
-            ra.path
-                .iter()
-                .zip(&cells)
-                .filter(|(&s, &cell)| {
-                    if s < width {
-                        table[cell * width + s]
-                    } else {
-                        agrees(s, cell)
-                    }
-                })
-                .count()
-        };
         agree_total += agree;
         count_total += ra.path.len();
         resources.push(ResourceReport {
