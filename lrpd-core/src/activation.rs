@@ -287,8 +287,10 @@ impl Decoder<'_> {
             &mut self.rejected,
             &mut self.fallback,
         );
+        // The rows are finite: the idle score is checked, and every
+        // association's is `emission_of`'s (finite, or a finite penalty).
         self.stream
-            .push(rows)
+            .push_finite(rows)
             .map_err(|e| ((0, at.0, at.1, self.resource), e))
     }
 
@@ -552,9 +554,18 @@ fn emission_rows(
     let k = states.len() + 1;
     rows.clear();
     rows.resize(block.len() * k, idle);
-    for (j, (_, a)) in states.iter().enumerate() {
-        let column = rows.chunks_exact_mut(k).filter_map(|row| row.get_mut(j));
-        log_emissions_into(*a, block, params, column);
+    // A column at a time into a short contiguous buffer (a loop without
+    // per-cell iterator checks), then spread over the rows.
+    let mut buffer = [0.0f64; SUB_BLOCK_FRAMES];
+    let sub_rows = rows.chunks_mut(SUB_BLOCK_FRAMES * k);
+    for (frames, sub_rows) in block.chunks(SUB_BLOCK_FRAMES).zip(sub_rows) {
+        let column = &mut buffer[..frames.len()];
+        for (j, (_, a)) in states.iter().enumerate() {
+            log_emissions_into(*a, frames, params, column.iter_mut());
+            for (row, &c) in sub_rows.chunks_exact_mut(k).zip(column.iter()) {
+                row[j] = c;
+            }
+        }
     }
 }
 
@@ -581,11 +592,18 @@ fn alias_masks(
         ($($n:literal)*) => {
             match k {
                 $($n => {
-                    for row in rows.as_chunks::<$n>().0 {
-                        let (m, r, f) = alias_row(row, stops);
-                        out.push(m);
-                        rejected.push(r);
-                        fallback.push(f);
+                    // A sub-block's rows at a time into arrays, appended
+                    // in one go (no capacity check per row).
+                    const AT_ONCE: usize = SUB_BLOCK_FRAMES;
+                    let (mut ms, mut rs, mut fs) = ([0u32; AT_ONCE], [0u32; AT_ONCE], [0u8; AT_ONCE]);
+                    for chunk in rows.as_chunks::<$n>().0.chunks(AT_ONCE) {
+                        for (i, row) in chunk.iter().enumerate() {
+                            (ms[i], rs[i], fs[i]) = alias_row(row, stops);
+                        }
+                        let len = chunk.len();
+                        out.extend_from_slice(&ms[..len]);
+                        rejected.extend_from_slice(&rs[..len]);
+                        fallback.extend_from_slice(&fs[..len]);
                     }
                     return;
                 })*
@@ -613,20 +631,22 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     // NaN never wins either comparison, as it never wins `f64::max`, and
     // the sign of a zero best does not matter below (only `best - c` with
     // c > 0 is read).
-    let (mut best_assoc, mut best_j) = (f64::NEG_INFINITY, NO_FALLBACK);
-    for (j, &x) in assoc.iter().enumerate() {
-        if x > best_assoc {
-            best_assoc = x;
-            best_j = j.min(usize::from(NO_FALLBACK)) as u8;
+    // The value here, its index only where the fallback reads it.
+    let best_assoc = assoc
+        .iter()
+        .fold(f64::NEG_INFINITY, |b, &x| if x > b { x } else { b });
+    // The first entry equal to the best is the one the strict `>` scan
+    // keeps (none when nothing beat −∞).
+    let best_j = || {
+        if best_assoc == f64::NEG_INFINITY {
+            return NO_FALLBACK;
         }
-    }
+        let j = assoc.iter().position(|&x| x == best_assoc).unwrap_or(0);
+        j.min(usize::from(NO_FALLBACK)) as u8
+    };
     let best = if best_assoc > idle { best_assoc } else { idle };
     let (alias, reject) = (best - ALIAS_NATS, best - REJECT_NATS);
-    let (mut m, mut r) = (0u32, 0u32);
-    for (j, &x) in assoc.iter().enumerate().take(32) {
-        m |= u32::from(x >= alias) << j;
-        r |= u32::from(x < reject) << j;
-    }
+    let (m, mut r) = masks_of(assoc, alias, reject);
     // Idle (no statement) is rejected where an association explains
     // the frame clearly better than the idle state does, and where the
     // resource moves (a stop state rejected) with an association close
@@ -636,7 +656,7 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     let moving = r & stops != 0;
     let f = if moving && best_assoc >= idle - FALLBACK_NATS {
         r |= idle_bit;
-        best_j
+        best_j()
     } else {
         NO_FALLBACK
     };
@@ -644,6 +664,39 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
         r |= idle_bit;
     }
     (m, r, f)
+}
+
+/// The bits `j < 32` of the entries of `assoc` at least `alias` and of
+/// those below `reject` (false for a NaN either way).
+#[inline(always)]
+fn masks_of(assoc: &[f64], alias: f64, reject: f64) -> (u32, u32) {
+    let (mut m, mut r) = (0u32, 0u32);
+    let mut j = 0;
+    // Two entries per SSE2 compare (the same ordered comparisons).
+    #[cfg(target_arch = "x86_64")]
+    let assoc = {
+        use std::arch::x86_64::{
+            _mm_cmpge_pd, _mm_cmplt_pd, _mm_movemask_pd, _mm_set1_pd, _mm_set_pd,
+        };
+        // SAFETY: SSE2 is part of the x86_64 baseline, so these
+        // register-only intrinsics are always available.
+        unsafe {
+            let (a, b) = (_mm_set1_pd(alias), _mm_set1_pd(reject));
+            for &[x0, x1] in assoc.as_chunks::<2>().0.iter().take(16) {
+                let x = _mm_set_pd(x1, x0);
+                m |= (_mm_movemask_pd(_mm_cmpge_pd(x, a)) as u32) << j;
+                r |= (_mm_movemask_pd(_mm_cmplt_pd(x, b)) as u32) << j;
+                j += 2;
+            }
+        }
+        &assoc[j.min(assoc.len())..]
+    };
+    for &x in assoc.iter().take(32usize.saturating_sub(j)) {
+        m |= u32::from(x >= alias) << j;
+        r |= u32::from(x < reject) << j;
+        j += 1;
+    }
+    (m, r)
 }
 
 /// The `[start, end)` frame ranges of the segments of `path` shorter than
