@@ -323,19 +323,9 @@ pub fn default_setup(
     })
 }
 
-/// The realistic person of `seed` executing `truth` for `visitor` (set-up:
-/// `setup`, or [`default_setup`]); the run before motion capture.
-pub fn realistic_run<V: VisitorMotion + ?Sized>(
-    truth: &Program,
-    world: &WorldConfig,
-    visitor: &mut V,
-    setup: Option<&DemonstratorSetup>,
-    seed: u64,
-) -> Result<PersonRun, ScenarioError> {
-    person_run(Population::Typical, truth, world, visitor, setup, seed)
-}
-
-/// [`realistic_run`] for a person of `population`.
+/// A person of `population` drawn from `seed` executing `truth` for
+/// `visitor` (set-up: `setup`, or [`default_setup`]); the run before motion
+/// capture.
 pub fn person_run<V: VisitorMotion + ?Sized>(
     population: Population,
     truth: &Program,

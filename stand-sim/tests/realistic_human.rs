@@ -23,7 +23,15 @@ fn program(text: &str) -> Program {
 fn run(text: &str, behavior: Behavior, seed: u64, setup: Option<&DemonstratorSetup>) -> PersonRun {
     let world = WorldConfig::default();
     let mut visitor = Pedestrian::sampled(behavior, &world, seed).expect("visitor");
-    scenario::realistic_run(&program(text), &world, &mut visitor, setup, seed).expect("run")
+    scenario::person_run(
+        Population::Typical,
+        &program(text),
+        &world,
+        &mut visitor,
+        setup,
+        seed,
+    )
+    .expect("run")
 }
 
 fn scripts_dir() -> std::path::PathBuf {
