@@ -398,6 +398,12 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
                 }
             }
         }
+        // A still arm's aliases settle (see `SegmentParams::arm_alias_run_s`).
+        let settled = if drives(ra, Primitive::ArmFreeze) {
+            segment::settled_aliases(&ra.path, &ra.masks, &p.starts, p.dt, params.arm_alias_run_s)
+        } else {
+            Vec::new()
+        };
         let ev = Evidence {
             path: &ra.path,
             masks: &ra.masks,
@@ -407,6 +413,7 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             others: &others,
             k: ra.states.len(),
             starts: &p.starts,
+            settled: &settled,
         };
         segment::segment_with(&ev, &p.d, p.dt, &params, &shared)
     });

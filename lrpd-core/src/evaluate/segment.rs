@@ -107,6 +107,15 @@ pub struct SegmentParams {
     pub delay_prior_s: f64,
     /// The prior's weight, seconds of cost per s² of lag difference.
     pub delay_prior_weight: f64,
+    /// For the arm: seconds after which an alias that has explained every
+    /// frame of the decoded run costs no more than the decoded state
+    /// ([`settled_aliases`]). A still arm is frozen and, aimed at a
+    /// target, still pointing: while a visitor takes 10–15 s to leave,
+    /// the decoder's persistence, one decision, would otherwise count as
+    /// seconds of evidence. For the body and the head, persistence through
+    /// a long aliased stretch is the evidence wanted (a walk's arrival at
+    /// the target it went to, a target the gaze stayed on).
+    pub arm_alias_run_s: f64,
 }
 
 impl Default for SegmentParams {
@@ -138,6 +147,7 @@ impl Default for SegmentParams {
             delay_step_s: 0.05,
             delay_prior_s: 0.5,
             delay_prior_weight: 2.0,
+            arm_alias_run_s: 5.0,
         }
     }
 }
@@ -166,6 +176,66 @@ pub struct Evidence<'a> {
     /// The first frame of each pooled recording after the first (ascending;
     /// empty for one recording): the delay never reaches across them.
     pub starts: &'a [usize],
+    /// Per frame, the aliases settled in the decoded run
+    /// ([`settled_aliases`]): they cost what the decoded state costs
+    /// (empty: none).
+    pub settled: &'a [u32],
+}
+
+/// Per frame, the states (bit `s`) that have been aliases of the decoded
+/// state (within [`ALIAS_NATS`] of the best) on every frame of its run
+/// for more than `alias_run_s` seconds. The decoder keeps a state through
+/// such a stretch by persistence, one decision not to switch, not by
+/// evidence that grows with the stretch's length: the alias pays
+/// `alias_cost` for `alias_run_s` (about one switch's price) and then
+/// explains the frames as well as the decoded state does. A frozen arm
+/// left aimed at a target is pointing's alias for as long as the visitor
+/// takes to leave; without the cap those seconds would outweigh any
+/// segment's price and write islands of the decoded label.
+pub fn settled_aliases(
+    path: &[usize],
+    masks: &[u32],
+    starts: &[usize],
+    dt: f64,
+    alias_run_s: f64,
+) -> Vec<u32> {
+    if !(alias_run_s.is_finite() && dt > 0.0) || masks.len() != path.len() {
+        return Vec::new();
+    }
+    let need = (alias_run_s / dt).round().max(1.0) as u32;
+    let mut age = [0u32; 32];
+    // The states whose age is not 0 (only those are touched per frame).
+    let mut live = 0u32;
+    let mut out = Vec::with_capacity(path.len());
+    let mut next_start = starts.iter().copied().peekable();
+    for (t, (&s, &mask)) in path.iter().zip(masks).enumerate() {
+        let new_recording = next_start.peek() == Some(&t);
+        if new_recording {
+            next_start.next();
+        }
+        let aliases = mask & !(1u32.checked_shl(s as u32).unwrap_or(0));
+        // A new decoded run (or recording) starts every age over, and a
+        // state that is no longer an alias loses its own.
+        let restart = t == 0 || path[t - 1] != s || new_recording;
+        let mut stale = if restart { live } else { live & !aliases };
+        while stale != 0 {
+            age[stale.trailing_zeros() as usize] = 0;
+            stale &= stale - 1;
+        }
+        live = aliases;
+        let mut settled = 0u32;
+        let mut bits = aliases;
+        while bits != 0 {
+            let j = bits.trailing_zeros() as usize;
+            age[j] = age[j].saturating_add(1);
+            if age[j] > need {
+                settled |= 1 << j;
+            }
+            bits &= bits - 1;
+        }
+        out.push(settled);
+    }
+    out
 }
 
 /// The result for one resource.
@@ -254,6 +324,7 @@ struct Strided {
     rejected: Vec<u32>,
     fallback: Vec<u8>,
     others: Vec<u8>,
+    settled: Vec<u32>,
 }
 
 impl Strided {
@@ -271,6 +342,7 @@ impl Strided {
             rejected: gather(ev.rejected, n, stride),
             fallback: gather(ev.fallback, n, stride),
             others: gather(ev.others, n, stride),
+            settled: gather(ev.settled, n, stride),
         }
     }
 
@@ -282,6 +354,7 @@ impl Strided {
             rejected: &self.rejected,
             fallback: &self.fallback,
             others: &self.others,
+            settled: &self.settled,
             ..*ev
         }
     }
@@ -352,8 +425,17 @@ fn frame_terms(ev: &Evidence<'_>, t: usize, penalised: &[u64], mut apply: impl F
     }
     let mut mask =
         ev.masks.get(t).copied().unwrap_or(0) & !(1u32.checked_shl(s as u32).unwrap_or(0));
+    let settled = ev.settled.get(t).copied().unwrap_or(0);
     while mask != 0 {
-        apply(mask.trailing_zeros() as usize, term::ALIAS);
+        let j = mask.trailing_zeros() as usize;
+        apply(
+            j,
+            if settled & (1 << j) != 0 {
+                term::DECODED
+            } else {
+                term::ALIAS
+            },
+        );
         mask &= mask - 1;
     }
     let mut rejected = ev.rejected.get(t).copied().unwrap_or(0);
@@ -1075,6 +1157,7 @@ mod tests {
             others: &[],
             k,
             starts: &[],
+            settled: &[],
         }
     }
 
@@ -1120,6 +1203,7 @@ mod tests {
                 others: &others,
                 k,
                 starts: &[1000],
+                settled: &[],
             };
             let p = SegmentParams::default();
             let (dt, stride) = (0.01, 7);
@@ -1175,6 +1259,63 @@ mod tests {
         let d: Vec<f64> = (0..600).map(|i| 6.0 - i as f64 * 0.01).collect();
         let path = d.iter().map(|&x| label(x)).collect();
         (d, path)
+    }
+
+    #[test]
+    fn an_alias_settles_after_its_run_length_in_one_decoded_run() {
+        // 10 s decoded 0 with 1 aliased throughout, then 1 s decoded 1,
+        // then a new recording at frame 1100 decoded 0 with the alias.
+        let path: Vec<usize> = (0..1600)
+            .map(|t| if (1000..1100).contains(&t) { 1 } else { 0 })
+            .collect();
+        let masks = vec![0b11u32; path.len()];
+        let settled = settled_aliases(&path, &masks, &[1100], 0.01, 5.0);
+        let bit = |t: usize| settled[t] & 0b10 != 0;
+        assert!(!bit(0) && !bit(499) && bit(500) && bit(999));
+        // The decoded state is never its own alias; a new run and a new
+        // recording start over.
+        assert!((1000..1100).all(|t| settled[t] & 0b01 == 0 && !bit(t)));
+        assert!(!bit(1100) && !bit(1600 - 1));
+        assert!(settled_aliases(&path, &masks, &[], 0.01, f64::INFINITY).is_empty());
+    }
+
+    #[test]
+    fn a_still_arm_leaving_pointing_writes_no_island() {
+        // An approach: d 6 → 3 in 10 s decoded 1 (a frozen arm); then a
+        // visitor who leaves, d 3 → 8 in 15 s, decoded 0 (pointing, held by
+        // persistence) with 1 aliased on every frame (the arm froze aimed).
+        let approach = 1000;
+        let mut d: Vec<f64> = (0..approach).map(|i| 6.0 - 0.003 * i as f64).collect();
+        d.extend((0..1500).map(|i| 3.0 + 5.0 * i as f64 / 1500.0));
+        let path: Vec<usize> = (0..d.len()).map(|t| usize::from(t < approach)).collect();
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s == 0 { 0b11 } else { 0b10 })
+            .collect();
+        let starts = [approach];
+        let p = no_delay();
+        let segment_as = |settled: &[u32]| {
+            let ev = Evidence {
+                starts: &starts,
+                settled,
+                ..evidence(&path, &masks, 2)
+            };
+            segment(&ev, &d, 0.01, &p)
+        };
+        // Every aliased second costs: the leaving visitor's far range,
+        // which the approach never reached, is an island of pointing.
+        let plain = segment_as(&[]);
+        assert!(
+            plain.domains[0].as_ref().is_some_and(|x| x.contains(7.0)),
+            "{plain:?}"
+        );
+        // Settled after 5 s, the persistence no longer outweighs a segment.
+        let settled = settled_aliases(&path, &masks, &starts, 0.01, p.arm_alias_run_s);
+        let capped = segment_as(&settled);
+        assert!(capped.domains[0].is_none(), "{capped:?}");
+        assert!(capped.domains[1]
+            .as_ref()
+            .is_some_and(|x| x.contains(7.0) && x.contains(4.0)));
     }
 
     #[test]
