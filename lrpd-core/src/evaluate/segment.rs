@@ -19,7 +19,9 @@
 //!
 //! with `mismatch` 0 where the decoded state is the label, `alias_cost`
 //! where the label's association explains the frame within
-//! [`ALIAS_NATS`] of the best one (the emission mask of detection), 1
+//! [`ALIAS_NATS`] of the best one (the emission mask of detection; for the
+//! arm, 0 once it has done so for the whole decoded run for more than
+//! [`SegmentParams::arm_alias_run_s`], see [`settled_aliases`]), 1
 //! otherwise, and `1 + reject_cost` where the frame rejects the label
 //! outright (its emission more than
 //! [`REJECT_NATS`](crate::activation::REJECT_NATS) below the best; idle
@@ -126,7 +128,8 @@ impl Default for SegmentParams {
     /// stays where its decoded motion switched; 0.5 for the body's turn
     /// against the head's targets, which the trunk follows), rejected
     /// labels 2 more, 1 s per bin at most,
-    /// 0.2 m edges; delays 0–0.8 s by 0.05 s around a 0.5 s prior weighted
+    /// 0.2 m edges; the arm's aliases settled after 5 s; delays 0–0.8 s by
+    /// 0.05 s around a 0.5 s prior weighted
     /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
     /// plus the tenth of a second or so a smooth movement takes to show
     /// (on the robustness grid's realistic people 0.5 s places the
