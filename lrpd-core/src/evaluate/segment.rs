@@ -21,7 +21,7 @@
 //! where the label's association explains the frame within
 //! [`ALIAS_NATS`] of the best one (the emission mask of detection; for the
 //! arm, 0 once it has done so for the whole decoded run for more than
-//! [`SegmentParams::arm_alias_run_s`], see [`settled_aliases`]), 1
+//! [`SegmentParams::arm_alias_run_s`], see `settled_aliases`), 1
 //! otherwise, and `1 + reject_cost` where the frame rejects the label
 //! outright (its emission more than
 //! [`REJECT_NATS`](crate::activation::REJECT_NATS) below the best; idle
@@ -111,7 +111,7 @@ pub struct SegmentParams {
     pub delay_prior_weight: f64,
     /// For the arm: seconds after which an alias that has explained every
     /// frame of the decoded run costs no more than the decoded state
-    /// ([`settled_aliases`]). A still arm is frozen and, aimed at a
+    /// (`settled_aliases`). A still arm is frozen and, aimed at a
     /// target, still pointing: while a visitor takes 10–15 s to leave,
     /// the decoder's persistence, one decision, would otherwise count as
     /// seconds of evidence. For the body and the head, persistence through
@@ -180,7 +180,7 @@ pub struct Evidence<'a> {
     /// empty for one recording): the delay never reaches across them.
     pub starts: &'a [usize],
     /// Per frame, the aliases settled in the decoded run
-    /// ([`settled_aliases`]): they cost what the decoded state costs
+    /// (`settled_aliases`): they cost what the decoded state costs
     /// (empty: none).
     pub settled: &'a [u32],
 }
