@@ -380,24 +380,25 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     let segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
         let ra = &p.acts[r];
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
-        let mut others = vec![0u8; n];
         // The body's turn follows the gaze: people turn the head onto a
         // new target first and the trunk after it, so for the body's
         // rotation the head's target is the branch (and weighs more);
         // every other resource is consistent with all the others.
         let follows_gaze = gaze.filter(|&g| g != r && drives(ra, Primitive::TurnToward));
         let mut params = *params;
-        if let Some(g) = follows_gaze {
+        let others = if let Some(g) = follows_gaze {
             // Whichever of its candidates the head looks at.
             params.branch_cost = params.gaze_cost;
-            others = candidate_targets(&p.acts[g]);
+            candidate_targets(&p.acts[g])
         } else {
+            let mut others = vec![0u8; n];
             for (_, c) in clear.iter().enumerate().filter(|(o, _)| *o != r) {
                 for (x, y) in others.iter_mut().zip(c) {
                     *x |= y;
                 }
             }
-        }
+            others
+        };
         // A still arm's aliases settle (see `SegmentParams::arm_alias_run_s`).
         let settled = if drives(ra, Primitive::ArmFreeze) {
             segment::settled_aliases(&ra.path, &ra.masks, &p.starts, p.dt, params.arm_alias_run_s)

@@ -304,22 +304,30 @@ pub fn default_setup(
     world: &WorldConfig,
     seed: u64,
 ) -> Result<DemonstratorSetup, ScenarioError> {
-    world.validate()?;
-    let beside = DemonstratorSetup::beside_stand(world);
-    Ok(match kind.population() {
-        None => beside,
-        Some(population) => {
-            let start = match first_walk(truth)? {
-                Some(Target::Stand | Target::Intercept) => {
-                    DemonstratorSetup::from_entrance(world).start
-                }
-                _ => beside.start,
-            };
-            DemonstratorSetup {
-                start,
-                pace: PersonTraits::draw_from(seed, population).peak_speed,
-            }
+    match kind.population() {
+        None => {
+            world.validate()?;
+            Ok(DemonstratorSetup::beside_stand(world))
         }
+        Some(population) => person_setup(population, truth, world, seed),
+    }
+}
+
+/// [`default_setup`] of a person of `population`.
+fn person_setup(
+    population: Population,
+    truth: &Program,
+    world: &WorldConfig,
+    seed: u64,
+) -> Result<DemonstratorSetup, ScenarioError> {
+    world.validate()?;
+    let start = match first_walk(truth)? {
+        Some(Target::Stand | Target::Intercept) => DemonstratorSetup::from_entrance(world).start,
+        _ => DemonstratorSetup::beside_stand(world).start,
+    };
+    Ok(DemonstratorSetup {
+        start,
+        pace: PersonTraits::draw_from(seed, population).peak_speed,
     })
 }
 
@@ -334,13 +342,9 @@ pub fn person_run<V: VisitorMotion + ?Sized>(
     setup: Option<&DemonstratorSetup>,
     seed: u64,
 ) -> Result<PersonRun, ScenarioError> {
-    let kind = match population {
-        Population::Typical => HumanKind::Realistic,
-        Population::Wide => HumanKind::Wide,
-    };
     let setup = match setup {
         Some(s) => *s,
-        None => default_setup(kind, truth, world, seed)?,
+        None => person_setup(population, truth, world, seed)?,
     };
     // The same checks as the ideal demonstrator's (pace, pose inside).
     setup.agent(world, seed)?;

@@ -133,18 +133,15 @@ impl PersonTraits {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(TRAIT_STREAM);
         let rng = std::cell::RefCell::new(rng);
-        // A trait in its (population's) range; a fair coin.
-        let u = |lo: f64, hi: f64| {
+        // A trait in its (population's) range, at most `cap`; a fair coin.
+        let capped = |lo: f64, hi: f64, cap: f64| {
             let (lo, hi) = population.range(lo, hi);
-            rng.borrow_mut().gen_range(lo..=hi)
+            rng.borrow_mut().gen_range(lo..=hi.min(cap))
         };
+        let u = |lo: f64, hi: f64| capped(lo, hi, f64::INFINITY);
         let coin = || rng.borrow_mut().gen_range(0.0..=1.0) < 0.5;
         // A walker's pace stops at the walking body's top speed.
         let top = crate::body::BodyParams::human().max_speed;
-        let pace = |lo: f64, hi: f64| {
-            let (lo, hi) = population.range(lo, hi);
-            rng.borrow_mut().gen_range(lo..=hi.min(top))
-        };
         let deg = |d: f64| d.to_radians();
         let head = u(0.18, 0.26);
         let rotation = head + u(0.02, 0.10);
@@ -169,7 +166,7 @@ impl PersonTraits {
             d_error_tau: u(3.0, 8.0),
             reaction_median: [rotation, translation, head, arm],
             reaction_spread: u(0.2, 0.3),
-            peak_speed: pace(0.6, 1.3),
+            peak_speed: capped(0.6, 1.3, top),
             accel: u(0.5, 1.0),
             brake: u(0.4, 0.8),
             side_factor: u(0.5, 0.7),
