@@ -3,8 +3,10 @@
 //! developer tool for reading why a learned script's behavior differs).
 //!
 //! ```text
-//! cargo run --release -p stand-sim --example compare -- TRUTH.pf LEARNED.pf [approach|pass-by|return] [SEED]
+//! cargo run --release -p stand-sim --example compare -- TRUTH.pf LEARNED.pf [approach|pass-by|return|track:N] [SEED]
 //! ```
+//!
+//! `track:N`: the harness's N-th bundled ETH/UCY pedestrian (from 0).
 
 use playful::Library;
 use stand_sim::fidelity::Scenario;
@@ -13,21 +15,31 @@ use stand_sim::ScriptPolicy;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: compare TRUTH.pf LEARNED.pf [approach|pass-by|return] [SEED]";
+    let usage = "usage: compare TRUTH.pf LEARNED.pf [approach|pass-by|return|track:N] [SEED]";
     let load = |i: usize| -> Result<playful::Program, Box<dyn std::error::Error>> {
         let path = args.get(i).ok_or(usage)?;
         let text = std::fs::read_to_string(path)?;
         Ok(playful::compile_str(path, &text, &Library::pepper())?)
     };
     let (truth, learned) = (load(0)?, load(1)?);
-    let behavior = match args.get(2).map(String::as_str).unwrap_or("approach") {
-        "approach" => Behavior::Approach,
-        "pass-by" => Behavior::PassBy,
-        "return" => Behavior::Return,
-        _ => return Err(usage.into()),
+    let scenario = match args.get(2).map(String::as_str).unwrap_or("approach") {
+        "approach" => Scenario::Scripted(Behavior::Approach),
+        "pass-by" => Scenario::Scripted(Behavior::PassBy),
+        "return" => Scenario::Scripted(Behavior::Return),
+        other => {
+            let n: usize = other
+                .strip_prefix("track:")
+                .and_then(|n| n.parse().ok())
+                .ok_or(usage)?;
+            let (name, track) = stand_sim::eth_ucy::bundled_tracks(n + 1)?
+                .into_iter()
+                .nth(n)
+                .ok_or("no such bundled track")?;
+            println!("track {name}");
+            Scenario::track(name, track, &stand_sim::WorldConfig::default())
+        }
     };
     let seed: u64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(1);
-    let scenario = Scenario::Scripted(behavior);
     let a = scenario.run(&mut ScriptPolicy::new(truth)?, seed)?;
     let b = scenario.run(&mut ScriptPolicy::new(learned)?, seed)?;
     let stand = a.world.stand();

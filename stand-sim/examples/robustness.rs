@@ -7,8 +7,12 @@
 //! ```text
 //! cargo run --release -p stand-sim --example robustness -- \
 //!     [--human realistic|ideal|wide|both] [--seeds N] [--tracks N] [--threads N] \
-//!     [--script NAME]... [--out FILE.json] [--cases] [--pool]
+//!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool]
 //! ```
+//!
+//! `--unseen N`: instead of the project's scripts, the held-out unseen
+//! truth scripts 1..=N (random stand strategies,
+//! [`stand_sim::harness::unseen_truth`]; `--cases` prints each truth too).
 //!
 //! `--pool`: each case learns from three pooled demonstrations by the same
 //! person (seed), with an approaching, a passing-by and a returning visitor
@@ -52,6 +56,7 @@ struct Args {
     out: PathBuf,
     cases: bool,
     pool: bool,
+    unseen: u64,
 }
 
 fn args() -> Result<Args, String> {
@@ -64,6 +69,7 @@ fn args() -> Result<Args, String> {
         out: PathBuf::from("lrpd-out/robustness.json"),
         cases: false,
         pool: false,
+        unseen: 0,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -85,6 +91,7 @@ fn args() -> Result<Args, String> {
             "--out" => a.out = PathBuf::from(value()?),
             "--cases" => a.cases = true,
             "--pool" => a.pool = true,
+            "--unseen" => a.unseen = value()?.parse().map_err(|e| format!("--unseen: {e}"))?,
             other => return Err(format!("unknown argument {other}")),
         }
     }
@@ -130,11 +137,19 @@ fn main() {
 
 fn run() -> Result<(), Box<dyn Error>> {
     let args = args()?;
-    let scripts = args
-        .scripts
-        .iter()
-        .map(|s| load(s))
-        .collect::<Result<Vec<_>, String>>()?;
+    let scripts = if args.unseen > 0 {
+        (1..=args.unseen)
+            .map(|i| {
+                let name = format!("unseen{i}");
+                Truth::compile(&name, &harness::unseen_truth(i), &Library::pepper())
+            })
+            .collect::<Result<Vec<_>, String>>()?
+    } else {
+        args.scripts
+            .iter()
+            .map(|s| load(s))
+            .collect::<Result<Vec<_>, String>>()?
+    };
     let runs = harness::default_runs(args.tracks)?;
     let learn = |demos: &[Demonstration]| {
         lrpd_core::learn_pooled(demos, &Library::pepper(), &Default::default())
@@ -180,6 +195,9 @@ fn run() -> Result<(), Box<dyn Error>> {
         let rows: Vec<Summary> = harness::summaries(&grid, &cases);
         if args.cases {
             for c in &cases {
+                if let Some(i) = c.script.strip_prefix("unseen").and_then(|i| i.parse().ok()) {
+                    println!("--- truth {}:\n{}", c.script, harness::unseen_truth(i));
+                }
                 println!(
                     "--- {} seed {} ({}): reproduced {}/{}, worst open loop {:.2}{}\n{}",
                     c.script,

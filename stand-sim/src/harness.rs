@@ -22,8 +22,15 @@
 //! boundary error, the mean worst-resource open-loop agreement and the share
 //! of cases no longer than the truth; the total pools every case.
 //!
+//! Beside the project's truth scripts, [`unseen_truth`] draws held-out
+//! ones: random stand strategies the learner was not developed on.
+//!
 //! The cases run on [`Grid::threads`] threads; every case is seeded, so the
 //! figures do not depend on the thread count.
+
+mod unseen;
+
+pub use unseen::{unseen_truth, MIN_BAND_M, SWITCH_RANGE_M};
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
