@@ -10,8 +10,8 @@
 //!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool]
 //! ```
 //!
-//! `--unseen N`: instead of the project's scripts, the held-out unseen
-//! truth scripts 1..=N (random stand strategies,
+//! `--unseen N` (or `--unseen A-B`): instead of the project's scripts, the
+//! held-out unseen truth scripts 1..=N (or A..=B; random stand strategies,
 //! [`stand_sim::harness::unseen_truth`]; `--cases` prints each truth too).
 //!
 //! `--pool`: each case learns from three pooled demonstrations by the same
@@ -56,7 +56,7 @@ struct Args {
     out: PathBuf,
     cases: bool,
     pool: bool,
-    unseen: u64,
+    unseen: std::ops::RangeInclusive<u64>,
 }
 
 fn args() -> Result<Args, String> {
@@ -69,7 +69,7 @@ fn args() -> Result<Args, String> {
         out: PathBuf::from("lrpd-out/robustness.json"),
         cases: false,
         pool: false,
-        unseen: 0,
+        unseen: 1..=0,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -91,7 +91,14 @@ fn args() -> Result<Args, String> {
             "--out" => a.out = PathBuf::from(value()?),
             "--cases" => a.cases = true,
             "--pool" => a.pool = true,
-            "--unseen" => a.unseen = value()?.parse().map_err(|e| format!("--unseen: {e}"))?,
+            "--unseen" => {
+                let v = value()?;
+                let num = |s: &str| s.parse::<u64>().map_err(|e| format!("--unseen {v}: {e}"));
+                a.unseen = match v.split_once('-') {
+                    Some((lo, hi)) => num(lo)?..=num(hi)?,
+                    None => 1..=num(&v)?,
+                };
+            }
             other => return Err(format!("unknown argument {other}")),
         }
     }
@@ -137,8 +144,9 @@ fn main() {
 
 fn run() -> Result<(), Box<dyn Error>> {
     let args = args()?;
-    let scripts = if args.unseen > 0 {
-        (1..=args.unseen)
+    let scripts = if !args.unseen.is_empty() {
+        args.unseen
+            .clone()
             .map(|i| {
                 let name = format!("unseen{i}");
                 Truth::compile(&name, &harness::unseen_truth(i), &Library::pepper())
