@@ -357,6 +357,27 @@ fn frame_targets(ra: &ResourceActivations, pick: impl Fn(u8, u8) -> u8) -> Vec<u
         .collect()
 }
 
+/// A resource's parts of its [`Evidence`] beside its activations: its
+/// states' target bits, the other resources' targets per frame, its
+/// settled aliases, and the constants it is segmented with.
+type Parts = (Vec<u8>, Vec<u8>, Vec<u32>, SegmentParams);
+
+/// The segmentation's evidence of one resource.
+fn evidence<'a>(ra: &'a ResourceActivations, part: &'a Parts, starts: &'a [usize]) -> Evidence<'a> {
+    let (bits, others, settled, _) = part;
+    Evidence {
+        path: &ra.path,
+        masks: &ra.masks,
+        rejected: &ra.rejected,
+        fallback: &ra.fallback,
+        target_bits: bits,
+        others,
+        k: ra.states.len(),
+        starts,
+        settled,
+    }
+}
+
 /// Recordings of at least this many frames (pooled) are segmented on two
 /// threads when there are two cores.
 const PARALLEL_SEGMENTS_FROM: usize = 16_384;
@@ -377,7 +398,10 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
     // The resources are segmented independently: side by side on two
     // cores for a long recording, the results in resource order.
     let parallel = n >= PARALLEL_SEGMENTS_FROM && crate::parallel::two_cores();
-    let segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
+    // A resource's evidence for the segmentation: its states' target
+    // bits, the other resources' targets per frame, its settled aliases
+    // and its constants.
+    let parts = |r: usize| -> Parts {
         let ra = &p.acts[r];
         let bits: Vec<u8> = (0..ra.states.len()).map(|s| target_bit(ra, s)).collect();
         // The body's turn follows the gaze: people turn the head onto a
@@ -405,19 +429,52 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         } else {
             Vec::new()
         };
-        let ev = Evidence {
-            path: &ra.path,
-            masks: &ra.masks,
-            rejected: &ra.rejected,
-            fallback: &ra.fallback,
-            target_bits: &bits,
-            others: &others,
-            k: ra.states.len(),
-            starts: &p.starts,
-            settled: &settled,
-        };
-        segment::segment_with(&ev, &p.d, p.dt, &params, &shared)
+        (bits, others, settled, params)
+    };
+    let mut segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
+        let part = parts(r);
+        segment::segment_with(
+            &evidence(&p.acts[r], &part, &p.starts),
+            &p.d,
+            p.dt,
+            &part.3,
+            &shared,
+        )
     });
+    // The body's turn takes the gaze's labelling where that explains it
+    // as well as its own (`segment::follow`).
+    if let Some(g) = gaze {
+        for r in (0..p.acts.len()).filter(|&r| r != g && drives(&p.acts[r], Primitive::TurnToward))
+        {
+            let (head, turn) = (&p.acts[g], &p.acts[r]);
+            let turn_toward = |bit: u8| {
+                (0..turn.states.len()).find(|&s| {
+                    turn.states[s].1.primitive == Primitive::TurnToward
+                        && target_bit(turn, s) == bit
+                })
+            };
+            let mapped: Option<Vec<usize>> = segmented[g]
+                .labelling
+                .iter()
+                .map(|&l| {
+                    if l >= head.states.len() {
+                        Some(turn.states.len())
+                    } else {
+                        turn_toward(target_bit(head, l)).filter(|_| target_bit(head, l) != 0)
+                    }
+                })
+                .collect();
+            if let Some(mapped) = mapped {
+                let part = parts(r);
+                let ev = evidence(&p.acts[r], &part, &p.starts);
+                if let Some(seg) =
+                    segment::follow(&segmented[r], &ev, &p.d, p.dt, &part.3, &shared, &mapped)
+                {
+                    segmented[r] = seg;
+                }
+            }
+        }
+    }
     for seg in segmented {
         delays.push(seg.delay_s);
         domains.push(seg.domains);

@@ -252,6 +252,11 @@ pub struct Segmentation {
     pub cost: f64,
     /// Segments the demonstration cannot tell from another association.
     pub ambiguities: Vec<Ambiguity>,
+    /// The label of every bin (`k` is idle), from the low end of `d`.
+    pub(crate) labelling: Vec<usize>,
+    /// Per bin and label (`bins × (k + 1)`), the mismatch of labelling
+    /// the bin so, at the chosen delay (seconds).
+    pub(crate) bin_cost: Vec<f64>,
 }
 
 /// Share of a segment's frames on which another association must explain
@@ -984,6 +989,8 @@ fn segment_shared(
             domains: vec![None; ev.k],
             cost: 0.0,
             ambiguities: Vec::new(),
+            labelling: Vec::new(),
+            bin_cost: Vec::new(),
         };
     }
     let bin = p.bin.max(1e-4);
@@ -1049,7 +1056,30 @@ fn segment_shared(
     };
     let cost = bin_costs(ev, d, binning, dt, p);
     let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
-    let mut domains: Vec<Option<Domain>> = vec![None; ev.k];
+    let domains = domains_of(&labelling, ev.k, shared.range, bin, p);
+    let ambiguities = ambiguities(ev, d, binning, dt, &labelling);
+    Segmentation {
+        delay_s,
+        domains,
+        cost: total,
+        ambiguities,
+        labelling,
+        bin_cost: cost,
+    }
+}
+
+/// The domain of every association state in a labelling of bins of `bin`
+/// over `range` (interval ends within `edge_margin` of the range's ends
+/// left open).
+fn domains_of(
+    labelling: &[usize],
+    k: usize,
+    (lo, hi): (f64, f64),
+    bin: f64,
+    p: &SegmentParams,
+) -> Vec<Option<Domain>> {
+    let bins = labelling.len();
+    let mut domains: Vec<Option<Domain>> = vec![None; k];
     let mut b = 0;
     while b < bins {
         let l = labelling[b];
@@ -1057,7 +1087,7 @@ fn segment_shared(
         while b < bins && labelling[b] == l {
             b += 1;
         }
-        if l >= ev.k {
+        if l >= k {
             continue;
         }
         let a = lo + start as f64 * bin;
@@ -1077,13 +1107,60 @@ fn segment_shared(
             .intervals
             .push((a, z));
     }
-    let ambiguities = ambiguities(ev, d, binning, dt, &labelling);
-    Segmentation {
-        delay_s,
-        domains,
-        cost: total,
-        ambiguities,
+    domains
+}
+
+/// The body's turn described by the gaze's labelling instead of its own:
+/// `mapped` gives every bin the turn's state toward the target the head
+/// looks at there (idle where the head is). Shared with the gaze, the
+/// turn's statements and switches are the branch's, so they cost nothing
+/// more; it is taken when its frames' mismatch alone is no more than the
+/// turn's own full criterion (mismatch, switches and statements). A
+/// person turns the trunk after the head onto the same target, and a turn
+/// that the demonstration cannot tell from the gaze's is written as one
+/// branch with it, not as a second set of intervals a few centimetres off.
+pub(crate) fn follow(
+    own: &Segmentation,
+    ev: &Evidence<'_>,
+    d: &[f64],
+    dt: f64,
+    p: &SegmentParams,
+    shared: &SharedBins<'_>,
+    mapped: &[usize],
+) -> Option<Segmentation> {
+    let labels = ev.k + 1;
+    let bins = own.labelling.len();
+    if bins == 0 || mapped.len() != bins || own.bin_cost.len() != bins * labels {
+        return None;
     }
+    if mapped == own.labelling.as_slice() {
+        return None;
+    }
+    let mismatch: f64 = mapped
+        .iter()
+        .enumerate()
+        .map(|(b, &l)| own.bin_cost[b * labels + l.min(labels - 1)])
+        .sum();
+    if !(mismatch <= own.cost) {
+        return None;
+    }
+    let bin = p.bin.max(1e-4);
+    let binning = Binning {
+        shift: (own.delay_s / dt).round() as usize,
+        stride: ((0.05 / dt).round() as usize).max(1),
+        lo: shared.range.0,
+        bins,
+        bin,
+        gathered: false,
+    };
+    Some(Segmentation {
+        delay_s: own.delay_s,
+        domains: domains_of(mapped, ev.k, shared.range, bin, p),
+        cost: mismatch,
+        ambiguities: ambiguities(ev, d, binning, dt, mapped),
+        labelling: mapped.to_vec(),
+        bin_cost: own.bin_cost.clone(),
+    })
 }
 
 /// The segments of `labelling` another state explains as well.
@@ -1319,6 +1396,47 @@ mod tests {
         assert!(capped.domains[1]
             .as_ref()
             .is_some_and(|x| x.contains(7.0) && x.contains(4.0)));
+    }
+
+    #[test]
+    fn a_turn_the_gaze_explains_follows_the_gazes_switch() {
+        // The head switches from state 0 to 1 at d = 3.0; the body's turn
+        // is decoded switching at 2.7, with both states aliased in between
+        // (the trunk lags the head onto the new target).
+        let (d, path) = fast(|x| usize::from(x < 2.7));
+        let p = no_delay();
+        let shared = SharedBins::new(&d, d.len(), &[], 0.01, &p);
+        let head_path: Vec<usize> = d.iter().map(|&x| usize::from(x < 3.0)).collect();
+        let head_masks: Vec<u32> = head_path.iter().map(|&s| 1 << s).collect();
+        let head_ev = evidence(&head_path, &head_masks, 2);
+        let head = segment(&head_ev, &d, 0.01, &p);
+        let aliased: Vec<u32> = d
+            .iter()
+            .zip(&path)
+            .map(|(&x, &s)| {
+                if (2.7..3.0).contains(&x) {
+                    0b11
+                } else {
+                    1 << s
+                }
+            })
+            .collect();
+        let turn_ev = evidence(&path, &aliased, 2);
+        let own = segment(&turn_ev, &d, 0.01, &p);
+        assert!(own.domains[1].as_ref().is_some_and(|x| !x.contains(2.85)));
+        assert!(head.domains[1].as_ref().is_some_and(|x| x.contains(2.85)));
+        let followed = follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling)
+            .expect("the gaze's labelling explains the turn as well");
+        assert_eq!(followed.domains, head.domains);
+        assert!(followed.cost <= own.cost);
+        // Where the turn's frames say otherwise (no alias), it keeps its own.
+        let clear: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let turn_ev = evidence(&path, &clear, 2);
+        let own = segment(&turn_ev, &d, 0.01, &p);
+        let wide_head: Vec<usize> = d.iter().map(|&x| usize::from(x < 4.5)).collect();
+        let masks: Vec<u32> = wide_head.iter().map(|&s| 1 << s).collect();
+        let head = segment(&evidence(&wide_head, &masks, 2), &d, 0.01, &p);
+        assert!(follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling).is_none());
     }
 
     #[test]
