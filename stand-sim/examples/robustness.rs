@@ -56,7 +56,7 @@ struct Args {
     out: PathBuf,
     cases: bool,
     pool: bool,
-    unseen: std::ops::RangeInclusive<u64>,
+    unseen: Option<std::ops::RangeInclusive<u64>>,
 }
 
 fn args() -> Result<Args, String> {
@@ -69,7 +69,7 @@ fn args() -> Result<Args, String> {
         out: PathBuf::from("lrpd-out/robustness.json"),
         cases: false,
         pool: false,
-        unseen: 1..=0,
+        unseen: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -94,10 +94,10 @@ fn args() -> Result<Args, String> {
             "--unseen" => {
                 let v = value()?;
                 let num = |s: &str| s.parse::<u64>().map_err(|e| format!("--unseen {v}: {e}"));
-                a.unseen = match v.split_once('-') {
+                a.unseen = Some(match v.split_once('-') {
                     Some((lo, hi)) => num(lo)?..=num(hi)?,
                     None => 1..=num(&v)?,
-                };
+                });
             }
             other => return Err(format!("unknown argument {other}")),
         }
@@ -144,9 +144,8 @@ fn main() {
 
 fn run() -> Result<(), Box<dyn Error>> {
     let args = args()?;
-    let scripts = if !args.unseen.is_empty() {
-        args.unseen
-            .clone()
+    let scripts = if let Some(range) = args.unseen.clone() {
+        range
             .map(|i| {
                 let name = format!("unseen{i}");
                 Truth::compile(&name, &harness::unseen_truth(i), &Library::pepper())

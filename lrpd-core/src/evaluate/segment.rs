@@ -1141,7 +1141,7 @@ pub(crate) fn follow(
         .enumerate()
         .map(|(b, &l)| own.bin_cost[b * labels + l.min(labels - 1)])
         .sum();
-    if !(mismatch <= own.cost) {
+    if mismatch.is_nan() || mismatch > own.cost {
         return None;
     }
     let bin = p.bin.max(1e-4);
