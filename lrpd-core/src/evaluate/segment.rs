@@ -51,7 +51,9 @@
 //! The minimum is found exactly by dynamic programming over (bin, label,
 //! run length capped at the minimum width): O(bins × labels² × width).
 //! Statements are then dropped greedily while dropping one costs less than
-//! `statement_cost_s`.
+//! `statement_cost_s`. Last, an idle stretch narrower than
+//! [`SegmentParams::switch_gap`] between two associations is the switch
+//! from one to the other, and is split between them.
 //!
 //! # The reaction delay
 //!
@@ -118,6 +120,13 @@ pub struct SegmentParams {
     /// a long aliased stretch is the evidence wanted (a walk's arrival at
     /// the target it went to, a target the gaze stayed on).
     pub arm_alias_run_s: f64,
+    /// Widest idle stretch of `d` between two associations that is read as
+    /// the switch between them, m: it is bridged, half to each neighbour
+    /// (`bridge_switches`). A person's gaze, turn or arm takes 0.3–0.5 s
+    /// to go from one target or movement to the next, half a metre of a
+    /// walking visitor's `d`, and those frames fit neither; a resource left
+    /// free that briefly is the switch itself, not a band where it is free.
+    pub switch_gap: f64,
 }
 
 impl Default for SegmentParams {
@@ -128,7 +137,8 @@ impl Default for SegmentParams {
     /// stays where its decoded motion switched; 0.5 for the body's turn
     /// against the head's targets, which the trunk follows), rejected
     /// labels 2 more, 1 s per bin at most,
-    /// 0.2 m edges; the arm's aliases settled after 5 s; delays 0–0.8 s by
+    /// 0.2 m edges; the arm's aliases settled after 5 s; idle stretches
+    /// narrower than 0.5 m between two associations bridged; delays 0–0.8 s by
     /// 0.05 s around a 0.5 s prior weighted
     /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
     /// plus the tenth of a second or so a smooth movement takes to show
@@ -151,6 +161,7 @@ impl Default for SegmentParams {
             delay_prior_s: 0.5,
             delay_prior_weight: 2.0,
             arm_alias_run_s: 5.0,
+            switch_gap: 0.5,
         }
     }
 }
@@ -1055,7 +1066,15 @@ fn segment_shared(
         gathered: false,
     };
     let cost = bin_costs(ev, d, binning, dt, p);
-    let (total, labelling) = parsimonious(&cost, labels, bins, width, p);
+    let (mut total, mut labelling) = parsimonious(&cost, labels, bins, width, p);
+    let gap_bins = if p.switch_gap.is_finite() && p.switch_gap > 0.0 {
+        (p.switch_gap / bin).round() as usize
+    } else {
+        0
+    };
+    if bridge_switches(&mut labelling, ev.k, gap_bins) {
+        total = criterion(&labelling, &cost, labels, p);
+    }
     let domains = domains_of(&labelling, ev.k, shared.range, bin, p);
     let ambiguities = ambiguities(ev, d, binning, dt, &labelling);
     Segmentation {
@@ -1066,6 +1085,52 @@ fn segment_shared(
         labelling,
         bin_cost: cost,
     }
+}
+
+/// Bridges every idle run (label `k`) narrower than `max_bins` between
+/// two associations: the first half takes the lower neighbour's label,
+/// the rest the upper one's (all of it when both are the same). Returns
+/// whether anything changed.
+fn bridge_switches(labelling: &mut [usize], k: usize, max_bins: usize) -> bool {
+    let mut changed = false;
+    let mut b = 0;
+    while b < labelling.len() {
+        if labelling[b] != k {
+            b += 1;
+            continue;
+        }
+        let start = b;
+        while b < labelling.len() && labelling[b] == k {
+            b += 1;
+        }
+        if start == 0 || b == labelling.len() || b - start >= max_bins {
+            continue;
+        }
+        let (lower, upper) = (labelling[start - 1], labelling[b]);
+        let mid = start + (b - start) / 2;
+        for (i, l) in labelling[start..b].iter_mut().enumerate() {
+            *l = if start + i < mid { lower } else { upper };
+        }
+        changed = true;
+    }
+    changed
+}
+
+/// The criterion of a labelling: its bins' mismatches, the switches and
+/// the statements (associations used).
+fn criterion(labelling: &[usize], cost: &[f64], labels: usize, p: &SegmentParams) -> f64 {
+    let mismatch: f64 = labelling
+        .iter()
+        .enumerate()
+        .map(|(b, &l)| cost[b * labels + l])
+        .sum();
+    let switches = labelling.windows(2).filter(|w| w[0] != w[1]).count();
+    let mut used = vec![false; labels];
+    for &l in labelling {
+        used[l] = true;
+    }
+    let statements = used[..labels - 1].iter().filter(|u| **u).count();
+    mismatch + p.switch_cost_s * switches as f64 + p.statement_cost_s * statements as f64
 }
 
 /// The domain of every association state in a labelling of bins of `bin`
@@ -1437,6 +1502,49 @@ mod tests {
         let masks: Vec<u32> = wide_head.iter().map(|&s| 1 << s).collect();
         let head = segment(&evidence(&wide_head, &masks, 2), &d, 0.01, &p);
         assert!(follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling).is_none());
+    }
+
+    #[test]
+    fn a_brief_idle_switch_between_two_associations_is_bridged() {
+        // State 0 above d = 3.4, idle (2) down to 3.0, state 1 below: the
+        // 0.4 m the head takes to go from one target to the other.
+        let (d, path) = fast(|x| {
+            if x > 3.4 {
+                0
+            } else if x > 3.0 {
+                2
+            } else {
+                1
+            }
+        });
+        let masks: Vec<u32> = path
+            .iter()
+            .map(|&s| if s < 2 { 1 << s } else { 0 })
+            .collect();
+        let ev = evidence(&path, &masks, 2);
+        let contains = |seg: &Segmentation, s: usize, x: f64| {
+            seg.domains[s].as_ref().is_some_and(|dom| dom.contains(x))
+        };
+        let unbridged = segment(
+            &ev,
+            &d,
+            0.01,
+            &SegmentParams {
+                switch_gap: 0.0,
+                ..no_delay()
+            },
+        );
+        assert!(!contains(&unbridged, 0, 3.2) && !contains(&unbridged, 1, 3.2));
+        let bridged = segment(&ev, &d, 0.01, &no_delay());
+        assert!(
+            contains(&bridged, 0, 3.3) && contains(&bridged, 1, 3.1),
+            "{bridged:?}"
+        );
+        // A free band wider than a switch, and a free end, stay free.
+        let mut labels = vec![0, 0, 2, 2, 2, 1, 1, 2, 2];
+        assert!(!bridge_switches(&mut labels, 2, 3));
+        assert!(bridge_switches(&mut labels, 2, 4));
+        assert_eq!(labels, [0, 0, 0, 1, 1, 1, 1, 2, 2]);
     }
 
     #[test]
