@@ -7,7 +7,8 @@
 //! learned script switches earlier on an approach). Prints per script,
 //! resource and switch the count found, the share missed, the mean and the
 //! standard deviation (a developer tool: a systematic lag shows as a mean,
-//! per-switch jitter as the spread).
+//! per-switch jitter as the spread). Unseen truths (`--unseen` runs) are
+//! drawn again from their numbers.
 //!
 //! ```text
 //! cargo run --release -p stand-sim --example bias -- [FILE.json] [realistic|ideal]
@@ -62,7 +63,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             continue;
         };
         if !truths.contains_key(script) {
-            let text = std::fs::read_to_string(format!("examples/scripts/{script}.pf"))?;
+            // An unseen truth is drawn again from its number.
+            let text = match script.strip_prefix("unseen").and_then(|i| i.parse().ok()) {
+                Some(i) => stand_sim::harness::unseen_truth(i),
+                None => std::fs::read_to_string(format!("examples/scripts/{script}.pf"))?,
+            };
             truths.insert(
                 script.to_string(),
                 playful::compile_str(script, &text, &lib)?,
