@@ -447,22 +447,22 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         for r in (0..p.acts.len()).filter(|&r| r != g && drives(&p.acts[r], Primitive::TurnToward))
         {
             let (head, turn) = (&p.acts[g], &p.acts[r]);
-            let turn_toward = |bit: u8| {
-                (0..turn.states.len()).find(|&s| {
-                    turn.states[s].1.primitive == Primitive::TurnToward
-                        && target_bit(turn, s) == bit
+            // Per head state, the turn's state toward its target (the
+            // head's idle is the turn's idle).
+            let toward: Vec<Option<usize>> = (0..head.states.len())
+                .map(|l| {
+                    let bit = target_bit(head, l);
+                    (0..turn.states.len()).find(|&s| {
+                        bit != 0
+                            && turn.states[s].1.primitive == Primitive::TurnToward
+                            && target_bit(turn, s) == bit
+                    })
                 })
-            };
+                .collect();
             let mapped: Option<Vec<usize>> = segmented[g]
                 .labelling
                 .iter()
-                .map(|&l| {
-                    if l >= head.states.len() {
-                        Some(turn.states.len())
-                    } else {
-                        turn_toward(target_bit(head, l)).filter(|_| target_bit(head, l) != 0)
-                    }
-                })
+                .map(|&l| toward.get(l).copied().unwrap_or(Some(turn.states.len())))
                 .collect();
             if let Some(mapped) = mapped {
                 let part = parts(r);
