@@ -431,16 +431,22 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         };
         (bits, others, settled, params)
     };
-    let mut segmented = crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
-        let part = parts(r);
-        segment::segment_with(
-            &evidence(&p.acts[r], &part, &p.starts),
-            &p.d,
-            p.dt,
-            &part.3,
-            &shared,
-        )
-    });
+    // Each resource's segmentation, with its parts (the turn's are read
+    // again below).
+    let (mut segmented, kept): (Vec<segment::Segmentation>, Vec<Parts>) =
+        crate::parallel::map_jobs(p.acts.len(), parallel, |r| {
+            let part = parts(r);
+            let seg = segment::segment_with(
+                &evidence(&p.acts[r], &part, &p.starts),
+                &p.d,
+                p.dt,
+                &part.3,
+                &shared,
+            );
+            (seg, part)
+        })
+        .into_iter()
+        .unzip();
     // The body's turn takes the gaze's labelling where that explains it
     // as well as its own (`segment::follow`).
     if let Some(g) = gaze {
@@ -465,8 +471,8 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
                 .map(|&l| toward.get(l).copied().unwrap_or(Some(turn.states.len())))
                 .collect();
             if let Some(mapped) = mapped {
-                let part = parts(r);
-                let ev = evidence(&p.acts[r], &part, &p.starts);
+                let part = &kept[r];
+                let ev = evidence(&p.acts[r], part, &p.starts);
                 if let Some(seg) =
                     segment::follow(&segmented[r], &ev, &p.d, p.dt, &part.3, &shared, &mapped)
                 {

@@ -305,6 +305,21 @@ struct Binning {
 }
 
 impl Binning {
+    /// The labelling's own binning at delay `delay_s`: frames every
+    /// ~0.05 s (20 Hz: a visitor at 0.3–1.3 m/s moves 1.5–6.5 cm of `d`
+    /// between them, a few bins, which the minimum width and the gap
+    /// filling bridge).
+    fn fine(delay_s: f64, dt: f64, lo: f64, bins: usize, bin: f64) -> Binning {
+        Binning {
+            shift: (delay_s / dt).round() as usize,
+            stride: ((0.05 / dt).round() as usize).max(1),
+            lo,
+            bins,
+            bin,
+            gathered: false,
+        }
+    }
+
     /// `(index into the evidence, bin)` of every read frame with a finite
     /// delayed `d` (the index is the frame unless the evidence is gathered).
     fn frames<'a>(
@@ -1052,19 +1067,7 @@ fn segment_shared(
     }
     let best_delay = (try_lag(best_i), best_i as f64 * p.delay_step_s);
     let delay_s = best_delay.1;
-    let shift = (delay_s / dt).round() as usize;
-    // The labelling itself on frames every ~0.05 s (20 Hz: a visitor at
-    // 0.3–1.3 m/s moves 1.5–6.5 cm of `d` between them, a few bins, which
-    // the minimum width and the gap filling bridge).
-    let fine = ((0.05 / dt).round() as usize).max(1);
-    let binning = Binning {
-        shift,
-        stride: fine,
-        lo,
-        bins,
-        bin,
-        gathered: false,
-    };
+    let binning = Binning::fine(delay_s, dt, lo, bins, bin);
     let cost = bin_costs(ev, d, binning, dt, p);
     let (mut total, mut labelling) = parsimonious(&cost, labels, bins, width, p);
     let gap_bins = if p.switch_gap.is_finite() && p.switch_gap > 0.0 {
@@ -1116,14 +1119,20 @@ fn bridge_switches(labelling: &mut [usize], k: usize, max_bins: usize) -> bool {
     changed
 }
 
+/// The summed mismatch of a labelling (`cost`: bins × `labels`; a label
+/// beyond the last counts as idle).
+fn mismatch_of(labelling: &[usize], cost: &[f64], labels: usize) -> f64 {
+    labelling
+        .iter()
+        .enumerate()
+        .map(|(b, &l)| cost[b * labels + l.min(labels - 1)])
+        .sum()
+}
+
 /// The criterion of a labelling: its bins' mismatches, the switches and
 /// the statements (associations used).
 fn criterion(labelling: &[usize], cost: &[f64], labels: usize, p: &SegmentParams) -> f64 {
-    let mismatch: f64 = labelling
-        .iter()
-        .enumerate()
-        .map(|(b, &l)| cost[b * labels + l])
-        .sum();
+    let mismatch = mismatch_of(labelling, cost, labels);
     let switches = labelling.windows(2).filter(|w| w[0] != w[1]).count();
     let mut used = vec![false; labels];
     for &l in labelling {
@@ -1201,23 +1210,12 @@ pub(crate) fn follow(
     if mapped == own.labelling.as_slice() {
         return None;
     }
-    let mismatch: f64 = mapped
-        .iter()
-        .enumerate()
-        .map(|(b, &l)| own.bin_cost[b * labels + l.min(labels - 1)])
-        .sum();
+    let mismatch = mismatch_of(mapped, &own.bin_cost, labels);
     if mismatch.is_nan() || mismatch > own.cost {
         return None;
     }
     let bin = p.bin.max(1e-4);
-    let binning = Binning {
-        shift: (own.delay_s / dt).round() as usize,
-        stride: ((0.05 / dt).round() as usize).max(1),
-        lo: shared.range.0,
-        bins,
-        bin,
-        gathered: false,
-    };
+    let binning = Binning::fine(own.delay_s, dt, shared.range.0, bins, bin);
     Some(Segmentation {
         delay_s: own.delay_s,
         domains: domains_of(mapped, ev.k, shared.range, bin, p),
