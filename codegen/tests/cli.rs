@@ -98,16 +98,24 @@ fn main_job_writes_every_output_and_the_script_checks() {
     .expect("metrics.json is JSON");
     // The headline results, pinned: from three pooled demonstrations of
     // one realistic person, the learned script has Listing 2's structure
-    // (same associations and outermost branch uses) and fits at least 90 %
-    // of the decoded frames (93.6 % when this was written).
+    // (same associations and outermost branch uses) and fits the decoded
+    // frames (below).
     assert_eq!(metrics["report"]["demonstrations"], 3, "{metrics}");
     let seconds = metrics["report"]["duration_s"].as_f64().unwrap_or(0.0);
     assert!(
         (seconds - 140.0).abs() < 0.1,
         "the recordings' durations add up: {seconds}"
     );
+    // The script commands the decoded association on at least 90 % of
+    // the frames (93.6 % when this was written, 92.5 % now), and one that
+    // explains the frame as well on at least 95 % (97.7 %).
     let fit = metrics["report"]["fit"].as_f64().expect("fit is a number");
     assert!(fit >= 0.9, "fit {fit}");
+    let explained = metrics["report"]["explained"].as_f64().expect("a number");
+    assert!(
+        explained >= 0.95 && explained >= fit,
+        "explained {explained}"
+    );
     assert_eq!(metrics["fidelity"]["structure_match"], true, "{metrics}");
     // Every association of the body's turn, the head and the arm switches
     // within 0.3 m of the truth (0.1-0.2 m when this was written). The

@@ -410,6 +410,11 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
         // every other resource is consistent with all the others.
         let follows_gaze = gaze.filter(|&g| g != r && drives(ra, Primitive::TurnToward));
         let mut params = *params;
+        // The body's walk keeps its switches where the labelling put
+        // them (see `SegmentParams::switch_share`).
+        if drives(ra, Primitive::GoToward) {
+            params.switch_share = 0.0;
+        }
         let others = if let Some(g) = follows_gaze {
             // Whichever of its candidates the head looks at.
             params.branch_cost = params.gaze_cost;
@@ -743,10 +748,20 @@ mod tests {
         let visitor_domain = e.domains[0][0].as_ref().expect("and first to the visitor");
         assert!(!visitor_domain.contains(2.5), "{visitor_domain:?}");
         // Without a head the arm's target is the branch: the turn stays
-        // with the visitor it is decoded with.
+        // with the visitor it is decoded with, past d = 3 where the stand
+        // explains it too, down to the middle of that stretch (its switch
+        // is centred, see `SegmentParams::switch_share`; without that, down
+        // to the decoded 1.5).
         let mut no_head = pooled;
         no_head.acts.remove(1);
         let e = evaluate_segments(&no_head, &SegmentParams::default());
+        let visitor_domain = e.domains[0][0].as_ref().expect("the visitor");
+        assert!(visitor_domain.contains(2.7), "{visitor_domain:?}");
+        let uncentred = SegmentParams {
+            switch_share: 0.0,
+            ..Default::default()
+        };
+        let e = evaluate_segments(&no_head, &uncentred);
         let visitor_domain = e.domains[0][0].as_ref().expect("the visitor");
         assert!(visitor_domain.contains(2.0), "{visitor_domain:?}");
     }

@@ -91,6 +91,14 @@ pub struct Report {
     /// Frames where the script agrees with the decoded activations, over
     /// all resources.
     pub fit: f64,
+    /// Frames where the script's command explains the motion as well as
+    /// the decoded activation does (it is the decoded association, or one
+    /// within `ALIAS_NATS` of it), over all resources: at least `fit`.
+    /// Where the demonstration cannot tell two associations apart, the
+    /// decoder's choice between them is persistence, not evidence, and the
+    /// script may choose the other (see `SegmentParams::switch_share`).
+    #[serde(default)]
+    pub explained: f64,
     /// The learned script.
     pub script: String,
     /// How many demonstrations were pooled.
@@ -240,6 +248,9 @@ pub(crate) fn build(
     // frame's cell), and how many of each resource's decoded states agree.
     const CHUNK: usize = 4096;
     let mut agreeing = vec![0usize; acts.len()];
+    // And how many frames the command explains as well as the decoded
+    // state does (it, or an association within `ALIAS_NATS`).
+    let mut explaining = vec![0usize; acts.len()];
     let mut cells = Vec::with_capacity(CHUNK.min(ds.len()));
     let mut hint = 0;
     for (c, chunk) in ds.chunks(CHUNK).enumerate() {
@@ -251,28 +262,40 @@ pub(crate) fn build(
                 .enumerate()
                 .map(|(i, &d)| replay.cell_near(first + i, d, &mut hint)),
         );
-        for ((ra, table), agree) in acts.iter().zip(&tables).zip(&mut agreeing) {
+        for (((ra, table), agree), explain) in acts
+            .iter()
+            .zip(&tables)
+            .zip(&mut agreeing)
+            .zip(&mut explaining)
+        {
             let path = ra.path.get(first..).unwrap_or_default();
+            let masks = ra.masks.get(first..).unwrap_or_default();
             let width = ra.states.len() + 1;
-            *agree += if table.is_empty() {
-                path.iter()
-                    .zip(&cells)
-                    .filter(|(s, cell)| agrees(ra, **s, **cell))
-                    .count()
-            } else {
-                path.iter()
-                    .zip(&cells)
-                    .filter(|(&s, &cell)| {
-                        if s < width {
-                            table[cell * width + s]
-                        } else {
-                            agrees(ra, s, cell)
-                        }
-                    })
-                    .count()
+            let agrees_with = |s: usize, cell: usize| {
+                if s < width && !table.is_empty() {
+                    table[cell * width + s]
+                } else {
+                    agrees(ra, s, cell)
+                }
             };
+            for (i, (&s, &cell)) in path.iter().zip(&cells).enumerate() {
+                if agrees_with(s, cell) {
+                    *agree += 1;
+                    *explain += 1;
+                    continue;
+                }
+                let mut mask = masks.get(i).copied().unwrap_or(0);
+                while mask != 0 {
+                    if agrees_with(mask.trailing_zeros() as usize, cell) {
+                        *explain += 1;
+                        break;
+                    }
+                    mask &= mask - 1;
+                }
+            }
         }
     }
+    let explain_total: usize = explaining.iter().sum();
     let mut agree_total = 0usize;
     let mut count_total = 0usize;
     let mut resources = Vec::new();
@@ -344,6 +367,7 @@ pub(crate) fn build(
         associations,
         branches,
         fit: agree_total as f64 / count_total.max(1) as f64,
+        explained: explain_total as f64 / count_total.max(1) as f64,
         script: text.to_string(),
         demonstrations: 1,
         grouping_fell_back: false,

@@ -128,8 +128,9 @@ fn summary(report: &Report, fidelity: &Fidelity, warnings: &[String]) -> String 
         ));
     }
     out.push_str(&format!(
-        "fit: {:.1}% of frames agree with the decoded activations\n",
-        100.0 * report.fit
+        "fit: {:.1}% of frames agree with the decoded activations, {:.1}% explained as well\n",
+        100.0 * report.fit,
+        100.0 * report.explained
     ));
     let delays: Vec<String> = report
         .delays

@@ -51,9 +51,13 @@
 //! The minimum is found exactly by dynamic programming over (bin, label,
 //! run length capped at the minimum width): O(bins × labels² × width).
 //! Statements are then dropped greedily while dropping one costs less than
-//! `statement_cost_s`. Last, an idle stretch narrower than
+//! `statement_cost_s`. Then an idle stretch narrower than
 //! [`SegmentParams::switch_gap`] between two associations is the switch
-//! from one to the other, and is split between them.
+//! from one to the other, and is split between them. Last, a switch
+//! between two associations goes to the middle of the stretch of `d`
+//! where either explains the frames ([`SegmentParams::switch_share`]):
+//! where the demonstration cannot tell when one became the other, the
+//! middle is the smallest worst-case error.
 //!
 //! # The reaction delay
 //!
@@ -127,6 +131,25 @@ pub struct SegmentParams {
     /// walking visitor's `d`, and those frames fit neither; a resource left
     /// free that briefly is the switch itself, not a band where it is free.
     pub switch_gap: f64,
+    /// A switch between two associations is placed in the middle of the
+    /// stretch of `d` where either of them explains the demonstration: a
+    /// bin counts when at least this share of its frames are explained
+    /// (decoded, or within [`ALIAS_NATS`]) by the other side's label
+    /// (`center_switches`; 0 leaves every switch where the labelling put
+    /// it). While a visitor walks in line with the stand, looking at
+    /// either is the same head pose; a still arm aimed at the stand is
+    /// frozen and pointing alike: nothing in the recording shows where in
+    /// such a stretch the one became the other, and the decoder's
+    /// persistence in time, not evidence, would otherwise put the switch
+    /// at one end of it (the end the longer-lasting pass through it
+    /// favours). The middle is the smallest worst-case error.
+    ///
+    /// The learner sets it to 0 for the body's walk: `go_toward` a target
+    /// explains standing anywhere within its arrival band (a person stops
+    /// 0.5–1.1 m short), so a stop the recording does show, a walk that
+    /// halts short of the target, looks like part of such a stretch, and
+    /// centring it moved the ideal demonstrator's freezes by 0.2–0.7 m.
+    pub switch_share: f64,
 }
 
 impl Default for SegmentParams {
@@ -138,7 +161,8 @@ impl Default for SegmentParams {
     /// against the head's targets, which the trunk follows), rejected
     /// labels 2 more, 1 s per bin at most,
     /// 0.2 m edges; the arm's aliases settled after 5 s; idle stretches
-    /// narrower than 0.5 m between two associations bridged; delays 0–0.8 s by
+    /// narrower than 0.5 m between two associations bridged; switches
+    /// centred where 90 % of the frames fit either side; delays 0–0.8 s by
     /// 0.05 s around a 0.5 s prior weighted
     /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
     /// plus the tenth of a second or so a smooth movement takes to show
@@ -162,6 +186,7 @@ impl Default for SegmentParams {
             delay_prior_weight: 2.0,
             arm_alias_run_s: 5.0,
             switch_gap: 0.5,
+            switch_share: 0.9,
         }
     }
 }
@@ -1078,6 +1103,11 @@ fn segment_shared(
     if bridge_switches(&mut labelling, ev.k, gap_bins) {
         total = criterion(&labelling, &cost, labels, p);
     }
+    if p.switch_share > 0.0
+        && center_switches(ev, d, binning, &mut labelling, width, p.switch_share)
+    {
+        total = criterion(&labelling, &cost, labels, p);
+    }
     let domains = domains_of(&labelling, ev.k, shared.range, bin, p);
     let ambiguities = ambiguities(ev, d, binning, dt, &labelling);
     Segmentation {
@@ -1115,6 +1145,113 @@ fn bridge_switches(labelling: &mut [usize], k: usize, max_bins: usize) -> bool {
             *l = if start + i < mid { lower } else { upper };
         }
         changed = true;
+    }
+    changed
+}
+
+/// Moves every switch between two associations `a` (below) and `b`
+/// (above), both at least `width` bins wide, to the middle of the stretch
+/// of `d` where the demonstration cannot place it: from the lowest bin
+/// down to which `b` explains `a`'s frames to the highest bin up to which
+/// `a` explains `b`'s (a frame is explained when the label is its decoded
+/// state, its idle fallback or within [`ALIAS_NATS`] of it; a stretch
+/// may hold one unexplained frame plus `1 − share` of its frames, and
+/// ends on a bin wholly explained). Each side keeps at least `width`
+/// bins. The labelling alone puts such a switch where the decoder's
+/// persistence in time left it, at one end of the stretch: a person who
+/// walked up to a visitor stands still both while going toward them and
+/// once stopped, and the frames of whichever phase lasted longer decide.
+/// Returns whether anything changed.
+fn center_switches(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    binning: Binning,
+    labelling: &mut [usize],
+    width: usize,
+    share: f64,
+) -> bool {
+    let bins = labelling.len();
+    let k = ev.k.min(32);
+    if bins == 0 || k == 0 {
+        return false;
+    }
+    let mut total = vec![0u32; bins];
+    let mut explained = vec![0u32; bins * k];
+    for (t, b) in binning.frames(ev, d) {
+        total[b] += 1;
+        let mut mask = ev.masks.get(t).copied().unwrap_or(0);
+        let s = ev.path[t];
+        if s < k {
+            mask |= 1 << s;
+        }
+        if let Some(&f) = ev.fallback.get(t) {
+            if s == ev.k && usize::from(f) < k {
+                mask |= 1 << f;
+            }
+        }
+        while mask != 0 {
+            let j = mask.trailing_zeros() as usize;
+            if j < k {
+                explained[b * k + j] += 1;
+            }
+            mask &= mask - 1;
+        }
+    }
+    // How far from `from` (exclusive end when going down, start when going
+    // up) label `l` explains the bins: at most one frame plus
+    // (1 − share) of the frames passed may be unexplained; ends after an
+    // explained bin.
+    let reach = |from: usize, until: usize, l: usize, down: bool| -> usize {
+        let (mut seen, mut bad, mut best) = (0.0, 0.0, from);
+        let mut i = from;
+        while i != until {
+            let bin = if down { i - 1 } else { i };
+            seen += f64::from(total[bin]);
+            bad += f64::from(total[bin] - explained[bin * k + l]);
+            if bad > 1.0 + (1.0 - share) * seen {
+                break;
+            }
+            i = if down { i - 1 } else { i + 1 };
+            if total[bin] == explained[bin * k + l] {
+                best = i;
+            }
+        }
+        best
+    };
+    let mut changed = false;
+    let mut a0 = 0;
+    while a0 < bins {
+        let a = labelling[a0];
+        let mut s = a0;
+        while s < bins && labelling[s] == a {
+            s += 1;
+        }
+        if s == bins {
+            break;
+        }
+        let b = labelling[s];
+        let mut b1 = s;
+        while b1 < bins && labelling[b1] == b {
+            b1 += 1;
+        }
+        if a < k && b < k && s - a0 >= width && b1 - s >= width {
+            let lo = reach(s, a0, b, true);
+            let hi = reach(s, b1, a, false);
+            let mid = ((lo + hi) / 2).clamp(a0 + width, b1 - width);
+            let seen: u32 = total[lo..hi].iter().sum();
+            if seen > 0 && mid != s {
+                for l in &mut labelling[a0..b1] {
+                    *l = a;
+                }
+                for l in &mut labelling[mid..b1] {
+                    *l = b;
+                }
+                changed = true;
+                a0 = mid;
+                continue;
+            }
+        }
+        a0 = s;
     }
     changed
 }
@@ -1546,6 +1683,63 @@ mod tests {
     }
 
     #[test]
+    fn a_switch_the_demonstration_cannot_place_goes_to_the_middle() {
+        // States: 0 `look_at visitor`, 1 `look_at stand` (idle is 2). The
+        // visitor walks in (d 6 → 2 in 4 s, decoded 0), in line with the
+        // stand from d = 3.3 on (the stand explains the gaze too). Then
+        // the visitor walks back out slowly (d 1 → 6 in 15 s): decoded 1,
+        // the visitor in line with the stand up to d = 4.2 and clear of
+        // it below d = 1.5, where only the stand explains the gaze.
+        // Nothing shows where in [1.5, 3.3] the gaze switched targets.
+        let mut d = Vec::new();
+        let (mut path, mut masks) = (Vec::new(), Vec::new());
+        for i in 0..400 {
+            let x = 6.0 - i as f64 * 0.01;
+            d.push(x);
+            path.push(0);
+            masks.push(if x < 3.3 { 0b11 } else { 0b01 });
+        }
+        for i in 0..1500 {
+            let x = 1.0 + i as f64 * (5.0 / 1500.0);
+            d.push(x);
+            path.push(if x > 4.2 { 0 } else { 1 });
+            masks.push(if x > 4.2 {
+                0b01
+            } else if x > 1.5 {
+                0b11
+            } else {
+                0b10
+            });
+        }
+        let ev = evidence(&path, &masks, 2);
+        let switch = |p: &SegmentParams| {
+            let seg = segment(&ev, &d, 0.01, p);
+            let stand = seg.domains[1].clone().expect("the stand");
+            let visitor = seg.domains[0].clone().expect("the visitor");
+            assert_eq!((stand.intervals.len(), visitor.intervals.len()), (1, 1));
+            assert_eq!(stand.intervals[0].1, visitor.intervals[0].0, "{seg:?}");
+            visitor.intervals[0].0
+        };
+        // Left where the labelling puts it: at the end the slower pass
+        // favours.
+        let at_end = switch(&SegmentParams {
+            switch_share: 0.0,
+            ..no_delay()
+        });
+        assert!((at_end - 3.3).abs() < 0.06, "{at_end}");
+        // Centred: halfway between 1.5 and 3.3.
+        let centred = switch(&no_delay());
+        assert!((centred - 2.4).abs() < 0.06, "{centred}");
+        // A switch the frames do place stays: decoded 0 above 3.0, 1
+        // below, each explaining only itself.
+        let (d, path) = fast(|x| usize::from(x <= 3.0));
+        let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let seg = segment(&evidence(&path, &masks, 2), &d, 0.01, &no_delay());
+        let visitor = seg.domains[0].clone().expect("the visitor");
+        assert!((visitor.intervals[0].0 - 3.0).abs() < 0.03, "{seg:?}");
+    }
+
+    #[test]
     fn a_brief_unmistakable_activation_survives_parsimony() {
         // 0.45 s of state 1 (a short wave) in state 0 (a frozen arm): less
         // than its segments' and statement's price (1 s) as mere mismatches,
@@ -1769,9 +1963,12 @@ mod tests {
             .iter()
             .map(|&s| if s == 1 { 0b11 } else { 0b01 })
             .collect();
+        // (The body's walk, whose switches stay where the labelling put
+        // them: see `SegmentParams::switch_share`.)
         let p = SegmentParams {
             statement_cost_s: 0.0,
             alias_cost: 1.0,
+            switch_share: 0.0,
             ..Default::default()
         };
         let s = segment(&evidence(&path, &masks, 2), &d, 0.01, &p);
