@@ -148,6 +148,9 @@ pub struct FrameFeatures {
     /// over the distance): how fast a target runs ahead of a standing
     /// person's heading (0 for a fixed point and a still body).
     pub bearing_rates: [f64; 3],
+    /// Rate at which each target's distance from the body grows, m/s
+    /// (the target's velocity relative to the body, along the bearing).
+    pub distance_rates: [f64; 3],
     /// Horizontal bearing from the shoulder to each target.
     pub shoulder_bearings: [f64; 3],
     /// Horizontal direction of the shoulder→hand vector.
@@ -489,6 +492,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         let mut distances = [0.0; 3];
         let mut shoulder_bearings = [0.0; 3];
         let mut bearing_rates = [0.0; 3];
+        let mut distance_rates = [0.0; 3];
         let moved = if b > a {
             [
                 fb.visitor - fa.visitor,
@@ -508,6 +512,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             distances[k] = v.norm();
             let rel = moved[k] / span - velocity;
             bearing_rates[k] = (v.x * rel.y - v.y * rel.x) / v.norm_squared().max(1e-6);
+            distance_rates[k] = v.dot(&rel) / distances[k].max(1e-6);
             let w = t - Point2::new(shoulder.x, shoulder.y);
             (ys[3 + k], xs[3 + k]) = (w.y, w.x);
         }
@@ -571,6 +576,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             bearings,
             distances,
             bearing_rates,
+            distance_rates,
             shoulder_bearings,
             arm_azimuth: angles[6],
             arm_reach: (arm.x * arm.x + arm.y * arm.y).sqrt(),

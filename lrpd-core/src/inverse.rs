@@ -124,6 +124,10 @@ pub struct InverseParams {
     /// m/s per metre left (`go_toward`'s expected speed ramps down to 0 at
     /// the arrival band).
     pub braking_gain: f64,
+    /// Speed at which a target drawing away makes braking to rest no walk
+    /// toward it, m/s: a follower keeps pace with a visitor who walks off
+    /// (`go_toward`).
+    pub receding_speed: f64,
     /// Largest yaw of the head relative to the body, rad (a person's neck:
     /// ±75–85°): `look_at` a target further round expects the head there.
     pub neck_limit: f64,
@@ -178,6 +182,7 @@ impl Default for InverseParams {
             step_residual: 1.4,
             slow_step: 0.8,
             braking_gain: 0.8,
+            receding_speed: 0.2,
             neck_limit: 1.35,
             sigma_head: 0.15,
             sigma_point: 0.2,
@@ -356,7 +361,11 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// Away from T, a walker accelerating toward `walking_pace` along u
 /// (starting, braking out of another walk, curving onto T) fits at
 /// `walk_transient_residual`, so a switch shows when the walk starts to
-/// change, not only once it has.
+/// change, not only once it has; one braking to rest while T draws away
+/// (faster than `receding_speed`) fits no better than `go_stop` does
+/// plus `arrival_penalty`: a follower keeps pace with a visitor who walks
+/// off, and the stop shows when the braking starts, not once the walker
+/// has slowed below `approach_speed` a second or two later.
 #[inline(always)]
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
@@ -393,6 +402,15 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     }
     let short = (p.approach_speed - along).max(0.0);
     let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
+    if f.distance_rates[t.min(2)] > p.receding_speed && braking_to_rest(f, p).is_finite() {
+        // Braking to rest while T draws away: the stop it leads to, not
+        // a walk toward T (which fits it no better than `go_stop` does,
+        // plus the arrival penalty).
+        steady = steady.max(
+            p.walk_transient_residual * p.walk_transient_residual
+                + p.arrival_penalty * p.arrival_penalty,
+        );
+    }
     let person = Target::Visitor.index();
     if t != person && f.distance(person) <= p.blocked_clearance {
         // Someone within arm's reach: a walker toward T waits (people do
@@ -921,6 +939,42 @@ mod tests {
         });
         assert!(r(Primitive::GoToward, Some(1), &brake) <= 1.0 + 1e-9);
         assert!(r(Primitive::GoStop, None, &brake) <= 1.0 + 1e-9);
+    }
+
+    #[test]
+    fn braking_while_the_visitor_walks_off_is_the_stop_not_the_follow() {
+        // Following the visitor along +x at 0.9 m/s, braking at 0.6 m/s²
+        // from 1 s (at rest from 2.5 s). The visitor walks on at 1 m/s,
+        // 2 m ahead at first (drawing away once the walker brakes), or
+        // comes toward the walker at 1 m/s from 5 m ahead (to meet them).
+        let braking = |toward: bool| {
+            move |t: f64| {
+                let b = (t - 1.0).clamp(0.0, 1.5);
+                let x = 1.0 + 0.9 * t.min(1.0) + 0.9 * b - 0.3 * b * b;
+                let visitor = if toward { 6.0 - t } else { 3.0 + t };
+                Frame {
+                    body: Point2::new(x, 1.5),
+                    visitor: Point2::new(visitor, 1.5),
+                    stand: Point2::new(1.0, 4.0),
+                    ..still(t)
+                }
+            }
+        };
+        let at = |toward: bool| crate::features::compute(&recording(600, braking(toward)))[170];
+        // At 1.7 s, still at 0.5 m/s (above `approach_speed`) and braking.
+        let off = at(false);
+        assert!(off.velocity.norm() > 0.4 && off.distance_rates[0] > 0.5);
+        let visitor = r(Primitive::GoToward, Some(0), &off);
+        assert!(r(Primitive::GoStop, None, &off) <= 1.0 + 1e-9);
+        assert!(
+            visitor > r(Primitive::GoStop, None, &off) + 0.1,
+            "{visitor}"
+        );
+        // The same braking to meet a visitor who comes closer is still the
+        // walk toward them.
+        let meet = at(true);
+        assert!(meet.distance_rates[0] < 0.0);
+        assert!(r(Primitive::GoToward, Some(0), &meet) < 0.1);
     }
 
     #[test]

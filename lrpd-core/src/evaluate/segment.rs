@@ -134,7 +134,7 @@ pub struct SegmentParams {
     /// A switch between two associations is placed in the middle of the
     /// stretch of `d` where either of them explains the demonstration: a
     /// bin counts when at least this share of its frames are explained
-    /// (decoded, or within [`ALIAS_NATS`]) by the other side's label
+    /// (decoded, or within `ALIAS_NATS`) by the other side's label
     /// (`center_switches`; 0 leaves every switch where the labelling put
     /// it). While a visitor walks in line with the stand, looking at
     /// either is the same head pose; a still arm aimed at the stand is
