@@ -1158,10 +1158,11 @@ fn bridge_switches(labelling: &mut [usize], k: usize, max_bins: usize) -> bool {
 /// may hold one unexplained frame plus `1 − share` of its frames, and
 /// ends on a bin wholly explained). Each side keeps at least `width`
 /// bins. The labelling alone puts such a switch where the decoder's
-/// persistence in time left it, at one end of the stretch: a person who
-/// walked up to a visitor stands still both while going toward them and
-/// once stopped, and the frames of whichever phase lasted longer decide.
-/// Returns whether anything changed.
+/// persistence in time left it, at one end of the stretch: while the
+/// visitor walks in line with the stand the gaze on either is one head
+/// pose, and the frames of whichever pass through that stretch lasted
+/// longer decide. O(frames × states + bins). Returns whether anything
+/// changed.
 fn center_switches(
     ev: &Evidence<'_>,
     d: &[f64],
