@@ -271,22 +271,35 @@ pub(crate) fn build(
             let path = ra.path.get(first..).unwrap_or_default();
             let masks = ra.masks.get(first..).unwrap_or_default();
             let width = ra.states.len() + 1;
-            let agrees_with = |s: usize, cell: usize| {
-                if s < width && !table.is_empty() {
-                    table[cell * width + s]
-                } else {
-                    agrees(ra, s, cell)
+            if !table.is_empty() && width <= 32 {
+                // Per cell, the states agreeing with its command as bits.
+                let bits = |cell: usize| {
+                    table[cell * width..(cell + 1) * width]
+                        .iter()
+                        .enumerate()
+                        .fold(0u32, |b, (s, &a)| b | (u32::from(a) << s))
+                };
+                let mut last = (usize::MAX, 0u32);
+                for (i, (&s, &cell)) in path.iter().zip(&cells).enumerate() {
+                    let mask = masks.get(i).copied().unwrap_or(0);
+                    if last.0 != cell {
+                        last = (cell, bits(cell));
+                    }
+                    let own = 1u32.checked_shl(s as u32).unwrap_or(0);
+                    *agree += usize::from(last.1 & own != 0);
+                    *explain += usize::from(last.1 & (own | mask) != 0);
                 }
-            };
+                continue;
+            }
             for (i, (&s, &cell)) in path.iter().zip(&cells).enumerate() {
-                if agrees_with(s, cell) {
+                if agrees(ra, s, cell) {
                     *agree += 1;
                     *explain += 1;
                     continue;
                 }
                 let mut mask = masks.get(i).copied().unwrap_or(0);
                 while mask != 0 {
-                    if agrees_with(mask.trailing_zeros() as usize, cell) {
+                    if agrees(ra, mask.trailing_zeros() as usize, cell) {
                         *explain += 1;
                         break;
                     }

@@ -1173,7 +1173,20 @@ fn center_switches(
 ) -> bool {
     let bins = labelling.len();
     let k = ev.k.min(32);
-    if bins == 0 || k == 0 {
+    // The runs of the labelling; nothing to do without two neighbouring
+    // associations both `width` wide.
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for (b, &l) in labelling.iter().enumerate() {
+        match runs.last_mut() {
+            Some(r) if labelling[r.0] == l => r.1 = b + 1,
+            _ => runs.push((b, b + 1)),
+        }
+    }
+    let movable = runs.windows(2).any(|w| {
+        let (a, b) = (labelling[w[0].0], labelling[w[1].0]);
+        a < k && b < k && w[0].1 - w[0].0 >= width && w[1].1 - w[1].0 >= width
+    });
+    if !movable {
         return false;
     }
     let mut total = vec![0u32; bins];
