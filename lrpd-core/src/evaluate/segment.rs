@@ -1173,22 +1173,58 @@ fn center_switches(
 ) -> bool {
     let bins = labelling.len();
     let k = ev.k.min(32);
-    // The runs of the labelling; nothing to do without two neighbouring
-    // associations both `width` wide.
-    let mut runs: Vec<(usize, usize)> = Vec::new();
-    for (b, &l) in labelling.iter().enumerate() {
-        match runs.last_mut() {
-            Some(r) if labelling[r.0] == l => r.1 = b + 1,
-            _ => runs.push((b, b + 1)),
+    // Per bin, its frames and how many each state explains: found at the
+    // first switch that could move.
+    let mut table: Option<(Vec<u32>, Vec<u32>)> = None;
+    let mut changed = false;
+    let mut a0 = 0;
+    while a0 < bins {
+        let a = labelling[a0];
+        let mut s = a0;
+        while s < bins && labelling[s] == a {
+            s += 1;
         }
+        if s == bins {
+            break;
+        }
+        let b = labelling[s];
+        let mut b1 = s;
+        while b1 < bins && labelling[b1] == b {
+            b1 += 1;
+        }
+        if a < k && b < k && s - a0 >= width && b1 - s >= width {
+            let (total, explained) =
+                table.get_or_insert_with(|| explained_per_bin(ev, d, binning, bins, k));
+            let lo = reach(total, explained, k, share, (s, a0), b);
+            let hi = reach(total, explained, k, share, (s, b1), a);
+            let mid = ((lo + hi) / 2).clamp(a0 + width, b1 - width);
+            let seen: u32 = total[lo..hi].iter().sum();
+            if seen > 0 && mid != s {
+                for l in &mut labelling[a0..b1] {
+                    *l = a;
+                }
+                for l in &mut labelling[mid..b1] {
+                    *l = b;
+                }
+                changed = true;
+                a0 = mid;
+                continue;
+            }
+        }
+        a0 = s;
     }
-    let movable = runs.windows(2).any(|w| {
-        let (a, b) = (labelling[w[0].0], labelling[w[1].0]);
-        a < k && b < k && w[0].1 - w[0].0 >= width && w[1].1 - w[1].0 >= width
-    });
-    if !movable {
-        return false;
-    }
+    changed
+}
+
+/// Per bin of `binning`, its frames, and per state (`bins × k`) the frames
+/// it explains: the decoded state, the idle fallback and the aliases.
+fn explained_per_bin(
+    ev: &Evidence<'_>,
+    d: &[f64],
+    binning: Binning,
+    bins: usize,
+    k: usize,
+) -> (Vec<u32>, Vec<u32>) {
     let mut total = vec![0u32; bins];
     let mut explained = vec![0u32; bins * k];
     for (t, b) in binning.frames(ev, d) {
@@ -1211,63 +1247,37 @@ fn center_switches(
             mask &= mask - 1;
         }
     }
-    // How far from `from` (exclusive end when going down, start when going
-    // up) label `l` explains the bins: at most one frame plus
-    // (1 − share) of the frames passed may be unexplained; ends after an
-    // explained bin.
-    let reach = |from: usize, until: usize, l: usize, down: bool| -> usize {
-        let (mut seen, mut bad, mut best) = (0.0, 0.0, from);
-        let mut i = from;
-        while i != until {
-            let bin = if down { i - 1 } else { i };
-            seen += f64::from(total[bin]);
-            bad += f64::from(total[bin] - explained[bin * k + l]);
-            if bad > 1.0 + (1.0 - share) * seen {
-                break;
-            }
-            i = if down { i - 1 } else { i + 1 };
-            if total[bin] == explained[bin * k + l] {
-                best = i;
-            }
-        }
-        best
-    };
-    let mut changed = false;
-    let mut a0 = 0;
-    while a0 < bins {
-        let a = labelling[a0];
-        let mut s = a0;
-        while s < bins && labelling[s] == a {
-            s += 1;
-        }
-        if s == bins {
+    (total, explained)
+}
+
+/// How far from bin boundary `from` toward `until` (down when `until` is
+/// below) state `l` explains the bins ([`explained_per_bin`]): at most one
+/// frame plus (1 − share) of the frames passed may be unexplained; the
+/// reach ends after a bin wholly explained.
+fn reach(
+    total: &[u32],
+    explained: &[u32],
+    k: usize,
+    share: f64,
+    (from, until): (usize, usize),
+    l: usize,
+) -> usize {
+    let down = until < from;
+    let (mut seen, mut bad, mut best) = (0.0, 0.0, from);
+    let mut i = from;
+    while i != until {
+        let bin = if down { i - 1 } else { i };
+        seen += f64::from(total[bin]);
+        bad += f64::from(total[bin] - explained[bin * k + l]);
+        if bad > 1.0 + (1.0 - share) * seen {
             break;
         }
-        let b = labelling[s];
-        let mut b1 = s;
-        while b1 < bins && labelling[b1] == b {
-            b1 += 1;
+        i = if down { i - 1 } else { i + 1 };
+        if total[bin] == explained[bin * k + l] {
+            best = i;
         }
-        if a < k && b < k && s - a0 >= width && b1 - s >= width {
-            let lo = reach(s, a0, b, true);
-            let hi = reach(s, b1, a, false);
-            let mid = ((lo + hi) / 2).clamp(a0 + width, b1 - width);
-            let seen: u32 = total[lo..hi].iter().sum();
-            if seen > 0 && mid != s {
-                for l in &mut labelling[a0..b1] {
-                    *l = a;
-                }
-                for l in &mut labelling[mid..b1] {
-                    *l = b;
-                }
-                changed = true;
-                a0 = mid;
-                continue;
-            }
-        }
-        a0 = s;
     }
-    changed
+    best
 }
 
 /// The summed mismatch of a labelling (`cost`: bins × `labels`; a label
