@@ -49,7 +49,14 @@ fn snap(x: f64, grid: f64) -> f64 {
 /// Rounds every entry's ends to `grid` and separates intervals of the same
 /// resource that would touch or overlap after rounding (closed intervals
 /// sharing an end both hold there): the later one starts one grid step up.
+///
+/// Two intervals of a resource that overlap before rounding (a classifier
+/// fits each association on its own, so their edges can cross by a few
+/// centimetres) first meet in the middle of their overlap: rounding each
+/// overlapping end on its own, then moving the later one a grid step past
+/// the earlier, would put the switch up to two grid steps away from both.
 pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
+    meet_in_the_middle(entries);
     for e in entries.iter_mut() {
         for iv in &mut e.domain.intervals {
             iv.0 = snap(iv.0, grid);
@@ -98,6 +105,41 @@ pub fn round_and_separate(entries: &mut [FlatEntry], grid: f64) {
         e.domain
             .intervals
             .retain(|iv| iv.0 < iv.1 || (iv.0 == iv.1 && iv.0.is_finite()));
+    }
+}
+
+/// Where an interval of a resource starts inside an earlier one of the same
+/// resource and ends beyond it, both ends move to the middle of the
+/// overlap. (An interval within another is left to the rounding sweep.)
+fn meet_in_the_middle(entries: &mut [FlatEntry]) {
+    let nres = entries.iter().map(|e| e.resource + 1).max().unwrap_or(0);
+    for r in 0..nres {
+        let mut ivs: Vec<(usize, usize)> = Vec::new();
+        for (ei, e) in entries.iter().enumerate().filter(|(_, e)| e.resource == r) {
+            ivs.extend((0..e.domain.intervals.len()).map(|ii| (ei, ii)));
+        }
+        let lower =
+            |entries: &[FlatEntry], (ei, ii): (usize, usize)| entries[ei].domain.intervals[ii].0;
+        ivs.sort_by(|&a, &b| lower(entries, a).total_cmp(&lower(entries, b)));
+        // The interval reaching furthest up so far.
+        let mut reach: Option<(usize, usize)> = None;
+        for &(ei, ii) in &ivs {
+            let cur = entries[ei].domain.intervals[ii];
+            if let Some((pe, pi)) = reach {
+                let prev = entries[pe].domain.intervals[pi];
+                if pe != ei && cur.0 < prev.1 && cur.1 > prev.1 && cur.0 > prev.0 {
+                    let middle = 0.5 * (cur.0 + prev.1);
+                    if middle.is_finite() {
+                        entries[pe].domain.intervals[pi].1 = middle;
+                        entries[ei].domain.intervals[ii].0 = middle;
+                    }
+                }
+            }
+            let up = entries[ei].domain.intervals[ii].1;
+            if reach.is_none_or(|(pe, pi)| up > entries[pe].domain.intervals[pi].1) {
+                reach = Some((ei, ii));
+            }
+        }
     }
 }
 
@@ -302,4 +344,51 @@ pub fn branch_name(i: usize) -> String {
     }
     s.reverse();
     String::from_utf8(s).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vocabulary::Primitive;
+
+    fn entry(primitive: Primitive, target: Option<usize>, intervals: Vec<(f64, f64)>) -> FlatEntry {
+        FlatEntry {
+            resource: 3,
+            motor: 0,
+            association: Association { primitive, target },
+            domain: Domain { intervals },
+        }
+    }
+
+    #[test]
+    fn overlapping_fits_meet_in_the_middle_of_their_overlap() {
+        // Fitted one by one (the tree classifier), pointing reaches up to
+        // 3.85 and waving down to 3.83: rounded on their own and separated,
+        // waving would start at 4.0, 0.2 m from where the two met.
+        let mut flat = vec![
+            entry(
+                Primitive::PointToward,
+                Some(1),
+                vec![(f64::NEG_INFINITY, 3.85)],
+            ),
+            entry(Primitive::Waving, None, vec![(3.83, 4.15)]),
+            entry(Primitive::ArmFreeze, None, vec![(4.15, f64::INFINITY)]),
+        ];
+        round_and_separate(&mut flat, 0.1);
+        assert_eq!(flat[0].domain.intervals, vec![(f64::NEG_INFINITY, 3.8)]);
+        assert_eq!(flat[1].domain.intervals, vec![(3.8, 4.2)]);
+        // An open end meets a closed one (`d > 4.2` is strict).
+        assert_eq!(flat[2].domain.intervals, vec![(4.2, f64::INFINITY)]);
+    }
+
+    #[test]
+    fn an_interval_inside_another_is_left_to_the_sweep() {
+        let mut flat = vec![
+            entry(Primitive::ArmFreeze, None, vec![(1.0, 5.0)]),
+            entry(Primitive::Waving, None, vec![(2.0, 3.0)]),
+        ];
+        round_and_separate(&mut flat, 0.1);
+        assert_eq!(flat[0].domain.intervals, vec![(1.0, 5.0)]);
+        assert!(flat[1].domain.intervals.is_empty());
+    }
 }

@@ -28,6 +28,25 @@ pub const DRIFT_WINDOW_S: f64 = 1.4;
 /// apart at 1.2 Hz; a wave's last event is where it ends.
 pub const WAVE_AHEAD_S: f64 = 0.5;
 
+/// Length of the window before a frame over which
+/// [`FrameFeatures::hand_amplitude`] averages the swing's amplitude,
+/// seconds (more than half a period of a slow, 1.2 Hz, wave).
+pub const FADE_WINDOW_S: f64 = 0.5;
+
+/// Length of the window after a frame over which
+/// [`FrameFeatures::hand_fading`] averages the amplitude *now*, seconds.
+pub const FADE_NOW_S: f64 = 0.1;
+
+/// Half-width of the short difference giving the hand's sideways speed for
+/// the swing's amplitude, seconds.
+pub const AMPLITUDE_DERIVATIVE_S: f64 = 0.03;
+
+/// The wave frequency that turns the hand's sideways speed into an
+/// amplitude (speed over 2π·f), Hz: the middle of people's 1.2–2 Hz. The
+/// ratio [`FrameFeatures::hand_fading`] hardly depends on it (its
+/// numerator and denominator scale alike).
+pub const AMPLITUDE_WAVE_HZ: f64 = 1.6;
+
 /// How far ahead [`FrameFeatures::yaw_ahead`] looks, seconds: a standing
 /// person's stepping turn is minimum-jerk, and the first half second of a
 /// large one (2–4 s at 60–120 °/s) turns the body only a few degrees.
@@ -133,6 +152,19 @@ pub struct FrameFeatures {
     /// moves *now* (a wave's end shows here 0.15 s after it, in the waving
     /// window 0.3 s and in the reversal count 0.4–0.7 s after).
     pub hand_motion: f64,
+    /// The sideways swing's mean amplitude over the `FADE_WINDOW_S` before
+    /// this frame, m. A frame's amplitude is the hand's distance from the
+    /// centre of the waving window combined with its sideways speed over
+    /// 2π·`AMPLITUDE_WAVE_HZ`: a sinusoid's amplitude whatever its phase,
+    /// so it follows the envelope of a wave, not its swings.
+    pub hand_amplitude: f64,
+    /// The mean amplitude over the `FADE_NOW_S` from this frame over
+    /// [`Self::hand_amplitude`]: about 1 while a wave goes on, falling as
+    /// it fades out (a person who stops waving lets the swings die down
+    /// over 0.3–0.6 s after deciding to, where a hand that simply stops
+    /// keeps it near 1 until it stops). 1 where the recording ends within
+    /// `FADE_NOW_S`.
+    pub hand_fading: f64,
     /// Whether the hand's sideways velocity crosses the reversal threshold
     /// (`REVERSAL_HYSTERESIS`, either way) within the next `WAVE_AHEAD_S`
     /// (or the recording ends first): a wave goes on past this frame. The
@@ -232,6 +264,7 @@ pub struct FeatureScratch {
     rel: Vec<Vector3<f64>>,
     pos: Vec<Vector3<f64>>,
     pos_sq: Vec<f64>,
+    amplitude: Vec<f64>,
     reversals: Vec<u32>,
     alternations: Vec<u32>,
     next_event: Vec<usize>,
@@ -292,6 +325,8 @@ pub(crate) fn compute_range_with<const HAND: bool>(
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let sw = ((MOTION_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
+    let fw = ((FADE_WINDOW_S / dt.max(1e-6)).round() as usize).clamp(2, dw / 2);
+    let nw = ((FADE_NOW_S / dt.max(1e-6)).round() as usize).max(1);
     let turn_ahead = ((TURN_AHEAD_S / dt.max(1e-6)).round() as usize).max(1);
     let stop_ahead = ((STOP_AHEAD_S / dt.max(1e-6)).round() as usize).max(1);
     let ahead = ((WAVE_AHEAD_S / dt.max(1e-6)).round() as usize).clamp(1, dw / 2);
@@ -309,6 +344,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         rel,
         pos,
         pos_sq,
+        amplitude,
         reversals,
         alternations,
         next_event,
@@ -407,6 +443,28 @@ pub(crate) fn compute_range_with<const HAND: bool>(
                 0.0
             }
         };
+        // The sideways swing's amplitude per frame (see
+        // `FrameFeatures::hand_amplitude`), as a running sum.
+        {
+            let k = ((AMPLITUDE_DERIVATIVE_S / dt.max(1e-6)).round() as usize).max(1);
+            let omega = std::f64::consts::TAU * AMPLITUDE_WAVE_HZ;
+            amplitude.clear();
+            amplitude.resize(m + 1, 0.0);
+            let mut total = 0.0;
+            for j in 0..m {
+                let (a, b) = (j.saturating_sub(w / 2), (j + w / 2).min(m - 1));
+                let centre = (pos[b + 1].y - pos[a].y) / (b - a + 1) as f64;
+                let (p, q) = (j.saturating_sub(k), (j + k).min(m - 1));
+                let speed = if q > p {
+                    (rel[q].y - rel[p].y) / ((q - p) as f64 * dt.max(1e-9))
+                } else {
+                    0.0
+                };
+                let off = rel[j].y - centre;
+                total += (off * off + (speed / omega).powi(2)).sqrt();
+                amplitude[j + 1] = total;
+            }
+        }
         reversals.clear();
         reversals.resize(m + 1, 0);
         alternations.clear();
@@ -521,9 +579,20 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         bearings.copy_from_slice(&angles[..3]);
         shoulder_bearings.copy_from_slice(&angles[3..6]);
         // The hand statistics of the sliding windows (see above).
-        let (hand_spread, hand_motion, hand_reversals) = if !hand {
-            (f64::NAN, f64::NAN, f64::NAN)
+        let (hand_spread, hand_motion, hand_reversals, hand_fading, hand_amplitude) = if !hand {
+            (f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN)
         } else {
+            // The mean amplitude over the frames a..=b (local to lo).
+            let mean_amplitude =
+                |a: usize, b: usize| (amplitude[b + 1] - amplitude[a]) / (b - a + 1) as f64;
+            let li = i - lo;
+            let behind = mean_amplitude((i.saturating_sub(fw) - lo).min(li), li);
+            let now = mean_amplitude(li, (i + nw).min(n - 1) - lo);
+            let fading = if i + nw < n {
+                now / behind.max(1e-3)
+            } else {
+                1.0
+            };
             // RMS distance from the mean over the centred window of `width`.
             let spread = |width: usize| {
                 let a = i.saturating_sub(width / 2) - lo;
@@ -541,7 +610,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
                     count -= alternations[f] & 1;
                 }
             }
-            (hand_spread, hand_motion, f64::from(count))
+            (hand_spread, hand_motion, f64::from(count), fading, behind)
         };
         let yaw_ahead = frames
             .get(i + turn_ahead)
@@ -572,6 +641,8 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             hand_reversals,
             hand_spread,
             hand_motion,
+            hand_amplitude,
+            hand_fading,
             hand_waves_on,
             bearings,
             distances,
@@ -691,6 +762,8 @@ mod tests {
             );
             assert!((a.hand_spread - b.hand_spread).abs() < 1e-9);
             assert!((a.hand_reversals - b.hand_reversals).abs() < 1e-9);
+            assert!((a.hand_amplitude - b.hand_amplitude).abs() < 1e-9);
+            assert!((a.hand_fading - b.hand_fading).abs() < 1e-9);
         }
     }
 

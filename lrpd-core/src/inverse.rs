@@ -94,6 +94,15 @@ pub struct InverseParams {
     pub waving_motion: f64,
     /// σ of the short-window shortfall, m.
     pub sigma_motion: f64,
+    /// Below this [`FrameFeatures::hand_fading`], a wave is fading out:
+    /// waving pays `((ratio − hand_fading) / sigma_fade)²`, and a hand
+    /// whose swings of at least `waving_spread` die down without
+    /// travelling is `arm_freeze` at `arm_transient_residual` (people let
+    /// a wave die down over 0.3–0.6 s after deciding to stop: the decision
+    /// is where the swings start to shrink, not where they end).
+    pub waving_fade_ratio: f64,
+    /// σ of the fade below `waving_fade_ratio`.
+    pub sigma_fade: f64,
     /// Heading error a standing person tolerates before stepping round,
     /// rad: within it, `turn_toward` expects no turning (people turn in
     /// steps with a dead-band of 5–10°, plus a few degrees of aim).
@@ -196,6 +205,8 @@ impl Default for InverseParams {
             sigma_spread: 0.02,
             waving_motion: 0.025,
             sigma_motion: 0.008,
+            waving_fade_ratio: 0.8,
+            sigma_fade: 0.15,
             freeze_aimed_penalty: 1.0,
             floor_point_penalty: 0.5,
             idle_residual: 3.0,
@@ -583,6 +594,11 @@ fn arm_transient(f: &FrameFeatures, toward: nalgebra::Vector3<f64>, p: &InverseP
 /// moving now (its spread over [`crate::features::MOTION_WINDOW_S`] at
 /// least `waving_motion`: the longer windows outlast a wave's end).
 ///
+/// And the swings keep their size: a wave whose amplitude falls below
+/// `waving_fade_ratio` of its last half second's
+/// ([`crate::features::FrameFeatures::hand_fading`], σ_fade) is fading out,
+/// and a person lets a wave die down after deciding to stop.
+///
 /// A hand rising toward waving height (0.2 m above the shoulder) is waving
 /// too, at `arm_transient_residual` (see [`point_toward`]): a wave too
 /// brief to oscillate is still the raise it began with.
@@ -595,7 +611,10 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let resting = (p.waving_motion - f.hand_motion).max(0.0);
     // And the swings go on: a wave ends at its last one.
     let ended = if f.hand_waves_on { 0.0 } else { 1.0 };
+    // And the swings keep their size: a wave that fades out has ended.
+    let fading = (p.waving_fade_ratio - f.hand_fading).max(0.0);
     let wave = (ended / p.sigma_reversals).powi(2)
+        + (fading / p.sigma_fade).powi(2)
         + (short / p.sigma_spread).powi(2)
         + (low / 0.1).powi(2)
         + (few / p.sigma_reversals).powi(2)
@@ -614,6 +633,10 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// better explained by `point_toward`, so it adds `freeze_aimed_penalty`
 /// weighted by how well it is aimed (the two stay aliases: persistence
 /// decides, see [`InverseParams::freeze_aimed_penalty`]).
+///
+/// A wave dying down where the hand is (swings of at least `waving_spread`
+/// shrinking below `waving_fade_ratio`, the hand not on its way anywhere)
+/// is the arm settling into the freeze, at `arm_transient_residual`.
 #[inline(always)]
 pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let still = f.hand_motion / p.sigma_spread;
@@ -624,7 +647,16 @@ pub fn arm_freeze(f: &FrameFeatures, p: &InverseParams) -> f64 {
             aimed = aimed.max((-0.5 * e * e).exp());
         }
     }
-    still * still + (p.freeze_aimed_penalty * aimed).powi(2)
+    let r = still * still + (p.freeze_aimed_penalty * aimed).powi(2);
+    // A wave dying down where the hand stays is the arm settling.
+    let settling = f.hand_amplitude >= p.waving_spread
+        && f.hand_fading < p.waving_fade_ratio
+        && f.arm_velocity.norm_squared() < p.arm_transient_speed * p.arm_transient_speed;
+    if settling {
+        r.min(p.arm_transient_residual * p.arm_transient_residual)
+    } else {
+        r
+    }
 }
 
 /// Whether `primitive`'s inverse model reads the hand's window statistics
@@ -1035,6 +1067,86 @@ mod tests {
         assert!(f.hand_motion < 0.02, "{}", f.hand_motion);
         assert!(r(Primitive::Waving, None, &f) > 1.5);
         assert!(r(Primitive::ArmFreeze, None, &f) < r(Primitive::Waving, None, &f));
+    }
+
+    #[test]
+    fn a_wave_that_fades_out_ends_where_the_swings_start_to_shrink() {
+        // Waves at 1.5 Hz (0.15 m) until 1.0 s, then lets the swings die
+        // down over 0.5 s (smoothstep) where the hand is: the person
+        // decided to stop at 1.0 s. A quarter of a second into the fade the
+        // swings still cross the reversal threshold, but the arm is
+        // settling, not waving; just before the fade it waves.
+        let at = |t: f64| {
+            let x = (1.0 - (t - 1.0) / 0.5).clamp(0.0, 1.0);
+            let envelope = x * x * (3.0 - 2.0 * x);
+            let phase = std::f64::consts::TAU * 1.5 * t;
+            Frame {
+                hand: Point3::new(2.1, 1.8 + 0.15 * envelope * phase.sin(), 1.8),
+                ..still(t)
+            }
+        };
+        let features = crate::features::compute(&recording(300, at));
+        let before = &features[95];
+        assert!(
+            (before.hand_fading - 1.0).abs() < 0.2,
+            "{}",
+            before.hand_fading
+        );
+        assert!(r(Primitive::Waving, None, before) < 0.5);
+        let fading = &features[123];
+        assert!(fading.hand_waves_on, "the swings go on");
+        assert!(fading.hand_fading < 0.6, "{}", fading.hand_fading);
+        assert!(r(Primitive::Waving, None, fading) > 1.5);
+        assert!(r(Primitive::ArmFreeze, None, fading) <= 1.0 + 1e-9);
+        // The same wave without the fade: waving to the end of the swings.
+        let steady = |t: f64| {
+            let phase = std::f64::consts::TAU * 1.5 * t;
+            Frame {
+                hand: Point3::new(2.1, 1.8 + 0.15 * phase.sin(), 1.8),
+                ..still(t)
+            }
+        };
+        let features = crate::features::compute(&recording(300, steady));
+        for f in &features[60..240] {
+            assert!(
+                r(Primitive::Waving, None, f) < 0.5,
+                "{} {}",
+                f.t,
+                f.hand_fading
+            );
+        }
+    }
+
+    #[test]
+    fn a_wave_that_stops_at_once_waves_until_it_stops() {
+        // Swings at full size until the top of a swing at 1.5 s, then the
+        // hand holds there. The swings keep their size up to the stop, so
+        // the fade takes nothing off the wave: it waves up to its last
+        // swing (which ends it, as before, see
+        // `a_wave_ends_where_the_hand_stops`).
+        let at = |t: f64| {
+            let phase = std::f64::consts::TAU * 1.5 * t.min(1.5);
+            Frame {
+                hand: Point3::new(2.1, 1.8 + 0.16 * phase.sin(), 1.8),
+                ..still(t)
+            }
+        };
+        let features = crate::features::compute(&recording(300, at));
+        let p = InverseParams::default();
+        let last = (0..features.len())
+            .rev()
+            .find(|&i| features[i].hand_waves_on && features[i].t < 1.5)
+            .expect("a swing");
+        assert!(features[last].t > 1.1, "{}", features[last].t);
+        for f in &features[60..=last] {
+            assert!(
+                f.hand_fading >= p.waving_fade_ratio,
+                "{} {}",
+                f.t,
+                f.hand_fading
+            );
+            assert!(r(Primitive::Waving, None, f) < 0.5, "{}", f.t);
+        }
     }
 
     #[test]
