@@ -447,21 +447,33 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         // `FrameFeatures::hand_amplitude`), as a running sum.
         {
             let k = ((AMPLITUDE_DERIVATIVE_S / dt.max(1e-6)).round() as usize).max(1);
-            let omega = std::f64::consts::TAU * AMPLITUDE_WAVE_HZ;
-            amplitude.clear();
-            amplitude.resize(m + 1, 0.0);
-            let mut total = 0.0;
-            for j in 0..m {
+            // Speed over ω, per metre of the difference over 2k frames.
+            let scale =
+                1.0 / (std::f64::consts::TAU * AMPLITUDE_WAVE_HZ * 2.0 * k as f64 * dt.max(1e-9));
+            let inv_w = 1.0 / (2 * (w / 2) + 1) as f64;
+            let amplitude_at = |j: usize| -> f64 {
                 let (a, b) = (j.saturating_sub(w / 2), (j + w / 2).min(m - 1));
-                let centre = (pos[b + 1].y - pos[a].y) / (b - a + 1) as f64;
+                let centre = if b - a == 2 * (w / 2) {
+                    (pos[b + 1].y - pos[a].y) * inv_w
+                } else {
+                    (pos[b + 1].y - pos[a].y) / (b - a + 1) as f64
+                };
                 let (p, q) = (j.saturating_sub(k), (j + k).min(m - 1));
-                let speed = if q > p {
-                    (rel[q].y - rel[p].y) / ((q - p) as f64 * dt.max(1e-9))
+                let swing = if q - p == 2 * k {
+                    (rel[q].y - rel[p].y) * scale
+                } else if q > p {
+                    (rel[q].y - rel[p].y) * scale * (2 * k) as f64 / (q - p) as f64
                 } else {
                     0.0
                 };
                 let off = rel[j].y - centre;
-                total += (off * off + (speed / omega).powi(2)).sqrt();
+                (off * off + swing * swing).sqrt()
+            };
+            amplitude.clear();
+            amplitude.resize(m + 1, 0.0);
+            let mut total = 0.0;
+            for j in 0..m {
+                total += amplitude_at(j);
                 amplitude[j + 1] = total;
             }
         }

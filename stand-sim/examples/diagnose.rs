@@ -7,7 +7,9 @@
 //! ```
 //!
 //! Environment:
-//! * `DIAGNOSE_VISITOR=approach|pass-by|return` (default approach);
+//! * `DIAGNOSE_VISITOR=approach|pass-by|return` (default approach), or
+//!   `pool`: the harness's three pooled demonstrations (script, delays and
+//!   segments only);
 //! * `DIAGNOSE_SEGMENTS=RESOURCE`: that resource's decoded segments;
 //! * `DIAGNOSE_FRAMES=RESOURCE[:STEP]`: every STEP-th frame (default 10) of
 //!   that resource: time, `d`, body position and speed, distances to the
@@ -38,16 +40,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let text = std::fs::read_to_string(path)?;
     let truth = playful::compile_str(path, &text, &Library::pepper())?;
     let world = WorldConfig::default();
+    if std::env::var("DIAGNOSE_VISITOR").as_deref() == Ok("pool") {
+        return pooled(kind, &truth, &world, seed);
+    }
     let behavior = match std::env::var("DIAGNOSE_VISITOR").as_deref() {
         Err(_) | Ok("approach") => Behavior::Approach,
         Ok("pass-by") => Behavior::PassBy,
         Ok("return") => Behavior::Return,
         Ok(other) => {
-            return Err(format!("DIAGNOSE_VISITOR={other}: approach, pass-by or return").into())
+            return Err(
+                format!("DIAGNOSE_VISITOR={other}: approach, pass-by, return or pool").into(),
+            )
         }
     };
     let mut visitor = scenario::visitor_for(kind, behavior, &world, seed)?;
-    let rec = scenario::demonstrate_as(kind, &truth, &world, &mut *visitor, None, seed)?;
+    let setup = harness_setup(kind, &truth, &world, seed)?;
+    let rec = scenario::demonstrate_as(kind, &truth, &world, &mut *visitor, setup.as_ref(), seed)?;
     let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &Default::default())?;
     for r in &learned.report.resources {
         let mut decoded = vec![String::new(); rec.demonstration.frames.len()];
@@ -99,6 +107,61 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let Ok(spec) = std::env::var("DIAGNOSE_FRAMES") {
         frames(&rec, &learned, &spec)?;
+    }
+    println!("{}", learned.text);
+    for d in &learned.report.delays {
+        println!("delay {}: {:.2} s", d.resource, d.delay_s);
+    }
+    Ok(())
+}
+
+/// The start pose the robustness harness gives a realistic or wide
+/// person (the ideal demonstrator's own default otherwise).
+fn harness_setup(
+    kind: HumanKind,
+    truth: &playful::Program,
+    world: &WorldConfig,
+    seed: u64,
+) -> Result<Option<scenario::DemonstratorSetup>, Box<dyn std::error::Error>> {
+    Ok(match kind {
+        HumanKind::Ideal => None,
+        _ => Some(scenario::default_setup(kind, truth, world, seed)?),
+    })
+}
+
+/// `DIAGNOSE_VISITOR=pool`: the three demonstrations the robustness
+/// harness pools (approach, pass-by and return visitors, one start pose),
+/// learned together: the script, the delays and, with `DIAGNOSE_SEGMENTS`,
+/// that resource's segments (time within their own recording).
+fn pooled(
+    kind: HumanKind,
+    truth: &playful::Program,
+    world: &WorldConfig,
+    seed: u64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let setup = harness_setup(kind, truth, world, seed)?;
+    let mut demos = Vec::new();
+    for behavior in [Behavior::Approach, Behavior::PassBy, Behavior::Return] {
+        let mut visitor = scenario::visitor_for(kind, behavior, world, seed)?;
+        let rec =
+            scenario::demonstrate_as(kind, truth, world, &mut *visitor, setup.as_ref(), seed)?;
+        demos.push(rec.demonstration);
+    }
+    let learned = lrpd_core::learn_pooled(&demos, &Library::pepper(), &Default::default())?;
+    if let Ok(which) = std::env::var("DIAGNOSE_SEGMENTS") {
+        for r in learned
+            .report
+            .resources
+            .iter()
+            .filter(|r| r.resource == which)
+        {
+            for s in r.segments.iter().filter(|s| s.end - s.start >= 10) {
+                println!(
+                    "    {:<24} t {:6.2}-{:6.2}  d {:.2}-{:.2}",
+                    s.association, s.t[0], s.t[1], s.d[0], s.d[1]
+                );
+            }
+        }
     }
     println!("{}", learned.text);
     for d in &learned.report.delays {
@@ -176,6 +239,17 @@ fn frames(
             labels.get(i).map_or("", String::as_str),
             decoded[i]
         );
+        if resource == Resource::Head {
+            // The gaze against the bearings (degrees): how it moves.
+            println!(
+                "          head {:7.1} body {:7.1} bearings {:7.1} {:7.1} {:7.1}",
+                f.head_yaw.to_degrees(),
+                f.body_yaw.to_degrees(),
+                f.bearings[0].to_degrees(),
+                f.bearings[1].to_degrees(),
+                f.bearings[2].to_degrees()
+            );
+        }
     }
     Ok(())
 }
