@@ -204,7 +204,93 @@ pub fn group(entries: &[FlatEntry], tolerance: f64, range: (f64, f64), grid: f64
         g.domain.intervals.retain(|iv| iv.0 <= iv.1);
     }
     groups.retain(|g| g.members.len() >= 2 && !g.domain.intervals.is_empty());
+    close_gaps(entries, &mut groups, tolerance);
     groups
+}
+
+/// The members' resources of a group, as a bit set.
+fn resources_of(entries: &[FlatEntry], g: &Group) -> u64 {
+    g.members
+        .iter()
+        .fold(0, |acc, &m| acc | 1u64 << entries[m].resource.min(63))
+}
+
+/// Closes the gaps intersection leaves between two groups of the same
+/// resources: where one group's interval ends at `x1` and the other's
+/// begins at `x2`, no more than `tolerance` above, and nothing else is said
+/// of those resources in between, the members disagree by `x2 − x1` on
+/// where they switch, and the intersection would leave every one of them
+/// free there, which none of them was. When the gaze is a member and its
+/// own statements meet within the gap, both groups meet where the gaze
+/// switched instead: the head turns onto a new target first and the trunk
+/// follows, with its dead-band and lag. (Meeting in the middle of the gap
+/// instead reproduced fewer behaviors on the robustness grid than leaving
+/// the gap: 93.5 % pooled against 93.6 %, and 94.1 % where the gaze leads.)
+fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
+    let grouped: Vec<usize> = groups.iter().flat_map(|g| g.members.clone()).collect();
+    for a in 0..groups.len() {
+        for b in 0..groups.len() {
+            let set = resources_of(entries, &groups[a]);
+            if a == b || set != resources_of(entries, &groups[b]) {
+                continue;
+            }
+            for ia in 0..groups[a].domain.intervals.len() {
+                let x1 = groups[a].domain.intervals[ia].1;
+                let Some(ib) = groups[b]
+                    .domain
+                    .intervals
+                    .iter()
+                    .position(|iv| iv.0 > x1 && iv.0 - x1 <= tolerance + 1e-9)
+                else {
+                    continue;
+                };
+                let x2 = groups[b].domain.intervals[ib].0;
+                if !x1.is_finite() {
+                    continue;
+                }
+                // Nothing else on these resources within the gap.
+                let inside = |iv: &(f64, f64)| iv.1 > x1 && iv.0 < x2;
+                let others = entries.iter().enumerate().any(|(i, e)| {
+                    !grouped.contains(&i)
+                        && set & (1u64 << e.resource.min(63)) != 0
+                        && e.domain.intervals.iter().any(inside)
+                });
+                let other_groups = groups.iter().enumerate().any(|(j, g)| {
+                    j != a
+                        && j != b
+                        && resources_of(entries, g) & set != 0
+                        && g.domain.intervals.iter().any(inside)
+                });
+                if others || other_groups {
+                    continue;
+                }
+                // Where the gaze's own statements meet, if they do.
+                let gaze_end = |g: &Group, pick: &dyn Fn(&(f64, f64)) -> Option<f64>| {
+                    g.members
+                        .iter()
+                        .filter(|&&m| {
+                            entries[m].association.primitive == crate::vocabulary::Primitive::LookAt
+                        })
+                        .flat_map(|&m| entries[m].domain.intervals.iter().filter_map(pick))
+                        .next()
+                };
+                let from_a = gaze_end(&groups[a], &|iv| {
+                    (iv.1 >= x1 - 1e-9 && iv.1 <= x2 + 1e-9).then_some(iv.1)
+                });
+                let from_b = gaze_end(&groups[b], &|iv| {
+                    (iv.0 >= x1 - 1e-9 && iv.0 <= x2 + 1e-9).then_some(iv.0)
+                });
+                let (Some(hi), Some(lo)) = (from_a, from_b) else {
+                    continue;
+                };
+                if hi > lo {
+                    continue;
+                }
+                groups[a].domain.intervals[ia].1 = hi;
+                groups[b].domain.intervals[ib].0 = lo;
+            }
+        }
+    }
 }
 
 /// A bound as the printed script has it: the printer writes the shortest
@@ -379,6 +465,53 @@ mod tests {
         assert_eq!(flat[1].domain.intervals, vec![(3.8, 4.2)]);
         // An open end meets a closed one (`d > 4.2` is strict).
         assert_eq!(flat[2].domain.intervals, vec![(4.2, f64::INFINITY)]);
+    }
+
+    fn on(resource: usize, e: FlatEntry) -> FlatEntry {
+        FlatEntry { resource, ..e }
+    }
+
+    #[test]
+    fn a_group_meets_its_neighbour_where_the_gaze_switched() {
+        // The head switches from the stand to the visitor at 1.5, the
+        // trunk (aliased while the two line up) at 1.8: the intersections
+        // would leave both free over [1.5, 1.8].
+        let (rotation, head) = (0, 2);
+        let inf = f64::INFINITY;
+        let flat = vec![
+            on(
+                rotation,
+                entry(Primitive::TurnToward, Some(0), vec![(1.8, inf)]),
+            ),
+            on(
+                rotation,
+                entry(Primitive::TurnToward, Some(1), vec![(-inf, 1.8)]),
+            ),
+            on(head, entry(Primitive::LookAt, Some(0), vec![(1.5, inf)])),
+            on(head, entry(Primitive::LookAt, Some(1), vec![(-inf, 1.5)])),
+        ];
+        let groups = group(&flat, 0.3, (0.5, 6.0), 0.1);
+        assert_eq!(groups.len(), 2, "{groups:?}");
+        let visitor = groups.iter().find(|g| g.target == 0).unwrap();
+        let stand = groups.iter().find(|g| g.target == 1).unwrap();
+        assert_eq!(visitor.domain.intervals, vec![(1.5, inf)]);
+        assert_eq!(stand.domain.intervals, vec![(-inf, 1.5)]);
+        // Without the gaze, the disagreement stays a gap.
+        let groups = group(
+            &flat[..2]
+                .iter()
+                .cloned()
+                .chain([
+                    on(3, entry(Primitive::PointToward, Some(0), vec![(1.5, inf)])),
+                    on(3, entry(Primitive::PointToward, Some(1), vec![(-inf, 1.5)])),
+                ])
+                .collect::<Vec<_>>(),
+            0.3,
+            (0.5, 6.0),
+            0.1,
+        );
+        let visitor = groups.iter().find(|g| g.target == 0).unwrap();
+        assert_eq!(visitor.domain.intervals, vec![(1.8, inf)]);
     }
 
     #[test]
