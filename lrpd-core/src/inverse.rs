@@ -137,6 +137,13 @@ pub struct InverseParams {
     /// toward it, m/s: a follower keeps pace with a visitor who walks off
     /// (`go_toward`).
     pub receding_speed: f64,
+    /// Residual added to `go_toward` T for braking to rest while T draws
+    /// away (see `receding_speed`): well outside the alias tolerance, so
+    /// the decoder takes the stop where the braking starts instead of
+    /// holding the walk a second longer on persistence (at the arrival
+    /// penalty alone, 0.1 nat a frame, it held it 1.2 s on the grid's
+    /// followers).
+    pub receding_penalty: f64,
     /// Largest yaw of the head relative to the body, rad (a person's neck:
     /// ±75–85°): `look_at` a target further round expects the head there.
     pub neck_limit: f64,
@@ -192,6 +199,7 @@ impl Default for InverseParams {
             slow_step: 0.8,
             braking_gain: 0.8,
             receding_speed: 0.2,
+            receding_penalty: 3.0,
             neck_limit: 1.35,
             sigma_head: 0.15,
             sigma_point: 0.2,
@@ -373,10 +381,11 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// (starting, braking out of another walk, curving onto T) fits at
 /// `walk_transient_residual`, so a switch shows when the walk starts to
 /// change, not only once it has; one braking to rest while T draws away
-/// (faster than `receding_speed`) fits no better than `go_stop` does
-/// plus `arrival_penalty`: a follower keeps pace with a visitor who walks
-/// off, and the stop shows when the braking starts, not once the walker
-/// has slowed below `approach_speed` a second or two later.
+/// (faster than `receding_speed`) fits worse than `go_stop` does, by
+/// `arrival_penalty` and `receding_penalty`: a follower keeps pace with a
+/// visitor who walks off, and the stop shows when the braking starts, not
+/// once the walker has slowed below `approach_speed` a second or two
+/// later.
 #[inline(always)]
 pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let to = f.targets[t] - f.body;
@@ -415,11 +424,12 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
     if f.distance_rates[t.min(2)] > p.receding_speed && braking_to_rest(f, p).is_finite() {
         // Braking to rest while T draws away: the stop it leads to, not
-        // a walk toward T (which fits it no better than `go_stop` does,
-        // plus the arrival penalty).
+        // a walk toward T (which fits it worse than `go_stop` does, by
+        // the arrival and the receding penalties).
         steady = steady.max(
             p.walk_transient_residual * p.walk_transient_residual
-                + p.arrival_penalty * p.arrival_penalty,
+                + p.arrival_penalty * p.arrival_penalty
+                + p.receding_penalty * p.receding_penalty,
         );
     }
     let person = Target::Visitor.index();
@@ -998,10 +1008,9 @@ mod tests {
         assert!(off.velocity.norm() > 0.4 && off.distance_rates[0] > 0.5);
         let visitor = r(Primitive::GoToward, Some(0), &off);
         assert!(r(Primitive::GoStop, None, &off) <= 1.0 + 1e-9);
-        assert!(
-            visitor > r(Primitive::GoStop, None, &off) + 0.1,
-            "{visitor}"
-        );
+        // Outside the alias tolerance: the stop, not a tie persistence decides.
+        let nats = 0.5 * (visitor - r(Primitive::GoStop, None, &off));
+        assert!(nats > crate::evaluate::segment::ALIAS_NATS, "{nats}");
         // The same braking to meet a visitor who comes closer is still the
         // walk toward them.
         let meet = at(true);
