@@ -1060,18 +1060,21 @@ mod tests {
         assert!(braking_to_rest(&turn, &p).is_infinite());
     }
 
+    /// A frame at `t` whose hand swings sideways at 1.5 Hz with
+    /// `amplitude` (m), its phase held from `until` on (s).
+    fn swinging(t: f64, amplitude: f64, until: f64) -> Frame {
+        let phase = std::f64::consts::TAU * 1.5 * t.min(until);
+        Frame {
+            hand: Point3::new(2.1, 1.8 + amplitude * phase.sin(), 1.8),
+            ..still(t)
+        }
+    }
+
     #[test]
     fn a_wave_ends_where_the_hand_stops() {
         // Waves at 1.5 Hz until 1.0 s, then holds the hand where it is: a
         // quarter of a second later the arm is frozen, not waving.
-        let at = |t: f64| {
-            let phase = std::f64::consts::TAU * 1.5 * t.min(1.0);
-            Frame {
-                hand: Point3::new(2.1, 1.8 + 0.16 * phase.sin(), 1.8),
-                ..still(t)
-            }
-        };
-        let demo = recording(200, at);
+        let demo = recording(200, |t| swinging(t, 0.16, 1.0));
         let f = crate::features::compute(&demo)[125];
         assert!(f.hand_motion < 0.02, "{}", f.hand_motion);
         assert!(r(Primitive::Waving, None, &f) > 1.5);
@@ -1087,12 +1090,7 @@ mod tests {
         // settling, not waving; just before the fade it waves.
         let at = |t: f64| {
             let x = (1.0 - (t - 1.0) / 0.5).clamp(0.0, 1.0);
-            let envelope = x * x * (3.0 - 2.0 * x);
-            let phase = std::f64::consts::TAU * 1.5 * t;
-            Frame {
-                hand: Point3::new(2.1, 1.8 + 0.15 * envelope * phase.sin(), 1.8),
-                ..still(t)
-            }
+            swinging(t, 0.15 * x * x * (3.0 - 2.0 * x), f64::INFINITY)
         };
         let features = crate::features::compute(&recording(300, at));
         let before = &features[95];
@@ -1108,13 +1106,7 @@ mod tests {
         assert!(r(Primitive::Waving, None, fading) > 1.5);
         assert!(r(Primitive::ArmFreeze, None, fading) <= 1.0 + 1e-9);
         // The same wave without the fade: waving to the end of the swings.
-        let steady = |t: f64| {
-            let phase = std::f64::consts::TAU * 1.5 * t;
-            Frame {
-                hand: Point3::new(2.1, 1.8 + 0.15 * phase.sin(), 1.8),
-                ..still(t)
-            }
-        };
+        let steady = |t: f64| swinging(t, 0.15, f64::INFINITY);
         let features = crate::features::compute(&recording(300, steady));
         for f in &features[60..240] {
             assert!(
@@ -1133,13 +1125,7 @@ mod tests {
         // the fade takes nothing off the wave: it waves up to its last
         // swing (which ends it, as before, see
         // `a_wave_ends_where_the_hand_stops`).
-        let at = |t: f64| {
-            let phase = std::f64::consts::TAU * 1.5 * t.min(1.5);
-            Frame {
-                hand: Point3::new(2.1, 1.8 + 0.16 * phase.sin(), 1.8),
-                ..still(t)
-            }
-        };
+        let at = |t: f64| swinging(t, 0.16, 1.5);
         let features = crate::features::compute(&recording(300, at));
         let p = InverseParams::default();
         let last = (0..features.len())

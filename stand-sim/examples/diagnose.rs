@@ -90,29 +90,40 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("    label {l:<22} decoded {d:<22} {n} frames");
         }
     }
-    if let Ok(which) = std::env::var("DIAGNOSE_SEGMENTS") {
-        for r in learned
-            .report
-            .resources
-            .iter()
-            .filter(|r| r.resource == which)
-        {
-            for s in r.segments.iter().filter(|s| s.end - s.start >= 10) {
-                println!(
-                    "    {:<24} t {:6.2}-{:6.2}  d {:.2}-{:.2}",
-                    s.association, s.t[0], s.t[1], s.d[0], s.d[1]
-                );
-            }
-        }
-    }
+    segments(&learned);
     if let Ok(spec) = std::env::var("DIAGNOSE_FRAMES") {
         frames(&rec, &learned, &spec)?;
     }
+    script(&learned);
+    Ok(())
+}
+
+/// `DIAGNOSE_SEGMENTS`: that resource's decoded segments of 10 frames or more.
+fn segments(learned: &lrpd_core::Learned) {
+    let Ok(which) = std::env::var("DIAGNOSE_SEGMENTS") else {
+        return;
+    };
+    for r in learned
+        .report
+        .resources
+        .iter()
+        .filter(|r| r.resource == which)
+    {
+        for s in r.segments.iter().filter(|s| s.end - s.start >= 10) {
+            println!(
+                "    {:<24} t {:6.2}-{:6.2}  d {:.2}-{:.2}",
+                s.association, s.t[0], s.t[1], s.d[0], s.d[1]
+            );
+        }
+    }
+}
+
+/// The learned script and its reaction delays.
+fn script(learned: &lrpd_core::Learned) {
     println!("{}", learned.text);
     for d in &learned.report.delays {
         println!("delay {}: {:.2} s", d.resource, d.delay_s);
     }
-    Ok(())
 }
 
 /// The start pose the robustness harness gives a realistic or wide
@@ -148,25 +159,8 @@ fn pooled(
         demos.push(rec.demonstration);
     }
     let learned = lrpd_core::learn_pooled(&demos, &Library::pepper(), &Default::default())?;
-    if let Ok(which) = std::env::var("DIAGNOSE_SEGMENTS") {
-        for r in learned
-            .report
-            .resources
-            .iter()
-            .filter(|r| r.resource == which)
-        {
-            for s in r.segments.iter().filter(|s| s.end - s.start >= 10) {
-                println!(
-                    "    {:<24} t {:6.2}-{:6.2}  d {:.2}-{:.2}",
-                    s.association, s.t[0], s.t[1], s.d[0], s.d[1]
-                );
-            }
-        }
-    }
-    println!("{}", learned.text);
-    for d in &learned.report.delays {
-        println!("delay {}: {:.2} s", d.resource, d.delay_s);
-    }
+    segments(&learned);
+    script(&learned);
     Ok(())
 }
 
