@@ -609,9 +609,11 @@ fn arm_transient(f: &FrameFeatures, toward: nalgebra::Vector3<f64>, p: &InverseP
 /// ([`crate::features::FrameFeatures::hand_fading`], σ_fade) is fading out,
 /// and a person lets a wave die down after deciding to stop.
 ///
-/// A hand rising toward waving height (0.2 m above the shoulder) is waving
-/// too, at `arm_transient_residual` (see [`point_toward`]): a wave too
-/// brief to oscillate is still the raise it began with.
+/// A hand on its way to waving height, 0.2 m above the shoulder (up from a
+/// hanging arm, back and up from a pointing one), is waving too, at
+/// `arm_transient_residual` (see [`point_toward`]): a wave too brief to
+/// oscillate is still the raise it began with, and a reach from pointing
+/// to waving is the wave's, not the pointing's.
 #[inline(always)]
 pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
     let short = (p.waving_spread - f.hand_spread).max(0.0);
@@ -629,7 +631,9 @@ pub fn waving(f: &FrameFeatures, p: &InverseParams) -> f64 {
         + (low / 0.1).powi(2)
         + (few / p.sigma_reversals).powi(2)
         + (resting / p.sigma_motion).powi(2);
-    let up = nalgebra::Vector3::new(0.0, 0.0, 0.2 - f.arm.z);
+    // Toward 0.2 m above the shoulder: up from a hanging arm, back and up
+    // from a pointing one.
+    let up = nalgebra::Vector3::new(-f.arm.x, -f.arm.y, 0.2 - f.arm.z);
     if f.arm.z < 0.1 {
         wave.min(arm_transient(f, up, p))
     } else {
@@ -1142,6 +1146,32 @@ mod tests {
             );
             assert!(r(Primitive::Waving, None, f) < 0.5, "{}", f.t);
         }
+    }
+
+    #[test]
+    fn a_reach_from_pointing_up_to_wave_is_the_wave() {
+        // Points at the stand until 1.0 s, then brings the hand back and up
+        // to 0.2 m above the shoulder over 0.6 s (min-jerk), where a wave
+        // would begin: halfway there the arm is on its way to wave.
+        let shoulder = Point3::new(2.0, 1.7, 1.4);
+        let dir = (Point2::new(4.7, 2.7) - Point2::new(shoulder.x, shoulder.y)).normalize();
+        let aim = Point3::new(shoulder.x + 0.6 * dir.x, shoulder.y + 0.6 * dir.y, 1.3);
+        let top = Point3::new(shoulder.x, shoulder.y, 1.65);
+        let at = |t: f64| {
+            let s = ((t - 1.0) / 0.6).clamp(0.0, 1.0);
+            let s = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+            Frame {
+                hand: aim + (top - aim) * s,
+                ..still(t)
+            }
+        };
+        let features = crate::features::compute(&recording(300, at));
+        let f = &features[130];
+        assert!(f.arm_velocity.norm() > 0.3, "{}", f.arm_velocity.norm());
+        assert!(r(Primitive::Waving, None, f) <= 1.0 + 1e-9);
+        assert!(r(Primitive::PointToward, Some(1), f) > r(Primitive::Waving, None, f));
+        // Before the reach, pointing.
+        assert!(r(Primitive::PointToward, Some(1), &features[80]) < 0.5);
     }
 
     #[test]
