@@ -1090,15 +1090,6 @@ fn segment_shared(
             best_i = i;
         }
     }
-    if std::env::var("DELAY_DBG").is_ok() {
-        for i in 0..=steps {
-            let _ = try_lag(i);
-        }
-        let v: Vec<f64> = (0..=steps)
-            .map(|i| (try_lag(i) * 100.0).round() / 100.0)
-            .collect();
-        eprintln!("DELAY {v:?}");
-    }
     let best_delay = (try_lag(best_i), best_i as f64 * p.delay_step_s);
     let delay_s = best_delay.1;
     let binning = Binning::fine(delay_s, dt, lo, bins, bin);
