@@ -7,7 +7,7 @@
 
 use crate::evaluate::Domain;
 use crate::inverse::Association;
-use crate::vocabulary::Target;
+use crate::vocabulary::{Primitive, Target};
 use playful::ast::{BranchDef, CmpOp, Cond, Ident, Number, Script, Statement};
 use playful::Library;
 
@@ -228,14 +228,23 @@ fn resources_of(entries: &[FlatEntry], g: &Group) -> u64 {
 /// the gap: 93.5 % pooled against 93.6 %, and 94.1 % where the gaze leads.)
 fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
     let grouped: Vec<usize> = groups.iter().flat_map(|g| g.members.clone()).collect();
+    let sets: Vec<u64> = groups.iter().map(|g| resources_of(entries, g)).collect();
+    // The intervals of a group's gaze member (if any).
+    let gaze = |g: &Group| -> Vec<(f64, f64)> {
+        g.members
+            .iter()
+            .filter(|&&m| entries[m].association.primitive == Primitive::LookAt)
+            .flat_map(|&m| entries[m].domain.intervals.iter().copied())
+            .collect()
+    };
     for a in 0..groups.len() {
-        for b in 0..groups.len() {
-            let set = resources_of(entries, &groups[a]);
-            if a == b || set != resources_of(entries, &groups[b]) {
-                continue;
-            }
+        for b in (0..groups.len()).filter(|&b| b != a && sets[b] == sets[a]) {
+            let set = sets[a];
             for ia in 0..groups[a].domain.intervals.len() {
                 let x1 = groups[a].domain.intervals[ia].1;
+                if !x1.is_finite() {
+                    continue;
+                }
                 let Some(ib) = groups[b]
                     .domain
                     .intervals
@@ -245,9 +254,6 @@ fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
                     continue;
                 };
                 let x2 = groups[b].domain.intervals[ib].0;
-                if !x1.is_finite() {
-                    continue;
-                }
                 // Nothing else on these resources within the gap.
                 let inside = |iv: &(f64, f64)| iv.1 > x1 && iv.0 < x2;
                 let others = entries.iter().enumerate().any(|(i, e)| {
@@ -256,38 +262,27 @@ fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
                         && e.domain.intervals.iter().any(inside)
                 });
                 let other_groups = groups.iter().enumerate().any(|(j, g)| {
-                    j != a
-                        && j != b
-                        && resources_of(entries, g) & set != 0
-                        && g.domain.intervals.iter().any(inside)
+                    j != a && j != b && sets[j] & set != 0 && g.domain.intervals.iter().any(inside)
                 });
                 if others || other_groups {
                     continue;
                 }
                 // Where the gaze's own statements meet, if they do.
-                let gaze_end = |g: &Group, pick: &dyn Fn(&(f64, f64)) -> Option<f64>| {
-                    g.members
-                        .iter()
-                        .filter(|&&m| {
-                            entries[m].association.primitive == crate::vocabulary::Primitive::LookAt
-                        })
-                        .flat_map(|&m| entries[m].domain.intervals.iter().filter_map(pick))
-                        .next()
-                };
-                let from_a = gaze_end(&groups[a], &|iv| {
-                    (iv.1 >= x1 - 1e-9 && iv.1 <= x2 + 1e-9).then_some(iv.1)
-                });
-                let from_b = gaze_end(&groups[b], &|iv| {
-                    (iv.0 >= x1 - 1e-9 && iv.0 <= x2 + 1e-9).then_some(iv.0)
-                });
-                let (Some(hi), Some(lo)) = (from_a, from_b) else {
-                    continue;
-                };
-                if hi > lo {
-                    continue;
+                let within = |x: f64| x >= x1 - 1e-9 && x <= x2 + 1e-9;
+                let hi = gaze(&groups[a])
+                    .into_iter()
+                    .map(|iv| iv.1)
+                    .find(|&x| within(x));
+                let lo = gaze(&groups[b])
+                    .into_iter()
+                    .map(|iv| iv.0)
+                    .find(|&x| within(x));
+                if let (Some(hi), Some(lo)) = (hi, lo) {
+                    if hi <= lo {
+                        groups[a].domain.intervals[ia].1 = hi;
+                        groups[b].domain.intervals[ib].0 = lo;
+                    }
                 }
-                groups[a].domain.intervals[ia].1 = hi;
-                groups[b].domain.intervals[ib].0 = lo;
             }
         }
     }
