@@ -771,7 +771,8 @@ pub struct SegmentMerge {
 }
 
 /// Relabels short segments (see [`SegmentMerge`]) to their cheaper
-/// neighbour until no short segment can be relabelled within the loss
+/// neighbour, among those at least as long as the segment itself, until
+/// no short segment can be relabelled within the loss
 /// bound, with the emission row of frame `t` given by `row(t)`. Only frames
 /// of segments shorter than `min_frames` (in the path as given) are ever
 /// asked for; a missing row counts as zeros.
@@ -805,6 +806,12 @@ pub fn merge_short_segments<'r>(
         let neighbours = [si.checked_sub(1), (si + 1 < segs.len()).then_some(si + 1)];
         for n in neighbours.into_iter().flatten() {
             let c = segs[n].2;
+            // Only into a neighbour at least as long: a blip at the end of
+            // a fixation (the gaze leaving across a third target) joins
+            // the fixation, never the fixation the blip.
+            if segs[n].1 - segs[n].0 < b - a {
+                continue;
+            }
             let loss = loss_of(a, b, label, c);
             if loss <= max_loss && best.is_none_or(|(l, _)| loss < l) {
                 best = Some((loss, c));
@@ -869,5 +876,45 @@ mod tests {
         merge_short_segments(&mut path, |t| log_b.get(t * k..t * k + k), 10, 1.0);
         assert!(path[10..14].iter().all(|&s| s == 0));
         assert!(path[30..34].iter().all(|&s| s == 1));
+    }
+
+    #[test]
+    fn a_blip_after_a_short_fixation_joins_the_fixation_not_the_reverse() {
+        // States: 0 stand, 1 visitor, 2 intercept, 3 idle. The gaze rests
+        // on the stand, looks at the visitor for 60 frames (the intercept,
+        // in line with it, a little worse), then leaves across the
+        // intercept's bearing for 8 frames (the intercept a little better)
+        // and rests on the stand again after 40 idle frames.
+        let k = 4;
+        let mut log_b = vec![-10.0; 300 * k];
+        let mut path = vec![0usize; 300];
+        let mut set = |t: usize, row: [f64; 4], s: usize| {
+            log_b[t * k..t * k + k].copy_from_slice(&row);
+            path[t] = s;
+        };
+        for t in 0..100 {
+            set(t, [0.0, -40.0, -40.0, -4.5], 0);
+        }
+        for t in 100..160 {
+            set(t, [-40.0, -0.1, -0.35, -4.5], 1);
+        }
+        for t in 160..168 {
+            set(t, [-40.0, -1.5, -0.9, -4.5], 2);
+        }
+        for t in 168..208 {
+            set(t, [-20.0, -40.0, -20.0, -4.5], 3);
+        }
+        for t in 208..300 {
+            set(t, [0.0, -40.0, -40.0, -4.5], 0);
+        }
+        merge_short_segments(&mut path, |t| log_b.get(t * k..t * k + k), 200, 1.0);
+        // The fixation keeps its target and takes the blip; it never
+        // becomes the blip's target.
+        assert!(
+            path[100..168].iter().all(|&s| s == 1),
+            "{:?}",
+            &path[95..170]
+        );
+        assert!(path[168..208].iter().all(|&s| s == 3));
     }
 }

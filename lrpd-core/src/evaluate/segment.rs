@@ -53,7 +53,9 @@
 //! Statements are then dropped greedily while dropping one costs less than
 //! `statement_cost_s`. Then an idle stretch narrower than
 //! [`SegmentParams::switch_gap`] between two associations is the switch
-//! from one to the other, and is split between them. Last, a switch
+//! from one to the other, and is split between them; so is a third
+//! target's stretch that narrow between two other targets (the gaze, the
+//! trunk or the arm sweeping across it on the way). Last, a switch
 //! between two associations goes to the middle of the stretch of `d`
 //! where either explains the frames ([`SegmentParams::switch_share`]):
 //! where the demonstration cannot tell when one became the other, the
@@ -130,6 +132,9 @@ pub struct SegmentParams {
     /// to go from one target or movement to the next, half a metre of a
     /// walking visitor's `d`, and those frames fit neither; a resource left
     /// free that briefly is the switch itself, not a band where it is free.
+    /// So is a third target's stretch that narrow between two other
+    /// targets: the gaze sweeping from the visitor to the stand crosses
+    /// the intercept's bearing, which fits best for those frames.
     pub switch_gap: f64,
     /// A switch between two associations is placed in the middle of the
     /// stretch of `d` where either of them explains the demonstration: a
@@ -150,6 +155,13 @@ pub struct SegmentParams {
     /// halts short of the target, looks like part of such a stretch, and
     /// centring it moved the ideal demonstrator's freezes by 0.2–0.7 m.
     pub switch_share: f64,
+    /// How much later than its own reaction delay the body's turn may
+    /// follow the gaze's labelling (`follow`), s: people turn the head onto
+    /// a new target first and the trunk a step or two after it (a standing
+    /// person's stepping turn lets a target run ahead by up to ~40°), so
+    /// a turn that shares the gaze's targets can lag its switches by more
+    /// than the delay the turn's own segmentation finds.
+    pub follow_lag_s: f64,
 }
 
 impl Default for SegmentParams {
@@ -167,7 +179,8 @@ impl Default for SegmentParams {
     /// 2 s/s²: a person's visual latency (~0.1 s) and reaction (0.15–0.5 s),
     /// plus the tenth of a second or so a smooth movement takes to show
     /// (on the robustness grid's realistic people 0.5 s places the
-    /// switches best; 0.4 s and 0.6 s reproduce fewer behaviors).
+    /// switches best; 0.4 s and 0.6 s reproduce fewer behaviors); the
+    /// turn following the gaze up to 1 s later than its own delay.
     fn default() -> Self {
         SegmentParams {
             bin: 0.02,
@@ -187,6 +200,7 @@ impl Default for SegmentParams {
             arm_alias_run_s: 5.0,
             switch_gap: 0.5,
             switch_share: 0.9,
+            follow_lag_s: 1.0,
         }
     }
 }
@@ -1100,7 +1114,7 @@ fn segment_shared(
     } else {
         0
     };
-    if bridge_switches(&mut labelling, ev.k, gap_bins) {
+    if bridge_switches(&mut labelling, ev.k, ev.target_bits, gap_bins) {
         total = criterion(&labelling, &cost, labels, p);
     }
     if p.switch_share > 0.0
@@ -1120,26 +1134,45 @@ fn segment_shared(
     }
 }
 
-/// Bridges every idle run (label `k`) narrower than `max_bins` between
-/// two associations: the first half takes the lower neighbour's label,
-/// the rest the upper one's (all of it when both are the same). Returns
-/// whether anything changed.
-fn bridge_switches(labelling: &mut [usize], k: usize, max_bins: usize) -> bool {
+/// Bridges every run narrower than `max_bins` between two associations
+/// that is the switch from one to the other: an idle run (label `k`), or a
+/// third target's run between two other targets (`bits`: each state's
+/// target bit, 0 when untargeted). The first half takes the lower
+/// neighbour's label, the rest the upper one's (all of it when both are
+/// the same; a third target's run only between two different ones).
+/// Going from one target to another, the gaze, the trunk or the arm sweeps
+/// across whatever target lies between: for the tenth of a second or two
+/// it takes, that target fits best, and it is the transit, not a band of
+/// `d` where the person attends to it. Returns whether anything changed.
+fn bridge_switches(labelling: &mut [usize], k: usize, bits: &[u8], max_bins: usize) -> bool {
+    let target = |l: usize| {
+        if l < k {
+            bits.get(l).copied().unwrap_or(0)
+        } else {
+            0
+        }
+    };
     let mut changed = false;
     let mut b = 0;
     while b < labelling.len() {
-        if labelling[b] != k {
-            b += 1;
-            continue;
-        }
+        let run = labelling[b];
         let start = b;
-        while b < labelling.len() && labelling[b] == k {
+        while b < labelling.len() && labelling[b] == run {
             b += 1;
         }
         if start == 0 || b == labelling.len() || b - start >= max_bins {
             continue;
         }
         let (lower, upper) = (labelling[start - 1], labelling[b]);
+        let transit = run == k
+            || (lower != upper
+                && [run, lower, upper].iter().all(|&l| target(l) != 0)
+                && target(run) != target(lower)
+                && target(run) != target(upper)
+                && target(lower) != target(upper));
+        if !transit {
+            continue;
+        }
         let mid = start + (b - start) / 2;
         for (i, l) in labelling[start..b].iter_mut().enumerate() {
             *l = if start + i < mid { lower } else { upper };
@@ -1371,19 +1404,49 @@ pub(crate) fn follow(
     if mapped == own.labelling.as_slice() {
         return None;
     }
-    let mismatch = mismatch_of(mapped, &own.bin_cost, labels);
+    let bin = p.bin.max(1e-4);
+    // At the turn's own delay, or when that does not explain it, at the
+    // delay up to `follow_lag_s` later (in the delay search's coarse steps,
+    // two `delay_step_s`) that explains it best: the trunk joins the gaze
+    // late, onto the same target a step or two after it.
+    let mut best = (
+        mismatch_of(mapped, &own.bin_cost, labels),
+        own.delay_s,
+        None,
+    );
+    let step = 2.0 * p.delay_step_s;
+    let explained = best.0 <= own.cost;
+    let steps = if p.follow_lag_s.is_finite() && step > 0.0 && !explained {
+        (p.follow_lag_s / step).round().clamp(0.0, 100.0) as usize
+    } else {
+        0
+    };
+    for i in 1..=steps {
+        let delay_s = own.delay_s + i as f64 * step;
+        let cost = bin_costs(
+            ev,
+            d,
+            Binning::fine(delay_s, dt, shared.range.0, bins, bin),
+            dt,
+            p,
+        );
+        let mismatch = mismatch_of(mapped, &cost, labels);
+        if mismatch < best.0 {
+            best = (mismatch, delay_s, Some(cost));
+        }
+    }
+    let (mismatch, delay_s, later) = best;
     if mismatch.is_nan() || mismatch > own.cost {
         return None;
     }
-    let bin = p.bin.max(1e-4);
-    let binning = Binning::fine(own.delay_s, dt, shared.range.0, bins, bin);
+    let binning = Binning::fine(delay_s, dt, shared.range.0, bins, bin);
     Some(Segmentation {
-        delay_s: own.delay_s,
+        delay_s,
         domains: domains_of(mapped, ev.k, shared.range, bin, p),
         cost: mismatch,
         ambiguities: ambiguities(ev, d, binning, dt, mapped),
         labelling: mapped.to_vec(),
-        bin_cost: own.bin_cost.clone(),
+        bin_cost: later.unwrap_or_else(|| own.bin_cost.clone()),
     })
 }
 
@@ -1657,10 +1720,44 @@ mod tests {
         let clear: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
         let turn_ev = evidence(&path, &clear, 2);
         let own = segment(&turn_ev, &d, 0.01, &p);
-        let wide_head: Vec<usize> = d.iter().map(|&x| usize::from(x < 4.5)).collect();
+        // (2.8 s before the turn: more than `follow_lag_s` can bridge.)
+        let wide_head: Vec<usize> = d.iter().map(|&x| usize::from(x < 5.5)).collect();
         let masks: Vec<u32> = wide_head.iter().map(|&s| 1 << s).collect();
         let head = segment(&evidence(&wide_head, &masks, 2), &d, 0.01, &p);
         assert!(follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling).is_none());
+    }
+
+    #[test]
+    fn a_turn_that_lags_the_gaze_follows_it_at_a_later_delay() {
+        // The head switches from state 0 to 1 at d = 3.0; the trunk turns
+        // onto the same target 1.6 s later (d = 1.4 for this 1 m/s
+        // visitor), its frames clear of any alias: more mismatched frames
+        // at its own delay than its own labelling's price.
+        let (d, path) = fast(|x| usize::from(x < 1.4));
+        let p = no_delay();
+        let shared = SharedBins::new(&d, d.len(), &[], 0.01, &p);
+        let head_path: Vec<usize> = d.iter().map(|&x| usize::from(x < 3.0)).collect();
+        let head_masks: Vec<u32> = head_path.iter().map(|&s| 1 << s).collect();
+        let head = segment(&evidence(&head_path, &head_masks, 2), &d, 0.01, &p);
+        let clear: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        let turn_ev = evidence(&path, &clear, 2);
+        let own = segment(&turn_ev, &d, 0.01, &p);
+        assert!(own.domains[1].as_ref().is_some_and(|x| !x.contains(2.0)));
+        let followed = follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling)
+            .expect("a later delay explains the turn by the gaze's switch");
+        assert_eq!(followed.domains, head.domains);
+        // The lag is found as far as it is allowed (1 s of the 1.6 s).
+        assert!(
+            (followed.delay_s - 1.0).abs() < 0.06,
+            "{}",
+            followed.delay_s
+        );
+        // Without the lag, the turn keeps its own switch.
+        let strict = SegmentParams {
+            follow_lag_s: 0.0,
+            ..p
+        };
+        assert!(follow(&own, &turn_ev, &d, 0.01, &strict, &shared, &head.labelling).is_none());
     }
 
     #[test]
@@ -1701,9 +1798,29 @@ mod tests {
         );
         // A free band wider than a switch, and a free end, stay free.
         let mut labels = vec![0, 0, 2, 2, 2, 1, 1, 2, 2];
-        assert!(!bridge_switches(&mut labels, 2, 3));
-        assert!(bridge_switches(&mut labels, 2, 4));
+        assert!(!bridge_switches(&mut labels, 2, &[], 3));
+        assert!(bridge_switches(&mut labels, 2, &[], 4));
         assert_eq!(labels, [0, 0, 0, 1, 1, 1, 1, 2, 2]);
+    }
+
+    #[test]
+    fn a_target_swept_past_on_the_way_is_the_switch() {
+        // States: 0 visitor, 1 stand, 2 intercept, 3 freeze (untargeted);
+        // idle is 4. The gaze goes from the visitor to the stand across
+        // the intercept: its narrow run is the switch, split between them.
+        let bits = [1, 2, 4, 0];
+        let mut labels = vec![0, 0, 0, 2, 2, 2, 2, 1, 1, 1];
+        assert!(!bridge_switches(&mut labels, 4, &bits, 4));
+        assert!(bridge_switches(&mut labels, 4, &bits, 5));
+        assert_eq!(labels, [0, 0, 0, 0, 0, 1, 1, 1, 1, 1]);
+        // A third target between two runs of one target is attended to,
+        // not swept past (the gaze leaves and comes back); an untargeted
+        // run (a freeze between two pointings) is a movement of its own.
+        for mut labels in [vec![0, 0, 2, 2, 0, 0], vec![0, 0, 3, 3, 1, 1]] {
+            let before = labels.clone();
+            assert!(!bridge_switches(&mut labels, 4, &bits, 5));
+            assert_eq!(labels, before);
+        }
     }
 
     #[test]
