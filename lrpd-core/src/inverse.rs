@@ -371,7 +371,10 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// either stands still (σ_stop, plus `arrival_penalty`, so that standing is
 /// `go_stop` unless the walk explains it better) or still walks in, at a
 /// speed ramping down to 0 at the safety distance (`braking_gain`), or
-/// brakes to rest there as `go_stop` does ([`braking_to_rest`]). Where
+/// brakes to rest there as `go_stop` does ([`braking_to_rest`]), or,
+/// where the last walk went toward T, brakes there no longer approaching
+/// it (a visitor who walked past the person is overshot) at
+/// `walk_transient_residual`, whatever walk follows. Where
 /// the last walk went toward T ([`FrameFeatures::walked_toward`]), standing
 /// is arriving: no `arrival_penalty`, and the band is `sloppy_stop` wider,
 /// so that `go_toward` and `go_stop` explain the stop alike and the
@@ -418,7 +421,17 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
             + p.arrival_penalty * p.arrival_penalty;
         // Braking to rest here is arriving, as well as `go_stop` explains it.
         let braking = braking_to_rest(f, p) + penalty * penalty;
-        return standing.min(walking).min(braking);
+        // Braking where the walk toward T ended, no longer approaching
+        // it at `approach_speed` (the walking branch's expectation), is
+        // the arrival too, whatever follows: a visitor who walked past the
+        // person is overshot for a step or two, and the person brakes with
+        // T beside or behind them, then walks wherever comes next.
+        let arriving = if walked_here && along < p.approach_speed {
+            transient_from(f, -f.velocity, STOP_GAP, p)
+        } else {
+            f64::INFINITY
+        };
+        return standing.min(walking).min(braking).min(arriving);
     }
     let short = (p.approach_speed - along).max(0.0);
     let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
@@ -1020,6 +1033,38 @@ mod tests {
         let meet = at(true);
         assert!(meet.distance_rates[0] < 0.0);
         assert!(r(Primitive::GoToward, Some(0), &meet) < 0.1);
+    }
+
+    #[test]
+    fn overshooting_a_visitor_who_walked_past_is_still_the_arrival() {
+        // The walker goes along −x at 1 m/s toward a visitor coming along
+        // +x at 1 m/s, 0.3 m to the side; they pass at 2 s. The walker
+        // brakes at 1 m/s² from then on (at rest at 3 s, 0.5 m past the
+        // meeting point), stands half a second and walks off along +y
+        // toward the stand: braking with the visitor behind, at rest
+        // `STOP_AHEAD_S` later no more.
+        let walk = |t: f64| {
+            let b = (t - 2.0).clamp(0.0, 1.0);
+            let x = 4.0 - t.min(2.0) - b + 0.5 * b * b;
+            let y = (t - 3.5).max(0.0);
+            Frame {
+                body: Point2::new(x, y),
+                visitor: Point2::new(t, 0.3),
+                stand: Point2::new(1.5, 8.0),
+                ..still(t)
+            }
+        };
+        let f = crate::features::compute(&recording(700, walk))[250];
+        // Braking at 0.5 m/s along −x, the visitor 0.9 m behind; the last
+        // walk aimed at the visitor.
+        assert!(f.velocity.x < -0.4 && f.velocity_ahead.norm() > 0.5);
+        assert!(f.walked_toward & 1 != 0 && f.distance(0) < 1.0);
+        let toward_visitor = r(Primitive::GoToward, Some(0), &f);
+        assert!(toward_visitor <= 1.0 + 1e-9, "{toward_visitor}");
+        // As well as the braking fits the next walk (the decoder's
+        // persistence keeps the arrival), and better than stopping.
+        assert!(toward_visitor <= r(Primitive::GoToward, Some(1), &f) + 1e-9);
+        assert!(toward_visitor < r(Primitive::GoStop, None, &f));
     }
 
     #[test]
