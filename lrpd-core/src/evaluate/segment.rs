@@ -1685,6 +1685,14 @@ mod tests {
             .is_some_and(|x| x.contains(7.0) && x.contains(4.0)));
     }
 
+    /// The gaze's segmentation of a head decoded on state 0 above `at`
+    /// and on state 1 below, with no alias.
+    fn gaze_switching_at(d: &[f64], at: f64, p: &SegmentParams) -> Segmentation {
+        let path: Vec<usize> = d.iter().map(|&x| usize::from(x < at)).collect();
+        let masks: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
+        segment(&evidence(&path, &masks, 2), d, 0.01, p)
+    }
+
     #[test]
     fn a_turn_the_gaze_explains_follows_the_gazes_switch() {
         // The head switches from state 0 to 1 at d = 3.0; the body's turn
@@ -1693,10 +1701,7 @@ mod tests {
         let (d, path) = fast(|x| usize::from(x < 2.7));
         let p = no_delay();
         let shared = SharedBins::new(&d, d.len(), &[], 0.01, &p);
-        let head_path: Vec<usize> = d.iter().map(|&x| usize::from(x < 3.0)).collect();
-        let head_masks: Vec<u32> = head_path.iter().map(|&s| 1 << s).collect();
-        let head_ev = evidence(&head_path, &head_masks, 2);
-        let head = segment(&head_ev, &d, 0.01, &p);
+        let head = gaze_switching_at(&d, 3.0, &p);
         let aliased: Vec<u32> = d
             .iter()
             .zip(&path)
@@ -1721,9 +1726,7 @@ mod tests {
         let turn_ev = evidence(&path, &clear, 2);
         let own = segment(&turn_ev, &d, 0.01, &p);
         // (2.8 s before the turn: more than `follow_lag_s` can bridge.)
-        let wide_head: Vec<usize> = d.iter().map(|&x| usize::from(x < 5.5)).collect();
-        let masks: Vec<u32> = wide_head.iter().map(|&s| 1 << s).collect();
-        let head = segment(&evidence(&wide_head, &masks, 2), &d, 0.01, &p);
+        let head = gaze_switching_at(&d, 5.5, &p);
         assert!(follow(&own, &turn_ev, &d, 0.01, &p, &shared, &head.labelling).is_none());
     }
 
@@ -1736,9 +1739,7 @@ mod tests {
         let (d, path) = fast(|x| usize::from(x < 1.4));
         let p = no_delay();
         let shared = SharedBins::new(&d, d.len(), &[], 0.01, &p);
-        let head_path: Vec<usize> = d.iter().map(|&x| usize::from(x < 3.0)).collect();
-        let head_masks: Vec<u32> = head_path.iter().map(|&s| 1 << s).collect();
-        let head = segment(&evidence(&head_path, &head_masks, 2), &d, 0.01, &p);
+        let head = gaze_switching_at(&d, 3.0, &p);
         let clear: Vec<u32> = path.iter().map(|&s| 1 << s).collect();
         let turn_ev = evidence(&path, &clear, 2);
         let own = segment(&turn_ev, &d, 0.01, &p);
