@@ -229,14 +229,18 @@ fn resources_of(entries: &[FlatEntry], g: &Group) -> u64 {
 fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
     let grouped: Vec<usize> = groups.iter().flat_map(|g| g.members.clone()).collect();
     let sets: Vec<u64> = groups.iter().map(|g| resources_of(entries, g)).collect();
-    // The intervals of a group's gaze member (if any).
-    let gaze = |g: &Group| -> Vec<(f64, f64)> {
-        g.members
-            .iter()
-            .filter(|&&m| entries[m].association.primitive == Primitive::LookAt)
-            .flat_map(|&m| entries[m].domain.intervals.iter().copied())
-            .collect()
-    };
+    // Each group's gaze members' own intervals (the entries' domains,
+    // which closing the groups' gaps leaves as they are).
+    let gazes: Vec<Vec<(f64, f64)>> = groups
+        .iter()
+        .map(|g| {
+            g.members
+                .iter()
+                .filter(|&&m| entries[m].association.primitive == Primitive::LookAt)
+                .flat_map(|&m| entries[m].domain.intervals.iter().copied())
+                .collect()
+        })
+        .collect();
     for a in 0..groups.len() {
         for b in (0..groups.len()).filter(|&b| b != a && sets[b] == sets[a]) {
             let set = sets[a];
@@ -269,14 +273,8 @@ fn close_gaps(entries: &[FlatEntry], groups: &mut [Group], tolerance: f64) {
                 }
                 // Where the gaze's own statements meet, if they do.
                 let within = |x: f64| x >= x1 - 1e-9 && x <= x2 + 1e-9;
-                let hi = gaze(&groups[a])
-                    .into_iter()
-                    .map(|iv| iv.1)
-                    .find(|&x| within(x));
-                let lo = gaze(&groups[b])
-                    .into_iter()
-                    .map(|iv| iv.0)
-                    .find(|&x| within(x));
+                let hi = gazes[a].iter().map(|iv| iv.1).find(|&x| within(x));
+                let lo = gazes[b].iter().map(|iv| iv.0).find(|&x| within(x));
                 if let (Some(hi), Some(lo)) = (hi, lo) {
                     if hi <= lo {
                         groups[a].domain.intervals[ia].1 = hi;

@@ -419,19 +419,18 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         let walking = (across / p.sigma_lateral).powi(2)
             + ((expected - along).max(0.0) / p.sigma_forward).powi(2)
             + p.arrival_penalty * p.arrival_penalty;
-        // Braking to rest here is arriving, as well as `go_stop` explains it.
-        let braking = braking_to_rest(f, p) + penalty * penalty;
-        // Braking where the walk toward T ended, no longer approaching
-        // it at `approach_speed` (the walking branch's expectation), is
-        // the arrival too, whatever follows: a visitor who walked past the
-        // person is overshot for a step or two, and the person brakes with
-        // T beside or behind them, then walks wherever comes next.
-        let arriving = if walked_here && along < p.approach_speed {
+        // Braking to rest here is arriving, as well as `go_stop` explains
+        // it. Where the walk toward T ended, braking no longer approaching
+        // it at `approach_speed` (the walking branch's expectation) is the
+        // arrival whatever follows: a visitor who walked past the person
+        // is overshot for a step or two, and the person brakes with T
+        // beside or behind them, then walks wherever comes next.
+        let braking = if walked_here && along < p.approach_speed {
             transient_from(f, -f.velocity, STOP_GAP, p)
         } else {
-            f64::INFINITY
+            braking_to_rest(f, p) + penalty * penalty
         };
-        return standing.min(walking).min(braking).min(arriving);
+        return standing.min(walking).min(braking);
     }
     let short = (p.approach_speed - along).max(0.0);
     let mut steady = (across / p.sigma_lateral).powi(2) + (short / p.sigma_forward).powi(2);
