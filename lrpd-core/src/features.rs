@@ -134,6 +134,9 @@ pub struct FrameFeatures {
     pub velocity_ahead: Vector2<f64>,
     /// Head heading (world frame).
     pub head_yaw: f64,
+    /// Head yaw rate (world frame), rad/s: the centred difference over
+    /// ±`DERIVATIVE_WINDOW_S`, as [`Self::yaw_rate`] (a gaze shift under way).
+    pub head_yaw_rate: f64,
     /// Positions of the targets (visitor, stand, intercept).
     pub targets: [Point2<f64>; 3],
     /// Shoulder-to-hand vector, world frame.
@@ -542,10 +545,13 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             }
             _ => (0, 0),
         };
-        let yaw_rate = if b > a {
-            wrap(fb.body_yaw - fa.body_yaw) / span
+        let (yaw_rate, head_yaw_rate) = if b > a {
+            (
+                wrap(fb.body_yaw - fa.body_yaw) / span,
+                wrap(fb.head_yaw - fa.head_yaw) / span,
+            )
         } else {
-            0.0
+            (0.0, 0.0)
         };
         let f = &frames[i];
         let shoulder = shoulder_of(f, yaw_sc[i - lo]);
@@ -648,6 +654,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             yaw_ahead,
             velocity_ahead,
             head_yaw: f.head_yaw,
+            head_yaw_rate,
             targets,
             arm,
             hand_reversals,

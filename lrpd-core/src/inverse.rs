@@ -144,6 +144,25 @@ pub struct InverseParams {
     /// penalty alone, 0.1 nat a frame, it held it 1.2 s on the grid's
     /// followers).
     pub receding_penalty: f64,
+    /// Head yaw rate (world frame) from which a head turning toward a
+    /// target counts as a gaze shift onto it, rad/s (`look_at`): a large
+    /// shift's head turns at 150–400 °/s at its peak (over the ±0.2 s of
+    /// the derivative, 100–200 °/s), a pursuit of a walking visitor a few
+    /// metres away at 10–40 °/s.
+    pub gaze_shift_rate: f64,
+    /// How far round a target must still be for the head's turn toward it
+    /// to count as a shift onto it, rad (`look_at`, 35°): a large shift,
+    /// well beyond a fixation's error and a catch-up saccade, so that a
+    /// pursuit keeps its own target.
+    pub gaze_shift_error: f64,
+    /// Residual of a gaze shift under way onto the target (`look_at`), and
+    /// of a visitor too close to have a bearing: inside the idle residual,
+    /// outside a fixation's, so that the fixation it leads to decides.
+    pub gaze_shift_residual: f64,
+    /// Distance from the body within which the visitor has no bearing for
+    /// `look_at`, m: the two bodies overlap (a visitor walking through
+    /// the person), and its bearing swings round in a step.
+    pub no_bearing_within: f64,
     /// Largest yaw of the head relative to the body, rad (a person's neck:
     /// ±75–85°): `look_at` a target further round expects the head there.
     pub neck_limit: f64,
@@ -201,6 +220,10 @@ impl Default for InverseParams {
             receding_speed: 0.2,
             receding_penalty: 3.0,
             neck_limit: 1.35,
+            gaze_shift_rate: 2.0,
+            gaze_shift_error: 0.6,
+            gaze_shift_residual: 1.4,
+            no_bearing_within: 0.3,
             sigma_head: 0.15,
             sigma_point: 0.2,
             point_reach: 0.4,
@@ -539,8 +562,36 @@ const BEHIND: f64 = 0.35;
 /// further), whichever is nearer; a target within `BEHIND` of straight
 /// behind, over either shoulder. The intercept, a point on the floor, pays
 /// `floor_point_penalty` unless the last walk went toward it.
+///
+/// A gaze shift under way is looking at where it goes: the head turning
+/// toward T at `gaze_shift_rate` or more (world frame) while T is still
+/// more than `gaze_shift_error` round fits at `gaze_shift_residual`, so
+/// that a large shift (a saccade and the head's turn, half a second or
+/// more for a target behind) belongs to the target it leads to.
+///
+/// A visitor within `no_bearing_within` of the body has no bearing worth
+/// looking along (one who walked into or through the person, whose
+/// bearing swings round in a step): it fits at `gaze_shift_residual`
+/// whatever the head does, and the association the head had goes on
+/// (persistence decides).
 #[inline(always)]
 pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+    let fixation = look_at_fixation(f, t, p);
+    let shift = p.gaze_shift_residual * p.gaze_shift_residual;
+    if t == Target::Visitor.index() && f.distance(t) < p.no_bearing_within {
+        return fixation.min(shift);
+    }
+    let toward = wrap(f.bearing(t) - f.head_yaw);
+    if toward.abs() > p.gaze_shift_error && f.head_yaw_rate * toward.signum() >= p.gaze_shift_rate {
+        fixation.min(shift + floor_point(f, t, p))
+    } else {
+        fixation
+    }
+}
+
+/// [`look_at`] by the head's heading alone (see there).
+#[inline(always)]
+fn look_at_fixation(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
     let head = wrap(f.head_yaw - f.body_yaw);
     let e = if wanted.abs() <= p.neck_limit {
@@ -1330,6 +1381,64 @@ mod tests {
         let s = mid(still);
         assert!(r(Primitive::GoStop, None, &s) < 0.5);
         assert!(r(Primitive::GoToward, Some(1), &s) > 1.5);
+    }
+
+    #[test]
+    fn a_large_gaze_shift_under_way_is_looking_where_it_goes() {
+        // Standing, the body at yaw 1.5: the head sweeps from the stand's
+        // bearing (~0.42 rad) round to the visitor's (π) at 3 rad/s. Half
+        // way, the visitor is still 1.2 rad off: neither fixation explains
+        // the head, the shift explains it as looking at the visitor, and
+        // not as looking at the stand it left.
+        let p = InverseParams::default();
+        let f = mid(|t| Frame {
+            body_yaw: 1.5,
+            head_yaw: 0.42 + 3.0 * (t - 0.5).clamp(0.0, 0.9),
+            ..still(t)
+        });
+        assert!(f.head_yaw_rate > p.gaze_shift_rate, "{}", f.head_yaw_rate);
+        let (visitor, stand) = (
+            r(Primitive::LookAt, Some(0), &f),
+            r(Primitive::LookAt, Some(1), &f),
+        );
+        assert!((visitor - p.gaze_shift_residual).abs() < 1e-9, "{visitor}");
+        assert!(stand > 5.0, "{stand}");
+        // Held still there, it is neither's.
+        let held = mid(|t| Frame {
+            body_yaw: 1.5,
+            head_yaw: 0.42 + 3.0 * 0.5,
+            ..still(t)
+        });
+        assert!(r(Primitive::LookAt, Some(0), &held) > 5.0);
+        // A slow pursuit-speed turn is not a shift.
+        let slow = mid(|t| Frame {
+            body_yaw: 1.5,
+            head_yaw: 0.42 + 0.5 * t,
+            ..still(t)
+        });
+        assert!(r(Primitive::LookAt, Some(0), &slow) > 5.0);
+    }
+
+    #[test]
+    fn a_visitor_walking_through_the_person_has_no_bearing_to_look_along() {
+        // The visitor 0.1 m from the body, on the far side of the gaze: the
+        // head explains it as well as the shift residual, whatever it does.
+        let p = InverseParams::default();
+        let f = mid(|t| Frame {
+            visitor: Point2::new(1.9, 1.5),
+            head_yaw: 0.3,
+            ..still(t)
+        });
+        assert!(f.distance(0) < p.no_bearing_within);
+        let visitor = r(Primitive::LookAt, Some(0), &f);
+        assert!((visitor - p.gaze_shift_residual).abs() < 1e-9, "{visitor}");
+        // At a metre the bearing counts again.
+        let f = mid(|t| Frame {
+            visitor: Point2::new(1.0, 1.5),
+            head_yaw: 0.3,
+            ..still(t)
+        });
+        assert!(r(Primitive::LookAt, Some(0), &f) > 5.0);
     }
 
     #[test]
