@@ -12,6 +12,11 @@ pub const SHOULDER_OFFSET: [f64; 3] = [0.0, 0.2, 1.4];
 /// Half-width of the centred window used to differentiate positions, seconds.
 pub const DERIVATIVE_WINDOW_S: f64 = 0.2;
 
+/// Half-width of the centred window of [`FrameFeatures::head_yaw_rate`],
+/// seconds: short, so that a gaze shift shows where it starts (a saccade
+/// turns the head at 150–400 °/s; 1° of mocap noise over 0.1 s is 10 °/s).
+pub const HEAD_RATE_WINDOW_S: f64 = 0.05;
+
 /// Length of the sliding window over which hand oscillation energy is measured, seconds.
 pub const WAVING_WINDOW_S: f64 = 0.6;
 
@@ -135,7 +140,7 @@ pub struct FrameFeatures {
     /// Head heading (world frame).
     pub head_yaw: f64,
     /// Head yaw rate (world frame), rad/s: the centred difference over
-    /// ±`DERIVATIVE_WINDOW_S`, as [`Self::yaw_rate`] (a gaze shift under way).
+    /// ±`HEAD_RATE_WINDOW_S` (a gaze shift under way).
     pub head_yaw_rate: f64,
     /// Positions of the targets (visitor, stand, intercept).
     pub targets: [Point2<f64>; 3],
@@ -325,6 +330,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         0.01
     };
     let half = ((DERIVATIVE_WINDOW_S / dt.max(1e-6)).round() as usize).max(1);
+    let head_half = ((HEAD_RATE_WINDOW_S / dt.max(1e-6)).round() as usize).clamp(1, half);
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let sw = ((MOTION_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
     let dw = ((DRIFT_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);
@@ -545,13 +551,19 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             }
             _ => (0, 0),
         };
-        let (yaw_rate, head_yaw_rate) = if b > a {
-            (
-                wrap(fb.body_yaw - fa.body_yaw) / span,
-                wrap(fb.head_yaw - fa.head_yaw) / span,
-            )
+        let yaw_rate = if b > a {
+            wrap(fb.body_yaw - fa.body_yaw) / span
         } else {
-            (0.0, 0.0)
+            0.0
+        };
+        let head_yaw_rate = {
+            let (a, b) = (i.saturating_sub(head_half), (i + head_half).min(n - 1));
+            if b > a {
+                wrap(frames[b].head_yaw - frames[a].head_yaw)
+                    / (frames[b].t - frames[a].t).max(1e-9)
+            } else {
+                0.0
+            }
         };
         let f = &frames[i];
         let shoulder = shoulder_of(f, yaw_sc[i - lo]);
