@@ -145,10 +145,10 @@ pub struct InverseParams {
     /// followers).
     pub receding_penalty: f64,
     /// Head yaw rate (world frame) from which a head turning toward a
-    /// target counts as a gaze shift onto it, rad/s (`look_at`): a large
-    /// shift's head turns at 150–400 °/s at its peak (over the ±0.2 s of
-    /// the derivative, 100–200 °/s), a pursuit of a walking visitor a few
-    /// metres away at 10–40 °/s.
+    /// target counts as a gaze shift onto it, rad/s (`look_at`, 115 °/s): a
+    /// large shift's head turns at 150–400 °/s at its peak (the head's rate is
+    /// differentiated over ±0.05 s, which keeps most of it), a pursuit
+    /// of a walking visitor a few metres away at 10–40 °/s.
     pub gaze_shift_rate: f64,
     /// How far round a target must still be for the head's turn toward it
     /// to count as a shift onto it, rad (`look_at`, 35°): a large shift,
