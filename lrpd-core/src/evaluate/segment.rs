@@ -1164,12 +1164,9 @@ fn bridge_switches(labelling: &mut [usize], k: usize, bits: &[u8], max_bins: usi
             continue;
         }
         let (lower, upper) = (labelling[start - 1], labelling[b]);
-        let transit = run == k
-            || (lower != upper
-                && [run, lower, upper].iter().all(|&l| target(l) != 0)
-                && target(run) != target(lower)
-                && target(run) != target(upper)
-                && target(lower) != target(upper));
+        // Idle, or three targets, pairwise different.
+        let (r, l, u) = (target(run), target(lower), target(upper));
+        let transit = run == k || (r != 0 && l != 0 && u != 0 && r != l && r != u && l != u);
         if !transit {
             continue;
         }
