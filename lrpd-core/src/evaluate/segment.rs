@@ -169,8 +169,11 @@ impl Default for SegmentParams {
     /// aliased frames at 0.15, branch inconsistency 0.12 (a little below
     /// the alias cost: it picks among the explanations of a frame but does
     /// not outweigh the one the frame was decoded with, so a walk's switch
-    /// stays where its decoded motion switched; 0.5 for the body's turn
-    /// against the head's targets, which the trunk follows), rejected
+    /// stays where its decoded motion switched; 0.4 for the body's turn
+    /// against the head's targets, which the trunk follows: at 0.5 a
+    /// trunk kept on the visitor took the gaze's stand wherever the two
+    /// line up, at 0.3 a trunk switching with the gaze ran ahead of it),
+    /// rejected
     /// labels 2 more, 1 s per bin at most,
     /// 0.2 m edges; the arm's aliases settled after 5 s; idle stretches
     /// narrower than 0.5 m between two associations bridged; switches
@@ -189,7 +192,7 @@ impl Default for SegmentParams {
             statement_cost_s: 0.5,
             alias_cost: 0.15,
             branch_cost: 0.12,
-            gaze_cost: 0.5,
+            gaze_cost: 0.4,
             reject_cost: 2.0,
             bin_cap_s: 1.0,
             edge_margin: 0.2,
