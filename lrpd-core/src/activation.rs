@@ -83,7 +83,20 @@ pub struct ResourceActivations {
     /// alias, and against leaving the resource free: a brief raise-and-wave
     /// too short to be recognised is not written as no statement.
     pub fallback: Vec<u8>,
+    /// Per frame, the association states whose log emission equals that
+    /// of the resource's first stop state (within [`TIE_NATS`]; bit `s`,
+    /// as [`Self::masks`]; the stop among them; 0 without a stop state):
+    /// models that reduce to the same residual there (`go_stop` and
+    /// `go_toward` a target the person walked to and stands at), between
+    /// which the decoder's choice of where to switch is floating-point
+    /// rounding, not evidence (see `evaluate::segment::tied_switches`).
+    pub ties: Vec<u32>,
 }
+
+/// Two log emissions this close are equal ([`ResourceActivations::ties`]),
+/// nats: far below any difference the evidence makes, far above the
+/// rounding of one residual.
+pub const TIE_NATS: f64 = 1e-9;
 
 /// [`ResourceActivations::fallback`] of a frame without one.
 pub const NO_FALLBACK: u8 = u8::MAX;
@@ -265,6 +278,7 @@ struct Decoder<'s> {
     masks: Vec<u32>,
     rejected: Vec<u32>,
     fallback: Vec<u8>,
+    ties: Vec<u32>,
 }
 
 impl Decoder<'_> {
@@ -286,6 +300,7 @@ impl Decoder<'_> {
             &mut self.masks,
             &mut self.rejected,
             &mut self.fallback,
+            &mut self.ties,
         );
         // The rows are finite: the idle score is checked, and every
         // association's is `emission_of`'s (finite, or a finite penalty).
@@ -338,6 +353,7 @@ impl Decoder<'_> {
             masks: self.masks,
             rejected: self.rejected,
             fallback: self.fallback,
+            ties: self.ties,
         })
     }
 }
@@ -415,6 +431,7 @@ fn detect_from(
             masks: Vec::with_capacity(n),
             rejected: Vec::with_capacity(n),
             fallback: Vec::with_capacity(n),
+            ties: Vec::with_capacity(n),
         });
     }
     let parallel = decoders.len() > 1
@@ -581,11 +598,13 @@ fn alias_masks(
     out: &mut Vec<u32>,
     rejected: &mut Vec<u32>,
     fallback: &mut Vec<u8>,
+    ties: &mut Vec<u32>,
 ) {
     let frames = rows.len() / k.max(1);
     out.reserve(frames);
     rejected.reserve(frames);
     fallback.reserve(frames);
+    ties.reserve(frames);
     // A resource's handful of states: the row in registers (the same
     // comparisons as the general loop, fused into one pass).
     macro_rules! small {
@@ -595,15 +614,17 @@ fn alias_masks(
                     // A sub-block's rows at a time into arrays, appended
                     // in one go (no capacity check per row).
                     const AT_ONCE: usize = SUB_BLOCK_FRAMES;
-                    let (mut ms, mut rs, mut fs) = ([0u32; AT_ONCE], [0u32; AT_ONCE], [0u8; AT_ONCE]);
+                    let (mut ms, mut rs, mut fs, mut ts) =
+                        ([0u32; AT_ONCE], [0u32; AT_ONCE], [0u8; AT_ONCE], [0u32; AT_ONCE]);
                     for chunk in rows.as_chunks::<$n>().0.chunks(AT_ONCE) {
                         for (i, row) in chunk.iter().enumerate() {
-                            (ms[i], rs[i], fs[i]) = alias_row(row, stops);
+                            (ms[i], rs[i], fs[i], ts[i]) = alias_row(row, stops);
                         }
                         let len = chunk.len();
                         out.extend_from_slice(&ms[..len]);
                         rejected.extend_from_slice(&rs[..len]);
                         fallback.extend_from_slice(&fs[..len]);
+                        ties.extend_from_slice(&ts[..len]);
                     }
                     return;
                 })*
@@ -613,19 +634,20 @@ fn alias_masks(
     }
     small!(2 3 4 5 6 7 8 9);
     for row in rows.chunks_exact(k) {
-        let (m, r, f) = alias_row(row, stops);
+        let (m, r, f, tie) = alias_row(row, stops);
         out.push(m);
         rejected.push(r);
         fallback.push(f);
+        ties.push(tie);
     }
 }
 
 /// [`alias_masks`] of one row (the last entry idle): the alias mask, the
-/// rejected states and the fallback.
+/// rejected states, the fallback and the ties.
 #[inline(always)]
-fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
+fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8, u32) {
     let Some((&idle, assoc)) = row.split_last() else {
-        return (0, 0, NO_FALLBACK);
+        return (0, 0, NO_FALLBACK, 0);
     };
     // The best association (the first of equals) and the best state. A
     // NaN never wins either comparison, as it never wins `f64::max`, and
@@ -663,7 +685,19 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8) {
     if idle < best - IDLE_REJECT_NATS {
         r |= idle_bit;
     }
-    (m, r, f)
+    // The associations whose emission equals the first stop state's
+    // (exactly, but for rounding: the same residual computed twice).
+    let tie = match assoc.get(stops.trailing_zeros() as usize) {
+        Some(&x0) if stops != 0 => assoc
+            .iter()
+            .take(32)
+            .enumerate()
+            .fold(0u32, |acc, (j, &x)| {
+                acc | (u32::from((x - x0).abs() <= TIE_NATS) << j)
+            }),
+        _ => 0,
+    };
+    (m, r, f, tie)
 }
 
 /// The bits `j < 32` of the entries of `assoc` at least `alias` and of

@@ -402,7 +402,9 @@ pub fn turn_stop(f: &FrameFeatures, p: &InverseParams) -> f64 {
 /// is arriving: no `arrival_penalty`, and the band is `sloppy_stop` wider,
 /// so that `go_toward` and `go_stop` explain the stop alike and the
 /// evaluation keeps the association the walk had (persistence) instead of
-/// writing a `go_stop` the robot would execute wherever it happens to be.
+/// writing a `go_stop` the robot would execute wherever it happens to be;
+/// standing after a walk to another point target whose band overlaps T's
+/// is arriving at T too, without the penalty (`co_arrived`).
 /// Away from T, a walker accelerating toward `walking_pace` along u
 /// (starting, braking out of another walk, curving onto T) fits at
 /// `walk_transient_residual`, so a switch shows when the walk starts to
@@ -434,8 +436,9 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     if dist <= safety + band {
         // Arrived, or arriving: standing, or still walking toward it.
         let penalty = if walked_here { 0.0 } else { p.arrival_penalty };
-        let standing =
-            f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop) + penalty * penalty;
+        let standing_penalty = if co_arrived(f, t, p) { 0.0 } else { penalty };
+        let standing = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
+            + standing_penalty * standing_penalty;
         let expected = p
             .approach_speed
             .min(p.braking_gain * (dist - safety).max(0.0));
@@ -479,6 +482,27 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
         return steady;
     }
     steady.min(walk_transient(f, u * p.walking_pace - f.velocity, p))
+}
+
+/// Whether the person, standing within point target `t`'s arrival band,
+/// arrived there by a walk toward another point target (within
+/// [`crate::features::WALK_MEMORY_S`]) that ended within that target's
+/// band (widened by `sloppy_stop`): the two bands overlap where the person
+/// stands (the stand and the intercept are a metre apart), and nothing in
+/// the motion tells which of the two the person walked to and now waits
+/// at, so standing is arriving at `t` as much as at the target the walk
+/// aimed at, and both explain it as `go_stop` does. The visitor is left
+/// out either way: a person's band is wider and the person moves.
+fn co_arrived(f: &FrameFeatures, t: usize, p: &InverseParams) -> bool {
+    let walked = f.walked_toward;
+    let person = Target::Visitor.index();
+    t != person
+        && (0..Target::ALL.len()).any(|u| {
+            u != t
+                && u != person
+                && walked & (1 << u.min(7)) != 0
+                && f.distance(u) <= safety_of(u, p) + p.arrival_band[u.min(2)] + p.sloppy_stop
+        })
 }
 
 /// Whether the body stands within the arrival band of a target other than `t`.
@@ -1157,6 +1181,42 @@ mod tests {
         let p = InverseParams::default();
         assert!(braking_to_rest(&stop, &p).is_finite());
         assert!(braking_to_rest(&turn, &p).is_infinite());
+    }
+
+    #[test]
+    fn standing_where_the_stand_and_the_intercept_bands_overlap_arrives_at_both() {
+        // Still's stand is at (4.7, 2.7), the intercept at (4.0, 2.0). P is
+        // 0.72 m from the stand and 0.32 m from the intercept: within both
+        // arrival bands.
+        let p = Point2::new(4.1, 2.3);
+        let u = (Point2::new(4.7, 2.7) - p).normalize();
+        // A walk at 1 m/s straight toward the stand that ends at P at 2.5 s.
+        let walk = |t: f64| Frame {
+            body: p - u * (2.5 - t.min(2.5)),
+            body_yaw: u.y.atan2(u.x),
+            ..still(t)
+        };
+        let f = crate::features::compute(&recording(800, walk))[600];
+        assert_eq!(f.walked_toward, 1 << 1, "the walk went toward the stand");
+        assert_eq!(f.velocity.norm(), 0.0);
+        let stop = r(Primitive::GoStop, None, &f);
+        // The stand, where the walk went, and the intercept, whose band the
+        // walk ended in as well, explain the standing as the stop does.
+        assert_eq!(r(Primitive::GoToward, Some(1), &f), stop);
+        assert_eq!(r(Primitive::GoToward, Some(2), &f), stop);
+        // The visitor, 4 m away, does not.
+        assert!(r(Primitive::GoToward, Some(0), &f) > stop + 1.0);
+        // Standing at P without having walked there: the intercept is only
+        // as good as the stop plus the arrival penalty.
+        let stood = crate::features::compute(&recording(800, |t| Frame {
+            body: p,
+            ..still(t)
+        }))[600];
+        assert_eq!(stood.walked_toward, 0);
+        let penalty = InverseParams::default().arrival_penalty;
+        let stop = r(Primitive::GoStop, None, &stood);
+        let intercept = r(Primitive::GoToward, Some(2), &stood);
+        assert!((intercept * intercept - stop * stop - penalty * penalty).abs() < 1e-9);
     }
 
     /// A frame at `t` whose hand swings sideways at 1.5 Hz with

@@ -281,6 +281,7 @@ fn detect_all(
                     acc.masks.extend(ra.masks);
                     acc.rejected.extend(ra.rejected);
                     acc.fallback.extend(ra.fallback);
+                    acc.ties.extend(ra.ties);
                     acc.log_prob += ra.log_prob;
                 }
             }
@@ -429,11 +430,21 @@ fn evaluate_segments(p: &Pooled, params: &SegmentParams) -> Evaluated {
             others
         };
         // A still arm's aliases settle (see `SegmentParams::arm_alias_run_s`).
-        let settled = if drives(ra, Primitive::ArmFreeze) {
+        let mut settled = if drives(ra, Primitive::ArmFreeze) {
             segment::settled_aliases(&ra.path, &ra.masks, &p.starts, p.dt, params.arm_alias_run_s)
         } else {
             Vec::new()
         };
+        // Where the decoder switched inside an exact tie, the tied states
+        // settle too (see `segment::tied_switches`).
+        let tied = segment::tied_switches(&ra.path, &ra.ties, &p.starts, ra.states.len());
+        if settled.is_empty() {
+            settled = tied;
+        } else {
+            for (x, y) in settled.iter_mut().zip(&tied) {
+                *x |= y;
+            }
+        }
         (bits, others, settled, params)
     };
     // Each resource's segmentation, with its parts (the turn's are read
@@ -686,6 +697,7 @@ mod tests {
             masks,
             rejected: vec![0; n],
             fallback: Vec::new(),
+            ties: Vec::new(),
         }
     }
 

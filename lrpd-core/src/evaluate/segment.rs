@@ -22,7 +22,9 @@
 //! [`ALIAS_NATS`] of the best one (the emission mask of detection; for the
 //! arm, 0 once it has done so for the whole decoded run for more than
 //! [`SegmentParams::arm_alias_run_s`], see `settled_aliases`), 1
-//! otherwise, and `1 + reject_cost` where the frame rejects the label
+//! otherwise (0 too for a state exactly tied with the decoded one where
+//! the decoder switched between them, see `tied_switches`), and
+//! `1 + reject_cost` where the frame rejects the label
 //! outright (its emission more than
 //! [`REJECT_NATS`](crate::activation::REJECT_NATS) below the best; idle
 //! where an association explains the frame clearly, or where the resource
@@ -233,7 +235,8 @@ pub struct Evidence<'a> {
     /// empty for one recording): the delay never reaches across them.
     pub starts: &'a [usize],
     /// Per frame, the aliases settled in the decoded run
-    /// (`settled_aliases`): they cost what the decoded state costs
+    /// (`settled_aliases`) and the states tied across a switch
+    /// (`tied_switches`): they cost what the decoded state costs
     /// (empty: none).
     pub settled: &'a [u32],
 }
@@ -290,6 +293,53 @@ pub fn settled_aliases(
             bits &= bits - 1;
         }
         out.push(settled);
+    }
+    out
+}
+
+/// Per frame, the states (bit `s`) that cost what the decoded state costs
+/// because the decoder's switch between two states fell in a stretch where
+/// they are exactly tied (`ties`, from
+/// [`ResourceActivations::ties`](crate::activation::ResourceActivations::ties)).
+/// After a walk, standing where it ended is `go_toward` that target and
+/// `go_stop` with the same residual to the last bit; where in that
+/// stretch the decoder leaves the one for the other is decided by the
+/// rounding of its sums (a change of summation order moves it by seconds),
+/// not by the recording. So around each switch from `a` to `b` (not
+/// across pooled recordings, never through idle), over the frames before
+/// it that are still decoded `a` and after it still `b`, as long as both
+/// are tied, every tied state is settled: the segmentation places the
+/// switch by the rest of the evidence and its own parsimony. Linear in the
+/// frames (each run is scanned from its two ends at most).
+pub fn tied_switches(path: &[usize], ties: &[u32], starts: &[usize], k: usize) -> Vec<u32> {
+    let n = path.len();
+    if ties.len() != n {
+        return Vec::new();
+    }
+    let mut out = vec![0u32; n];
+    let bit = |s: usize| 1u32.checked_shl(s as u32).unwrap_or(0);
+    for t in 1..n {
+        let (a, b) = (path[t - 1], path[t]);
+        if a == b || a >= k || b >= k || starts.binary_search(&t).is_ok() {
+            continue;
+        }
+        let both = bit(a) | bit(b);
+        let mut u = t;
+        while u > 0 && path[u - 1] == a && ties[u - 1] & both == both {
+            u -= 1;
+            out[u] |= ties[u] & !bit(a);
+            if starts.binary_search(&u).is_ok() {
+                break;
+            }
+        }
+        let mut v = t;
+        while v < n && path[v] == b && ties[v] & both == both {
+            out[v] |= ties[v] & !bit(b);
+            v += 1;
+            if v < n && starts.binary_search(&v).is_ok() {
+                break;
+            }
+        }
     }
     out
 }
@@ -1526,6 +1576,40 @@ mod tests {
             starts: &[],
             settled: &[],
         }
+    }
+
+    #[test]
+    fn a_switch_inside_an_exact_tie_settles_the_tied_states() {
+        // Decoded 0 on frames 0..100, 1 on 100..200, idle (k = 2) from 200
+        // to 260, then 0 again. States 0 and 1 tie on frames 40..160 (the
+        // stop ties with itself everywhere: bit 1).
+        let path: Vec<usize> = (0..300)
+            .map(|t| match t {
+                0..100 => 0,
+                100..200 => 1,
+                200..260 => 2,
+                _ => 0,
+            })
+            .collect();
+        let ties: Vec<u32> = (0..300)
+            .map(|t| if (40..160).contains(&t) { 0b11 } else { 0b10 })
+            .collect();
+        let settled = tied_switches(&path, &ties, &[], 2);
+        // Before the switch the other state settles, after it the first.
+        assert!((40..100).all(|t| settled[t] == 0b10));
+        assert!((100..160).all(|t| settled[t] == 0b01));
+        // Outside the tie, and around the switches through idle, nothing.
+        assert!((0..40).chain(160..300).all(|t| settled[t] == 0));
+        // A pooled recording starting at frame 120 ends the stretch there,
+        // and one starting at the switch itself keeps it from settling.
+        let split = tied_switches(&path, &ties, &[120], 2);
+        assert!((100..120).all(|t| split[t] == 0b01));
+        assert!((120..160).all(|t| split[t] == 0));
+        assert!(tied_switches(&path, &ties, &[100], 2)
+            .iter()
+            .all(|&b| b == 0));
+        // Mismatched lengths: none.
+        assert!(tied_switches(&path, &ties[..10], &[], 2).is_empty());
     }
 
     #[test]
