@@ -85,7 +85,7 @@ pub struct ResourceActivations {
     pub fallback: Vec<u8>,
     /// Per frame, the association states whose log emission equals that
     /// of the resource's first stop state (within [`TIE_NATS`]; bit `s`,
-    /// as [`Self::masks`]; the stop among them; 0 without a stop state):
+    /// as [`Self::masks`]; the stop among them; empty without a stop state):
     /// models that reduce to the same residual there (`go_stop` and
     /// `go_toward` a target the person walked to and stands at), between
     /// which the decoder's choice of where to switch is floating-point
@@ -604,7 +604,9 @@ fn alias_masks(
     out.reserve(frames);
     rejected.reserve(frames);
     fallback.reserve(frames);
-    ties.reserve(frames);
+    if stops != 0 {
+        ties.reserve(frames);
+    }
     // A resource's handful of states: the row in registers (the same
     // comparisons as the general loop, fused into one pass).
     macro_rules! small {
@@ -624,7 +626,9 @@ fn alias_masks(
                         out.extend_from_slice(&ms[..len]);
                         rejected.extend_from_slice(&rs[..len]);
                         fallback.extend_from_slice(&fs[..len]);
-                        ties.extend_from_slice(&ts[..len]);
+                        if stops != 0 {
+                            ties.extend_from_slice(&ts[..len]);
+                        }
                     }
                     return;
                 })*
@@ -638,7 +642,9 @@ fn alias_masks(
         out.push(m);
         rejected.push(r);
         fallback.push(f);
-        ties.push(tie);
+        if stops != 0 {
+            ties.push(tie);
+        }
     }
 }
 
@@ -668,7 +674,14 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8, u32) {
     };
     let best = if best_assoc > idle { best_assoc } else { idle };
     let (alias, reject) = (best - ALIAS_NATS, best - REJECT_NATS);
-    let (m, mut r) = masks_of(assoc, alias, reject);
+    // The associations whose emission equals the first stop state's
+    // (exactly, but for rounding: the same residual computed twice); none
+    // without a stop (NaN bounds).
+    let x0 = match assoc.get(stops.trailing_zeros() as usize) {
+        Some(&x0) if stops != 0 => x0,
+        _ => f64::NAN,
+    };
+    let (m, mut r, tie) = masks_of(assoc, alias, reject, (x0 - TIE_NATS, x0 + TIE_NATS));
     // Idle (no statement) is rejected where an association explains
     // the frame clearly better than the idle state does, and where the
     // resource moves (a stop state rejected) with an association close
@@ -685,41 +698,34 @@ fn alias_row(row: &[f64], stops: u32) -> (u32, u32, u8, u32) {
     if idle < best - IDLE_REJECT_NATS {
         r |= idle_bit;
     }
-    // The associations whose emission equals the first stop state's
-    // (exactly, but for rounding: the same residual computed twice).
-    let tie = match assoc.get(stops.trailing_zeros() as usize) {
-        Some(&x0) if stops != 0 => assoc
-            .iter()
-            .take(32)
-            .enumerate()
-            .fold(0u32, |acc, (j, &x)| {
-                acc | (u32::from((x - x0).abs() <= TIE_NATS) << j)
-            }),
-        _ => 0,
-    };
     (m, r, f, tie)
 }
 
-/// The bits `j < 32` of the entries of `assoc` at least `alias` and of
-/// those below `reject` (false for a NaN either way).
+/// The bits `j < 32` of the entries of `assoc` at least `alias`, of
+/// those below `reject`, and of those within `[tie.0, tie.1]` (false for
+/// a NaN either way).
 #[inline(always)]
-fn masks_of(assoc: &[f64], alias: f64, reject: f64) -> (u32, u32) {
-    let (mut m, mut r) = (0u32, 0u32);
+fn masks_of(assoc: &[f64], alias: f64, reject: f64, tie: (f64, f64)) -> (u32, u32, u32) {
+    let (mut m, mut r, mut e) = (0u32, 0u32, 0u32);
     let mut j = 0;
     // Two entries per SSE2 compare (the same ordered comparisons).
     #[cfg(target_arch = "x86_64")]
     let assoc = {
         use std::arch::x86_64::{
-            _mm_cmpge_pd, _mm_cmplt_pd, _mm_movemask_pd, _mm_set1_pd, _mm_set_pd,
+            _mm_and_pd, _mm_cmpge_pd, _mm_cmple_pd, _mm_cmplt_pd, _mm_movemask_pd, _mm_set1_pd,
+            _mm_set_pd,
         };
         // SAFETY: SSE2 is part of the x86_64 baseline, so these
         // register-only intrinsics are always available.
         unsafe {
             let (a, b) = (_mm_set1_pd(alias), _mm_set1_pd(reject));
+            let (lo, hi) = (_mm_set1_pd(tie.0), _mm_set1_pd(tie.1));
             for &[x0, x1] in assoc.as_chunks::<2>().0.iter().take(16) {
                 let x = _mm_set_pd(x1, x0);
                 m |= (_mm_movemask_pd(_mm_cmpge_pd(x, a)) as u32) << j;
                 r |= (_mm_movemask_pd(_mm_cmplt_pd(x, b)) as u32) << j;
+                let within = _mm_and_pd(_mm_cmpge_pd(x, lo), _mm_cmple_pd(x, hi));
+                e |= (_mm_movemask_pd(within) as u32) << j;
                 j += 2;
             }
         }
@@ -728,9 +734,10 @@ fn masks_of(assoc: &[f64], alias: f64, reject: f64) -> (u32, u32) {
     for &x in assoc.iter().take(32usize.saturating_sub(j)) {
         m |= u32::from(x >= alias) << j;
         r |= u32::from(x < reject) << j;
+        e |= u32::from(x >= tie.0 && x <= tie.1) << j;
         j += 1;
     }
-    (m, r)
+    (m, r, e)
 }
 
 /// The `[start, end)` frame ranges of the segments of `path` shorter than

@@ -310,13 +310,15 @@ pub fn settled_aliases(
 /// it that are still decoded `a` and after it still `b`, as long as both
 /// are tied, every tied state is settled: the segmentation places the
 /// switch by the rest of the evidence and its own parsimony. Linear in the
-/// frames (each run is scanned from its two ends at most).
+/// frames (each run is scanned from its two ends at most); empty where no
+/// switch falls in a tie.
 pub fn tied_switches(path: &[usize], ties: &[u32], starts: &[usize], k: usize) -> Vec<u32> {
     let n = path.len();
     if ties.len() != n {
         return Vec::new();
     }
-    let mut out = vec![0u32; n];
+    // Allocated at the first switch inside a tie (most resources have none).
+    let mut out = Vec::new();
     let bit = |s: usize| 1u32.checked_shl(s as u32).unwrap_or(0);
     for t in 1..n {
         let (a, b) = (path[t - 1], path[t]);
@@ -324,6 +326,12 @@ pub fn tied_switches(path: &[usize], ties: &[u32], starts: &[usize], k: usize) -
             continue;
         }
         let both = bit(a) | bit(b);
+        if ties[t - 1] & both != both && ties[t] & both != both {
+            continue;
+        }
+        if out.is_empty() {
+            out = vec![0u32; n];
+        }
         let mut u = t;
         while u > 0 && path[u - 1] == a && ties[u - 1] & both == both {
             u -= 1;
