@@ -175,8 +175,7 @@ impl Default for SegmentParams {
     /// against the head's targets, which the trunk follows: at 0.5 a
     /// trunk kept on the visitor took the gaze's stand wherever the two
     /// line up, at 0.3 a trunk switching with the gaze ran ahead of it),
-    /// rejected
-    /// labels 2 more, 1 s per bin at most,
+    /// rejected labels 2 more, 1 s per bin at most,
     /// 0.2 m edges; the arm's aliases settled after 5 s; idle stretches
     /// narrower than 0.5 m between two associations bridged; switches
     /// centred where 90 % of the frames fit either side; delays 0–0.8 s by
