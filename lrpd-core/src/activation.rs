@@ -84,7 +84,7 @@ pub struct ResourceActivations {
     /// too short to be recognised is not written as no statement.
     pub fallback: Vec<u8>,
     /// Per frame, the association states whose log emission equals that
-    /// of the resource's first stop state (within [`TIE_NATS`]; bit `s`,
+    /// of the resource's first stop state (within `TIE_NATS`, 10⁻⁹ nats; bit `s`,
     /// as [`Self::masks`]; the stop among them; empty without a stop state):
     /// models that reduce to the same residual there (`go_stop` and
     /// `go_toward` a target the person walked to and stands at), between
