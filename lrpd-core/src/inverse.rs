@@ -436,7 +436,11 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     if dist <= safety + band {
         // Arrived, or arriving: standing, or still walking toward it.
         let penalty = if walked_here { 0.0 } else { p.arrival_penalty };
-        let standing_penalty = if co_arrived(f, t, p) { 0.0 } else { penalty };
+        let standing_penalty = if penalty == 0.0 || co_arrived(f, t, p) {
+            0.0
+        } else {
+            penalty
+        };
         let standing = f.velocity.norm_squared() / (p.sigma_stop * p.sigma_stop)
             + standing_penalty * standing_penalty;
         let expected = p
@@ -494,15 +498,14 @@ pub fn go_toward(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
 /// aimed at, and both explain it as `go_stop` does. The visitor is left
 /// out either way: a person's band is wider and the person moves.
 fn co_arrived(f: &FrameFeatures, t: usize, p: &InverseParams) -> bool {
-    let walked = f.walked_toward;
+    // The walk's target: `walked_toward` holds one bit (0: no walk).
+    let u = f.walked_toward.trailing_zeros() as usize;
     let person = Target::Visitor.index();
-    t != person
-        && (0..Target::ALL.len()).any(|u| {
-            u != t
-                && u != person
-                && walked & (1 << u.min(7)) != 0
-                && f.distance(u) <= safety_of(u, p) + p.arrival_band[u.min(2)] + p.sloppy_stop
-        })
+    u < Target::ALL.len()
+        && t != person
+        && u != t
+        && u != person
+        && f.distance(u) <= safety_of(u, p) + p.arrival_band[u.min(2)] + p.sloppy_stop
 }
 
 /// Whether the body stands within the arrival band of a target other than `t`.
