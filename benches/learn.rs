@@ -4,6 +4,9 @@
 //!
 //! `cargo bench --bench learn`
 //!
+//! `learn_50hz/60` is the 60-minute demonstration learned with
+//! `LearnOptions::decode_rate_hz` 50 (every other frame decoded).
+//!
 //! The long demonstrations tile one simulated 30–60 s demonstration of
 //! demonstrator 2's strategy end to end (time shifted), so every minute holds
 //! the same mix of activity as a real recording.
@@ -28,6 +31,18 @@ fn bench(c: &mut Criterion) {
             b.iter(|| lrpd_core::learn(demo, &lib, &options).expect("learns"))
         });
     }
+    group.finish();
+    let fast = lrpd_core::LearnOptions {
+        decode_rate_hz: 50.0,
+        ..Default::default()
+    };
+    let mut group = c.benchmark_group("learn_50hz");
+    group.sample_size(10);
+    let demo = scenario::tiled(&rec.demonstration, 60.0);
+    group.throughput(Throughput::Elements(demo.frames.len() as u64));
+    group.bench_with_input(BenchmarkId::from_parameter(60), &demo, |b, demo| {
+        b.iter(|| lrpd_core::learn(demo, &lib, &fast).expect("learns"))
+    });
     group.finish();
 }
 

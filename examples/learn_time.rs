@@ -3,7 +3,10 @@
 //! 100 Hz: the same demonstrations as `cargo bench --bench learn` (one
 //! simulated demonstration of demonstrator 2's strategy tiled end to end).
 //!
-//! `cargo run --release --example learn_time -- [--runs N] [--minutes 1,10,60]`
+//! `cargo run --release --example learn_time -- [--runs N] [--minutes 1,10,60] [--decode-rate HZ]`
+//!
+//! `--decode-rate HZ` sets `LearnOptions::decode_rate_hz` (default 0: every
+//! frame; 50: every other frame of the 100 Hz recording).
 //!
 //! It prints the best and the median wall time and CPU time of the
 //! calling thread, read from `/proc/thread-self/schedstat` (Linux; the other
@@ -34,10 +37,17 @@ fn best_and_median(times: &mut [f64]) -> String {
 fn main() {
     let mut runs = 11usize;
     let mut minutes = vec![1.0, 10.0, 60.0];
+    let mut decode_rate_hz = 0.0;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--runs" => runs = args.next().and_then(|v| v.parse().ok()).unwrap_or(runs),
+            "--decode-rate" => {
+                decode_rate_hz = args
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .unwrap_or(decode_rate_hz)
+            }
             "--minutes" => {
                 minutes = args
                     .next()
@@ -46,7 +56,7 @@ fn main() {
             }
             other => {
                 eprintln!(
-                    "unknown argument {other}; usage: learn_time [--runs N] [--minutes 1,10,60]"
+                    "unknown argument {other}; usage: learn_time [--runs N] [--minutes 1,10,60] [--decode-rate HZ]"
                 );
                 std::process::exit(2);
             }
@@ -57,7 +67,10 @@ fn main() {
     let truth = playful::compile_str("demonstrator2.pf", text, &lib).expect("truth checks");
     let rec = scenario::demonstrate(&truth, Behavior::Approach, 1, &MocapNoise::seeded(1))
         .expect("demonstration");
-    let options = lrpd_core::LearnOptions::default();
+    let options = lrpd_core::LearnOptions {
+        decode_rate_hz,
+        ..Default::default()
+    };
     for &m in &minutes {
         let demo = scenario::tiled(&rec.demonstration, m);
         let (mut walls, mut cpus) = (Vec::new(), Vec::new());

@@ -384,6 +384,35 @@ fn tree_classifier_plugs_in() {
     }
 }
 
+/// Decoding at 50 Hz (`LearnOptions::decode_rate_hz`, every other frame of
+/// the 100 Hz recordings) recovers demonstrator 2's strategy to the same
+/// bar as decoding every frame.
+#[test]
+fn decoding_at_50_hz_recovers_the_strategy() {
+    let truth = program("examples/scripts/demonstrator2.pf");
+    for seed in [1, 3] {
+        let rec =
+            scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
+                .expect("demonstration");
+        let options = lrpd_core::LearnOptions {
+            decode_rate_hz: 50.0,
+            ..Default::default()
+        };
+        let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &options)
+            .expect("learning succeeds");
+        let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
+        let c = compare(&learned.program, &truth, lo, hi);
+        println!(
+            "=== 50 Hz, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
+            learned.text,
+            c.structure.structure_match,
+            max_error(&c)
+        );
+        assert!(c.structure.structure_match, "{}", learned.text);
+        assert!(max_error(&c) <= 0.15, "{}", learned.text);
+    }
+}
+
 /// The paper's uniform transitions against the sticky default, on the same
 /// recordings: mean frame accuracy over resources and scripts.
 #[test]

@@ -351,6 +351,53 @@ fn usage_errors_exit_2() {
     }
 }
 
+/// `--decode-rate 50` learns the 100 Hz demonstration at every other
+/// frame: the script checks and its report spans the same recording; a
+/// negative or non-finite rate is a usage error that writes nothing.
+#[test]
+fn learn_at_a_decode_rate() {
+    let dir = tmp();
+    let demo = demo_csv(dir.path());
+    let (full, half) = (dir.path().join("full.json"), dir.path().join("half.json"));
+    for (rate, report) in [("0", &full), ("50", &half)] {
+        let script = dir.path().join(format!("r{rate}.pf"));
+        let o = run(&[
+            "learn",
+            s(&demo),
+            "-o",
+            s(&script),
+            "--decode-rate",
+            rate,
+            "--report",
+            s(report),
+        ]);
+        assert_status(&o, 0);
+        assert_status(&run(&["check", s(&script)]), 0);
+    }
+    let read = |p: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap_or_default()).expect("report")
+    };
+    let (full, half) = (read(&full), read(&half));
+    assert!(!half["associations"].as_array().expect("array").is_empty());
+    // The same span of d and of time, whatever the rate.
+    for (a, b) in full["d_range"]
+        .as_array()
+        .expect("d_range")
+        .iter()
+        .zip(half["d_range"].as_array().expect("d_range"))
+    {
+        let (a, b) = (a.as_f64().expect("num"), b.as_f64().expect("num"));
+        assert!((a - b).abs() < 0.05, "{a} {b}");
+    }
+    for bad in ["--decode-rate=-1", "--decode-rate=NaN", "--decode-rate=inf"] {
+        let script = dir.path().join("bad.pf");
+        let o = run(&["learn", s(&demo), "-o", s(&script), bad]);
+        assert_status(&o, 2);
+        assert!(stderr(&o).contains("--decode-rate"), "{}", stderr(&o));
+        assert!(!script.exists());
+    }
+}
+
 #[test]
 fn learn_a_file_and_a_directory() {
     let dir = tmp();

@@ -10,7 +10,7 @@
 //! prints both figures).
 
 use crate::evaluate::segment::ALIAS_NATS;
-use crate::features::{compute_range_into, compute_range_with, FeatureScratch, FrameFeatures};
+use crate::features::{compute_range_with, FeatureScratch, FrameFeatures};
 use crate::hmm::{HmmError, StreamingViterbi, Transitions};
 use crate::inverse::{
     log_emissions_into, reads_hand_windows, Association, InverseParams, Primitive,
@@ -179,9 +179,9 @@ const SUB_BLOCK_FRAMES: usize = 64;
 pub struct Detected {
     /// Per resource.
     pub activations: Vec<ResourceActivations>,
-    /// Each frame's time, s.
+    /// Each decoded frame's time, s.
     pub t: Vec<f64>,
-    /// Each frame's `d`, m.
+    /// Each decoded frame's `d`, m.
     pub d: Vec<f64>,
 }
 
@@ -192,26 +192,44 @@ pub struct Detected {
 /// byte per state and frame), never every frame's features or the whole
 /// emission matrices; the segment clean-up recomputes the emissions of the
 /// few short segments it looks at.
+///
+/// With `every` k > 1, only the recording's frames 0, k, 2k, ... are
+/// decoded (the activations, `t` and `d` are theirs), each from its
+/// features at the recording's own rate (the windows read every frame),
+/// and each decoded frame's evidence weighs k in the decoding, so that the
+/// decoder's trade-off between evidence and switching stays per second.
 pub fn detect_demo(
     demo: &crate::demo::Demonstration,
     library: &Library,
     params: &InverseParams,
     switching: Switching,
     merge: &SegmentMerge,
+    every: usize,
 ) -> Result<Detected, ActivationError> {
     let transitions = Transitions::from(switching);
-    let n = demo.frames.len();
+    let every = every.max(1);
+    let n = demo.frames.len().div_ceil(every);
     let mut ts = Vec::with_capacity(n);
     let mut ds = Vec::with_capacity(n);
     let mut source = DemoFeatures {
         demo,
+        every,
         block: Vec::with_capacity(BLOCK_FRAMES),
         scratch: FeatureScratch::default(),
     };
-    let activations = detect_from(&mut source, library, params, &transitions, merge, |block| {
-        ts.extend(block.iter().map(|f| f.t));
-        ds.extend(block.iter().map(|f| f.d));
-    })?;
+    let weight = every as f64;
+    let activations = detect_from(
+        &mut source,
+        library,
+        params,
+        &transitions,
+        merge,
+        weight,
+        |block| {
+            ts.extend(block.iter().map(|f| f.t));
+            ds.extend(block.iter().map(|f| f.d));
+        },
+    )?;
     Ok(Detected {
         activations,
         t: ts,
@@ -232,29 +250,45 @@ trait FeatureSource: Clone + Send {
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>);
 }
 
-/// Features computed from a demonstration on demand, into one reused buffer.
+/// Features computed from a demonstration on demand, into one reused
+/// buffer: decoded frame `j` is the recording's frame `j * every`.
 #[derive(Clone)]
 struct DemoFeatures<'a> {
     demo: &'a crate::demo::Demonstration,
+    every: usize,
     block: Vec<FrameFeatures>,
     scratch: FeatureScratch,
 }
 
+impl DemoFeatures<'_> {
+    /// Decoded frames `start..end` as the recording's (clipped).
+    fn recorded(&self, start: usize, end: usize) -> (usize, usize) {
+        let n = self.demo.frames.len();
+        (
+            start.saturating_mul(self.every).min(n),
+            end.saturating_mul(self.every).min(n),
+        )
+    }
+}
+
 impl FeatureSource for DemoFeatures<'_> {
     fn frames(&self) -> usize {
-        self.demo.frames.len()
+        self.demo.frames.len().div_ceil(self.every)
     }
     fn range(&mut self, start: usize, end: usize, hand: bool) -> &[FrameFeatures] {
-        let (demo, block, scratch) = (self.demo, &mut self.block, &mut self.scratch);
+        let (a, b) = self.recorded(start, end);
+        let (demo, every, block, scratch) =
+            (self.demo, self.every, &mut self.block, &mut self.scratch);
         if hand {
-            compute_range_with::<true>(demo, start, end, block, scratch);
+            compute_range_with::<true>(demo, a, b, every, block, scratch);
         } else {
-            compute_range_with::<false>(demo, start, end, block, scratch);
+            compute_range_with::<false>(demo, a, b, every, block, scratch);
         }
         &self.block
     }
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
-        compute_range_into(self.demo, start, end, out, &mut self.scratch);
+        let (a, b) = self.recorded(start, end);
+        compute_range_with::<true>(self.demo, a, b, self.every, out, &mut self.scratch);
     }
 }
 
@@ -271,6 +305,9 @@ type ErrorAt = ((usize, usize, usize, usize), HmmError);
 /// evidence.
 struct Decoder<'s> {
     resource: usize,
+    /// How many recorded frames each decoded frame stands for: its
+    /// emissions weigh that much in the decoding (not in the masks).
+    weight: f64,
     states: &'s [(usize, Association)],
     stream: StreamingViterbi,
     /// The resource's stop primitives' states (bit s).
@@ -302,6 +339,9 @@ impl Decoder<'_> {
             &mut self.fallback,
             &mut self.ties,
         );
+        if self.weight != 1.0 {
+            rows.iter_mut().for_each(|x| *x *= self.weight);
+        }
         // The rows are finite: the idle score is checked, and every
         // association's is `emission_of`'s (finite, or a finite penalty).
         self.stream
@@ -390,6 +430,7 @@ fn detect_from(
     params: &InverseParams,
     transitions: &Transitions,
     merge: &SegmentMerge,
+    weight: f64,
     mut each_block: impl FnMut(&[FrameFeatures]),
 ) -> Result<Vec<ResourceActivations>, ActivationError> {
     let decode = |e: HmmError| ActivationError::Decode(e.to_string());
@@ -425,6 +466,7 @@ fn detect_from(
             });
         decoders.push(Decoder {
             resource: r,
+            weight,
             states,
             stream: StreamingViterbi::new(&log_pi, transitions, n).map_err(decode)?,
             stops,

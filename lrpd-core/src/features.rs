@@ -285,9 +285,10 @@ pub struct FeatureScratch {
     /// at (0: none), as far as blocks were computed in order: a later range
     /// (the detection's clean-up) reads its walk memory from here instead
     /// of recomputing up to `WALK_MEMORY_S` of velocities. Tagged with the
-    /// recording (its first frame's address and length).
+    /// recording (its first frame's address and length) and the stride
+    /// (one entry per `stride`-th frame).
     aims: Vec<u8>,
-    aims_of: (usize, usize),
+    aims_of: (usize, usize, usize),
 }
 
 /// [`compute_range`] into `out` (cleared first), reusing `scratch`.
@@ -298,7 +299,7 @@ pub fn compute_range_into(
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
-    compute_range_with::<true>(demo, start, end, out, scratch);
+    compute_range_with::<true>(demo, start, end, 1, out, scratch);
 }
 
 /// [`compute_range_into`], with the hand's window statistics
@@ -309,14 +310,21 @@ pub fn compute_range_into(
 /// the range reads only the derivatives' few frames beyond
 /// its ends instead of the windows' hundred or so, and every other feature
 /// is the same, bit for bit (none depends on where the range starts).
+///
+/// With `stride` k > 1, only every k-th frame of the range (`start`, a
+/// multiple of k, then `start + k`, ...) gets its features, each the same
+/// as at stride 1 except for the walk memory, which is kept from those
+/// frames alone; the windows still read every frame they cover.
 pub(crate) fn compute_range_with<const HAND: bool>(
     demo: &Demonstration,
     start: usize,
     end: usize,
+    stride: usize,
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
     let hand = HAND;
+    let stride = stride.max(1);
     out.clear();
     let frames = &demo.frames;
     let n = frames.len();
@@ -362,7 +370,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         aims,
         aims_of,
     } = scratch;
-    let this = (frames.as_ptr() as usize, n);
+    let this = (frames.as_ptr() as usize, n, stride);
     if *aims_of != this {
         aims.clear();
         *aims_of = this;
@@ -399,12 +407,17 @@ pub(crate) fn compute_range_with<const HAND: bool>(
     let aimed = |j: usize| aimed_at(j, velocity_of(j));
     // The last aimed walking frame before `start`: carried from the
     // previous block, or found by scanning the memory window.
+    // Only every `stride`-th frame is one (see `stride` above); `aims`
+    // holds one entry per such frame.
+    let first_scan = start.saturating_sub(wait_memory).div_ceil(stride) * stride;
     let mut last_aim = match *walk {
         Some((next, last)) if next == start => last,
-        _ if start <= aims.len() => (start.saturating_sub(wait_memory)..start)
+        _ if start.div_ceil(stride) <= aims.len() => (first_scan..start)
+            .step_by(stride)
             .rev()
-            .find_map(|j| (aims[j] != 0).then(|| (j, aims[j]))),
-        _ => (start.saturating_sub(wait_memory)..start)
+            .find_map(|j| (aims[j / stride] != 0).then(|| (j, aims[j / stride]))),
+        _ => (first_scan..start)
+            .step_by(stride)
             .rev()
             .find_map(|j| aimed(j).map(|bit| (j, bit))),
     };
@@ -522,8 +535,8 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             };
         }
     }
-    out.reserve(end - start);
-    for i in start..end {
+    out.reserve((end - start).div_ceil(stride));
+    for i in (start..end).step_by(stride) {
         let a = i.saturating_sub(half);
         let b = (i + half).min(n - 1);
         let span = (frames[b].t - frames[a].t).max(1e-9);
@@ -538,7 +551,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
         if let Some(bit) = aim {
             last_aim = Some((i, bit));
         }
-        if i == aims.len() {
+        if i / stride == aims.len() {
             aims.push(aim.unwrap_or(0));
         }
         let (walked_toward, waiting_for) = match last_aim {
@@ -795,6 +808,74 @@ mod tests {
             assert!((a.hand_reversals - b.hand_reversals).abs() < 1e-9);
             assert!((a.hand_amplitude - b.hand_amplitude).abs() < 1e-9);
             assert!((a.hand_fading - b.hand_fading).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn a_stride_gives_every_kth_frame_of_the_whole() {
+        use crate::demo::{Demonstration, Frame};
+        use nalgebra::{Point2, Point3};
+        // A walk toward the stand, a stop and a wave, at 100 Hz.
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..1500)
+                .map(|i| {
+                    let t = i as f64 * 0.01;
+                    Frame {
+                        t,
+                        body: Point2::new(0.8 * t.min(4.0), 2.0),
+                        body_yaw: 0.1 * t.sin(),
+                        head_yaw: wrap(0.5 - 0.05 * t),
+                        hand: Point3::new(0.8 * t.min(4.0), 2.2 + 0.2 * (9.0 * t).sin(), 1.5),
+                        visitor: Point2::new(9.0 - 0.5 * t, 1.0),
+                        stand: Point2::new(4.7, 2.7),
+                    }
+                })
+                .collect(),
+        };
+        let whole = compute(&demo);
+        for every in [2, 3] {
+            let mut scratch = FeatureScratch::default();
+            let (mut block, mut strided) = (Vec::new(), Vec::new());
+            // In blocks, as the detection reads them (each a multiple of
+            // the stride), then one range again from the cache of aims.
+            for start in (0..1500).step_by(96) {
+                compute_range_with::<true>(
+                    &demo,
+                    start,
+                    start + 96,
+                    every,
+                    &mut block,
+                    &mut scratch,
+                );
+                strided.extend_from_slice(&block);
+            }
+            let expected: Vec<&FrameFeatures> = whole.iter().step_by(every).collect();
+            assert_eq!(strided.len(), expected.len());
+            for (a, b) in expected.iter().zip(&strided) {
+                assert_eq!(
+                    (a.t, a.velocity, a.yaw_rate, a.bearings),
+                    (b.t, b.velocity, b.yaw_rate, b.bearings)
+                );
+                assert_eq!(
+                    (a.walked_toward, a.waiting_for),
+                    (b.walked_toward, b.waiting_for),
+                    "t {}",
+                    a.t
+                );
+                assert!((a.hand_spread - b.hand_spread).abs() < 1e-9);
+                assert!((a.hand_reversals - b.hand_reversals).abs() < 1e-9);
+            }
+            compute_range_with::<true>(&demo, 600, 900, every, &mut block, &mut scratch);
+            let again: Vec<&FrameFeatures> = whole[600..900].iter().step_by(every).collect();
+            assert_eq!(block.len(), again.len());
+            for (a, b) in again.iter().zip(&block) {
+                assert_eq!(
+                    (a.t, a.walked_toward, a.waiting_for),
+                    (b.t, b.walked_toward, b.waiting_for)
+                );
+            }
         }
     }
 

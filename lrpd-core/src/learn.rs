@@ -103,6 +103,19 @@ pub struct LearnOptions {
     pub merge_below_s: f64,
     /// The largest mean loss per frame accepted for that, nats.
     pub merge_max_loss: f64,
+    /// The rate the activations are decoded at, Hz (default 0: every
+    /// frame). A recording sampled at least twice as fast is decoded at
+    /// every `k`-th frame (`k` the whole number of times this rate fits in
+    /// its own; 0, negative or not finite: every frame): those frames'
+    /// features are computed from the whole recording, their evidence
+    /// weighs `k` in the decoding (the trade-off between evidence and
+    /// switching stays per second), and the evaluation reads them alone.
+    ///
+    /// 50 learns an hour at 100 Hz in about 0.6 of the time on one core
+    /// and about half on two; the robustness harness's realistic
+    /// demonstrations reproduce the behavior in up to two runs in a
+    /// hundred fewer (the README's "Speed, session 15" has the figures).
+    pub decode_rate_hz: f64,
 }
 
 impl Default for LearnOptions {
@@ -117,6 +130,7 @@ impl Default for LearnOptions {
             reaction_delay_s: 0.4,
             merge_below_s: 2.0,
             merge_max_loss: 1.0,
+            decode_rate_hz: 0.0,
         }
     }
 }
@@ -250,18 +264,30 @@ fn detect_all(
             return Err(LearnError::TooShort(demo.frames.len()));
         }
     }
-    let dt = step(first);
+    // A recording too short to keep two frames is decoded whole.
+    let every = |demo: &Demonstration| match decimation(step(demo), options.decode_rate_hz) {
+        k if demo.frames.len().div_ceil(k) >= 2 => k,
+        _ => 1,
+    };
+    let dt = step(first) * every(first) as f64;
     for demo in demos {
+        let k = every(demo);
         let merge = SegmentMerge {
             min_frames: if dt > 0.0 {
-                (options.merge_below_s / step(demo).max(1e-9)).round() as usize
+                (options.merge_below_s / (step(demo) * k as f64).max(1e-9)).round() as usize
             } else {
                 0
             },
             max_loss: options.merge_max_loss,
         };
-        let detected =
-            activation::detect_demo(demo, library, &options.inverse, options.transitions, &merge)?;
+        let detected = activation::detect_demo(
+            demo,
+            library,
+            &options.inverse,
+            options.transitions,
+            &merge,
+            k,
+        )?;
         match &mut pooled {
             None => {
                 pooled = Some(Pooled {
@@ -288,6 +314,21 @@ fn detect_all(
         }
     }
     pooled.ok_or(LearnError::NoDemonstration)
+}
+
+/// Every how many frames a recording with frame step `step` (s) is
+/// decoded at `rate_hz` (see [`LearnOptions::decode_rate_hz`]): 1 unless
+/// it is sampled at least twice as fast.
+fn decimation(step: f64, rate_hz: f64) -> usize {
+    if !(step > 0.0 && rate_hz > 0.0 && rate_hz.is_finite()) {
+        return 1;
+    }
+    let k = (1.0 / (step * rate_hz) + 1e-9).floor();
+    if k.is_finite() && k >= 2.0 {
+        k.min(1000.0) as usize
+    } else {
+        1
+    }
 }
 
 /// Stage 2: per resource, each state's domain (`None`: never active) and
@@ -675,6 +716,58 @@ fn finish(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_decode_rate_picks_a_whole_decimation() {
+        // 100 Hz at 50 Hz: every other frame; at 25 Hz every fourth; a
+        // rate not reached twice over, or none, decodes every frame.
+        assert_eq!(decimation(0.01, 50.0), 2);
+        assert_eq!(decimation(0.01, 25.0), 4);
+        assert_eq!(decimation(0.01, 60.0), 1);
+        assert_eq!(decimation(1.0 / 120.0, 50.0), 2);
+        assert_eq!(decimation(0.02, 50.0), 1);
+        for rate in [0.0, -50.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(decimation(0.01, rate), 1, "{rate}");
+        }
+        assert_eq!(decimation(0.0, 50.0), 1);
+        assert_eq!(decimation(1e-9, 1e-9), 1000);
+    }
+
+    #[test]
+    fn a_recording_too_short_to_halve_learns_whole() {
+        use crate::demo::Frame;
+        use nalgebra::{Point2, Point3};
+        // Two and three frames at 100 Hz: at 50 Hz the first would keep
+        // one decoded frame, so it is decoded whole, as at every frame.
+        for n in [2usize, 3] {
+            let demo = Demonstration {
+                version: 1,
+                source: String::new(),
+                frames: (0..n)
+                    .map(|i| Frame {
+                        t: i as f64 * 0.01,
+                        body: Point2::new(1.0, 1.0),
+                        body_yaw: 0.0,
+                        head_yaw: 0.0,
+                        hand: Point3::new(1.0, 1.2, 0.8),
+                        visitor: Point2::new(4.0, 1.0),
+                        stand: Point2::new(4.7, 2.7),
+                    })
+                    .collect(),
+            };
+            let lib = Library::pepper();
+            let whole = learn(&demo, &lib, &LearnOptions::default());
+            let fast = LearnOptions {
+                decode_rate_hz: 50.0,
+                ..LearnOptions::default()
+            };
+            let half = learn(&demo, &lib, &fast);
+            assert_eq!(whole.is_ok(), half.is_ok(), "{n} frames");
+            if let (Ok(a), Ok(b)) = (whole, half) {
+                assert_eq!(a.text, b.text, "{n} frames");
+            }
+        }
+    }
     use crate::inverse::Association;
 
     /// One resource's activations: `states` (primitive, target), the

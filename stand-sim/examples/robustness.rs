@@ -7,8 +7,12 @@
 //! ```text
 //! cargo run --release -p stand-sim --example robustness -- \
 //!     [--human realistic|ideal|wide|both] [--seeds N] [--tracks N] [--threads N] \
-//!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool]
+//!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool] \
+//!     [--decode-rate HZ]
 //! ```
+//!
+//! `--decode-rate HZ`: the learner's `LearnOptions::decode_rate_hz` (default
+//! 0, every frame; 50 decodes the 100 Hz demonstrations at every other frame).
 //!
 //! `--unseen N` (or `--unseen A-B`): instead of the project's scripts, the
 //! held-out unseen truth scripts 1..=N (or A..=B; random stand strategies,
@@ -57,6 +61,7 @@ struct Args {
     cases: bool,
     pool: bool,
     unseen: Option<std::ops::RangeInclusive<u64>>,
+    decode_rate_hz: f64,
 }
 
 fn args() -> Result<Args, String> {
@@ -70,6 +75,7 @@ fn args() -> Result<Args, String> {
         cases: false,
         pool: false,
         unseen: None,
+        decode_rate_hz: 0.0,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -91,6 +97,11 @@ fn args() -> Result<Args, String> {
             "--out" => a.out = PathBuf::from(value()?),
             "--cases" => a.cases = true,
             "--pool" => a.pool = true,
+            "--decode-rate" => {
+                a.decode_rate_hz = value()?
+                    .parse()
+                    .map_err(|e| format!("--decode-rate: {e}"))?
+            }
             "--unseen" => {
                 let v = value()?;
                 let num = |s: &str| s.parse::<u64>().map_err(|e| format!("--unseen {v}: {e}"));
@@ -159,8 +170,11 @@ fn run() -> Result<(), Box<dyn Error>> {
     };
     let runs = harness::default_runs(args.tracks)?;
     let learn = |demos: &[Demonstration]| {
-        lrpd_core::learn_pooled(demos, &Library::pepper(), &Default::default())
-            .map_err(|e| e.to_string())
+        let options = lrpd_core::LearnOptions {
+            decode_rate_hz: args.decode_rate_hz,
+            ..Default::default()
+        };
+        lrpd_core::learn_pooled(demos, &Library::pepper(), &options).map_err(|e| e.to_string())
     };
     let behaviors: Vec<Behavior> = if args.pool {
         vec![Behavior::Approach, Behavior::PassBy, Behavior::Return]

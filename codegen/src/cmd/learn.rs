@@ -55,6 +55,25 @@ pub struct Args {
     /// a warning) for CSV and JSON demonstrations.
     #[arg(long, value_name = "MAP.json")]
     pub markers: Option<PathBuf>,
+    /// Decode the activations at this rate, Hz (0, the default: every
+    /// frame): a recording sampled at least twice as fast is decoded at
+    /// every k-th frame (`lrpd_core::LearnOptions::decode_rate_hz`). 50
+    /// learns an hour at 100 Hz in about 0.6 of the time, and reproduces
+    /// the demonstrated behavior in up to two runs in a hundred fewer (the
+    /// README's "Speed, session 15").
+    #[arg(long, value_name = "HZ", default_value_t = 0.0)]
+    pub decode_rate: f64,
+}
+
+impl Args {
+    /// The learner's options these arguments ask for.
+    pub fn options(&self) -> LearnOptions {
+        LearnOptions {
+            tolerance: self.tolerance,
+            decode_rate_hz: self.decode_rate,
+            ..LearnOptions::default()
+        }
+    }
 }
 
 /// Which evaluation classifier learns the `whenever` conditions.
@@ -68,11 +87,11 @@ pub enum ClassifierKind {
     Tree,
 }
 
-/// Learns from `demo` with tolerance Δ and `classifier`; `name` names the
+/// Learns from `demo` with `options` and `classifier`; `name` names the
 /// input in errors.
 pub fn learn(
     demo: &Demonstration,
-    tolerance: f64,
+    options: &LearnOptions,
     classifier: ClassifierKind,
     name: &str,
 ) -> Result<Learned> {
@@ -82,9 +101,8 @@ pub fn learn(
         ClassifierKind::Tree => Evaluator::Classifier(Arc::new(TreeClassifier::default())),
     };
     let options = LearnOptions {
-        tolerance,
         evaluator,
-        ..LearnOptions::default()
+        ..options.clone()
     };
     lrpd_core::learn(demo, &Library::pepper(), &options)
         .map_err(|e| CliError::input(format!("{name}: cannot learn: {e}")))
@@ -137,7 +155,7 @@ fn learn_file(
     // first) is the one reported, exactly as when it ran before learning.
     let (plausible, learned) = std::thread::scope(|scope| {
         let check = scope.spawn(|| input::plausible(demo_path, &demo));
-        let learned = learn(&demo, args.tolerance, args.classifier, &name);
+        let learned = learn(&demo, &args.options(), args.classifier, &name);
         let plausible = check
             .join()
             .unwrap_or_else(|_| input::plausible(demo_path, &demo));
@@ -207,26 +225,22 @@ pub const CONFLICT_BELOW: f64 = 0.8;
 
 /// `learn A B C -o S.pf` (or `learn DIR --pool`): one script from all.
 /// Learns one script from `demos` (named `names` in messages) with
-/// tolerance Δ, and the warnings about it: [`warnings`], and each
+/// `options`, and the warnings about it: [`warnings`], and each
 /// demonstration that, learned alone, conflicts with the pooled script.
 pub fn pooled(
     demos: &[Demonstration],
     names: &[String],
-    tolerance: f64,
+    options: &LearnOptions,
 ) -> Result<(Learned, Vec<String>)> {
-    let options = LearnOptions {
-        tolerance,
-        ..LearnOptions::default()
-    };
     let library = Library::pepper();
-    let learned = lrpd_core::learn_pooled(demos, &library, &options)
+    let learned = lrpd_core::learn_pooled(demos, &library, options)
         .map_err(|e| CliError::input(format!("{}: cannot learn: {e}", names.join(" + "))))?;
     let mut warnings = warnings(&learned);
     // Conflicts: each demonstration alone against the pooled script.
     let [lo, hi] = learned.report.d_range;
     let sweep = stand_sim::fidelity::Sweep::over(lo, hi);
     for (demo, name) in demos.iter().zip(names) {
-        let Ok(alone) = lrpd_core::learn(demo, &library, &options) else {
+        let Ok(alone) = lrpd_core::learn(demo, &library, options) else {
             warnings.push(format!("{name}: cannot be learned on its own"));
             continue;
         };
@@ -260,7 +274,7 @@ fn run_pooled(args: &Args) -> Result<()> {
         .map(|f| input::demonstration_with(f, map.as_ref()))
         .collect::<Result<Vec<_>>>()?;
     let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
-    let (learned, warnings) = pooled(&demos, &names, args.tolerance)?;
+    let (learned, warnings) = pooled(&demos, &names, &args.options())?;
     for w in &warnings {
         note!("warning: {w}");
     }
@@ -314,6 +328,12 @@ pub fn run(args: &Args) -> Result<()> {
         return Err(CliError::usage(format!(
             "--tolerance {}: expected a non-negative number of metres",
             args.tolerance
+        )));
+    }
+    if !(args.decode_rate.is_finite() && args.decode_rate >= 0.0) {
+        return Err(CliError::usage(format!(
+            "--decode-rate {}: expected a non-negative rate in Hz (0: every frame)",
+            args.decode_rate
         )));
     }
     let single_dir = args.demo.len() == 1 && args.demo[0].is_dir();

@@ -178,7 +178,11 @@ pub fn run(args: &Args) -> Result<()> {
         })
         .collect::<Result<Vec<_>>>()?;
     let names: Vec<String> = DEMONSTRATIONS.iter().map(|(n, _)| n.to_string()).collect();
-    let (learned, warnings) = learn::pooled(&demos, &names, args.tolerance)?;
+    let options = lrpd_core::LearnOptions {
+        tolerance: args.tolerance,
+        ..lrpd_core::LearnOptions::default()
+    };
+    let (learned, warnings) = learn::pooled(&demos, &names, &options)?;
     let library = Library::pepper();
     let truth = input::compile("examples/scripts/demonstrator1.pf", TRUTH, &library)?;
     // The truth is written for the corridor (the visitor within 6 m); the
