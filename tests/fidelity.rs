@@ -353,28 +353,21 @@ fn seed_sweep() {
     }
 }
 
-/// A second classifier plugs in through `Evaluator::Classifier`: the
-/// depth-limited decision tree over `d` recovers demonstrator 2's strategy
-/// to the same bar.
-#[test]
-fn tree_classifier_plugs_in() {
+/// Learns demonstrator 2's strategy from its approach demonstrations
+/// (seeds 1 and 3) with `options` and asserts the bar: the structure
+/// matches and every boundary is within 0.15 m.
+fn recovers_demonstrator2(label: &str, options: &lrpd_core::LearnOptions) {
     let truth = program("examples/scripts/demonstrator2.pf");
     for seed in [1, 3] {
         let rec =
             scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
                 .expect("demonstration");
-        let options = lrpd_core::LearnOptions {
-            evaluator: lrpd_core::Evaluator::Classifier(std::sync::Arc::new(
-                lrpd_core::TreeClassifier::default(),
-            )),
-            ..Default::default()
-        };
-        let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &options)
+        let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), options)
             .expect("learning succeeds");
         let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
         let c = compare(&learned.program, &truth, lo, hi);
         println!(
-            "=== tree classifier, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
+            "=== {label}, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
             learned.text,
             c.structure.structure_match,
             max_error(&c)
@@ -384,33 +377,30 @@ fn tree_classifier_plugs_in() {
     }
 }
 
+/// A second classifier plugs in through `Evaluator::Classifier`: the
+/// depth-limited decision tree over `d` recovers demonstrator 2's strategy
+/// to the same bar.
+#[test]
+fn tree_classifier_plugs_in() {
+    let options = lrpd_core::LearnOptions {
+        evaluator: lrpd_core::Evaluator::Classifier(std::sync::Arc::new(
+            lrpd_core::TreeClassifier::default(),
+        )),
+        ..Default::default()
+    };
+    recovers_demonstrator2("tree classifier", &options);
+}
+
 /// Decoding at 50 Hz (`LearnOptions::decode_rate_hz`, every other frame of
 /// the 100 Hz recordings) recovers demonstrator 2's strategy to the same
 /// bar as decoding every frame.
 #[test]
 fn decoding_at_50_hz_recovers_the_strategy() {
-    let truth = program("examples/scripts/demonstrator2.pf");
-    for seed in [1, 3] {
-        let rec =
-            scenario::demonstrate(&truth, Behavior::Approach, seed, &MocapNoise::seeded(seed))
-                .expect("demonstration");
-        let options = lrpd_core::LearnOptions {
-            decode_rate_hz: 50.0,
-            ..Default::default()
-        };
-        let learned = lrpd_core::learn(&rec.demonstration, &Library::pepper(), &options)
-            .expect("learning succeeds");
-        let (lo, hi) = (learned.report.d_range[0], learned.report.d_range[1]);
-        let c = compare(&learned.program, &truth, lo, hi);
-        println!(
-            "=== 50 Hz, demonstrator2.pf seed {seed}\n{}structure_match {} max_boundary_error_m {:.2}",
-            learned.text,
-            c.structure.structure_match,
-            max_error(&c)
-        );
-        assert!(c.structure.structure_match, "{}", learned.text);
-        assert!(max_error(&c) <= 0.15, "{}", learned.text);
-    }
+    let options = lrpd_core::LearnOptions {
+        decode_rate_hz: 50.0,
+        ..Default::default()
+    };
+    recovers_demonstrator2("50 Hz", &options);
 }
 
 /// The paper's uniform transitions against the sticky default, on the same
