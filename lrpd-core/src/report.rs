@@ -170,6 +170,17 @@ pub(crate) fn separating_demonstration(a: &str, b: &str) -> String {
         [Some(Primitive::PointToward), Some(Primitive::ArmFreeze)] => {
             "a target that moves while pointed at (the visitor), or a freeze away from every target".into()
         }
+        [Some(Primitive::GoToward), Some(Primitive::GoToward)]
+            if [a, b].iter().all(|s| {
+                target(s).is_some_and(|t| Target::from_name(&t) != Some(Target::Visitor))
+            }) =>
+        {
+            format!(
+                "a walk that ends within reach of only one of the {} and the {} (standing where both are within the 0.5–1.1 m a person stops short of a target is arriving at both): start on the side of the one meant, away from the other",
+                target(a).unwrap_or_default(),
+                target(b).unwrap_or_default()
+            )
+        }
         _ if pa == pb => format!(
             "a visitor who passes by or comes back, so that the {} and the {} lie in different directions",
             target(a).unwrap_or_default(),
@@ -527,6 +538,18 @@ impl Replay {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn two_point_targets_of_a_walk_are_told_apart_by_where_it_ends() {
+        let between = separating_demonstration("go_toward stand", "go_toward intercept");
+        assert!(between.contains("within reach of only one"), "{between}");
+        assert!(between.contains("stand") && between.contains("intercept"));
+        // The visitor moves: a pass-by separates it from a point.
+        let moving = separating_demonstration("go_toward visitor", "go_toward stand");
+        assert!(moving.contains("passes by"), "{moving}");
+        let stop = separating_demonstration("go_stop", "go_toward stand");
+        assert!(stop.contains("farther from the stand"), "{stop}");
+    }
 
     #[test]
     fn piecewise_replay_equals_ticking() {
