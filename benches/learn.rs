@@ -7,6 +7,10 @@
 //! `learn_50hz/60` is the 60-minute demonstration learned with
 //! `LearnOptions::decode_rate_hz` 50 (every other frame decoded).
 //!
+//! `learn_pooled/N` is the same hour as N pooled demonstrations of 60/N
+//! minutes each (`lrpd_core::learn_pooled`): pooling is linear in the total
+//! length when it stays near `learn/60`.
+//!
 //! The long demonstrations tile one simulated 30–60 s demonstration of
 //! demonstrator 2's strategy end to end (time shifted), so every minute holds
 //! the same mix of activity as a real recording.
@@ -43,6 +47,18 @@ fn bench(c: &mut Criterion) {
     group.bench_with_input(BenchmarkId::from_parameter(60), &demo, |b, demo| {
         b.iter(|| lrpd_core::learn(demo, &lib, &fast).expect("learns"))
     });
+    group.finish();
+    let mut group = c.benchmark_group("learn_pooled");
+    group.sample_size(10);
+    for parts in [3usize, 6, 12] {
+        let part = scenario::tiled(&rec.demonstration, 60.0 / parts as f64);
+        let demos = vec![part; parts];
+        let frames: usize = demos.iter().map(|d| d.frames.len()).sum();
+        group.throughput(Throughput::Elements(frames as u64));
+        group.bench_with_input(BenchmarkId::from_parameter(parts), &demos, |b, demos| {
+            b.iter(|| lrpd_core::learn_pooled(demos, &lib, &options).expect("learns"))
+        });
+    }
     group.finish();
 }
 
