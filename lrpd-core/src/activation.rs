@@ -442,6 +442,12 @@ fn detect_from(
             params.idle_residual
         )));
     }
+    if !(params.head_gain > 0.0 && params.head_gain <= 1.0) {
+        return Err(ActivationError::Decode(format!(
+            "the head's share of the gaze must be in (0, 1], found {}",
+            params.head_gain
+        )));
+    }
     let n = source.frames();
     let mut decoders = Vec::with_capacity(assoc.len());
     for (r, states) in assoc.iter().enumerate() {

@@ -67,6 +67,14 @@ pub struct InverseParams {
     pub arrival_band: [f64; 3],
     /// σ of the head-yaw error of `look_at`, rad.
     pub sigma_head: f64,
+    /// The head's share of the gaze's offset from the trunk (1: the head
+    /// turns all the way onto what the person looks at). People turn the
+    /// head part of the way and let the eyes do the rest, by a share that
+    /// differs from person to person: `look_at` reads the gaze as the
+    /// trunk's heading plus the head's offset over this share (the neck's
+    /// limit stays the head's own). The learner estimates it from the
+    /// demonstration ([`crate::LearnOptions::estimate_head_gain`]).
+    pub head_gain: f64,
     /// σ of the pointing azimuth error of `point_toward`, rad.
     pub sigma_point: f64,
     /// Horizontal shoulder–hand reach of a pointing arm, m.
@@ -225,6 +233,7 @@ impl Default for InverseParams {
             gaze_shift_residual: 1.4,
             no_bearing_within: 0.3,
             sigma_head: 0.15,
+            head_gain: 1.0,
             sigma_point: 0.2,
             point_reach: 0.4,
             sigma_reach: 0.1,
@@ -608,33 +617,56 @@ pub fn look_at(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     if t == Target::Visitor.index() && f.distance(t) < p.no_bearing_within {
         return fixation.min(shift);
     }
-    let toward = wrap(f.bearing(t) - f.head_yaw);
-    if toward.abs() > p.gaze_shift_error && f.head_yaw_rate * toward.signum() >= p.gaze_shift_rate {
+    // The gaze's heading and its rate (world frame): the head's, or with a
+    // head that turns only part of the way, the trunk's plus the head's
+    // offset and rate over its share.
+    let (toward, rate) = if p.head_gain == 1.0 {
+        (wrap(f.bearing(t) - f.head_yaw), f.head_yaw_rate)
+    } else {
+        let gaze = gaze_offset(f, p);
+        (
+            wrap(wrap(f.bearing(t) - f.body_yaw) - gaze),
+            f.yaw_rate + (f.head_yaw_rate - f.yaw_rate) / p.head_gain,
+        )
+    };
+    if toward.abs() > p.gaze_shift_error && rate * toward.signum() >= p.gaze_shift_rate {
         fixation.min(shift + floor_point(f, t, p))
     } else {
         fixation
     }
 }
 
+/// The gaze's offset from the trunk's heading, rad: the head's over
+/// [`InverseParams::head_gain`] (within a half turn).
+#[inline(always)]
+fn gaze_offset(f: &FrameFeatures, p: &InverseParams) -> f64 {
+    let head = wrap(f.head_yaw - f.body_yaw);
+    if p.head_gain == 1.0 {
+        head
+    } else {
+        (head / p.head_gain).clamp(-std::f64::consts::PI, std::f64::consts::PI)
+    }
+}
+
 /// [`look_at`] by the head's heading alone (see there).
 #[inline(always)]
-fn look_at_fixation(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
+pub(crate) fn look_at_fixation(f: &FrameFeatures, t: usize, p: &InverseParams) -> f64 {
     let wanted = wrap(f.bearing(t) - f.body_yaw);
-    let head = wrap(f.head_yaw - f.body_yaw);
+    let gaze = gaze_offset(f, p);
     let e = if wanted.abs() <= p.neck_limit {
-        wrap(wanted - head)
+        wrap(wanted - gaze)
     } else {
         // At the neck's limit, or (a robot's head) at the bearing itself.
         // A target nearly behind may be sought over either shoulder (a
         // person's own aim bias of a few degrees decides the side).
-        let limit = p.neck_limit.copysign(wanted) - head;
-        let other = -p.neck_limit.copysign(wanted) - head;
+        let limit = p.neck_limit.copysign(wanted) - gaze;
+        let other = -p.neck_limit.copysign(wanted) - gaze;
         let limit = if wanted.abs() > std::f64::consts::PI - BEHIND && other.abs() < limit.abs() {
             other
         } else {
             limit
         };
-        let bearing = wrap(wanted - head);
+        let bearing = wrap(wanted - gaze);
         if limit.abs() < bearing.abs() {
             limit
         } else {
@@ -1502,6 +1534,40 @@ mod tests {
             ..still(t)
         });
         assert!(r(Primitive::LookAt, Some(0), &f) > 5.0);
+    }
+
+    #[test]
+    fn a_head_turned_part_of_the_way_looks_by_its_share() {
+        // The visitor 1 rad to the left of the trunk, the head turned 0.7
+        // of the way: read as the gaze, the head misses by 0.3 rad; with
+        // the head's share at 0.7 it fixates the visitor, and the neck's
+        // limit stays the head's (a target beyond it, the head at 0.7 of
+        // the limit, is looked at).
+        let yaw = std::f64::consts::PI - 1.0;
+        let f = mid(|t| Frame {
+            body_yaw: yaw,
+            head_yaw: yaw + 0.7,
+            ..still(t)
+        });
+        let full = InverseParams::default();
+        let share = InverseParams {
+            head_gain: 0.7,
+            ..InverseParams::default()
+        };
+        assert!(look_at(&f, 0, &full) > 3.0, "{}", look_at(&f, 0, &full));
+        assert!(look_at(&f, 0, &share) < 0.1, "{}", look_at(&f, 0, &share));
+        assert!(look_at(&f, 1, &share) > 5.0);
+        let yaw = std::f64::consts::PI - 1.6;
+        let beyond = mid(|t| Frame {
+            body_yaw: yaw,
+            head_yaw: yaw + 0.7 * full.neck_limit,
+            ..still(t)
+        });
+        assert!(
+            look_at(&beyond, 0, &share) < 0.1,
+            "{}",
+            look_at(&beyond, 0, &share)
+        );
     }
 
     #[test]

@@ -116,6 +116,10 @@ pub struct LearnOptions {
     /// demonstrations reproduce the behavior in up to two runs in a
     /// hundred fewer (the README's "Speed, session 15" has the figures).
     pub decode_rate_hz: f64,
+    /// Whether the head's share of the gaze
+    /// ([`InverseParams::head_gain`]) is estimated from the demonstrations
+    /// (default) or taken from [`inverse`](Self::inverse) as given.
+    pub estimate_head_gain: bool,
 }
 
 impl Default for LearnOptions {
@@ -131,6 +135,7 @@ impl Default for LearnOptions {
             merge_below_s: 2.0,
             merge_max_loss: 1.0,
             decode_rate_hz: 0.0,
+            estimate_head_gain: true,
         }
     }
 }
@@ -224,13 +229,29 @@ pub fn learn_pooled(
     library: &Library,
     options: &LearnOptions,
 ) -> Result<Learned, LearnError> {
+    let calibrated;
+    let (options, head_gain) = if options.estimate_head_gain {
+        let found = crate::calibrate::head_gain(demos, &options.inverse);
+        let mut with = options.clone();
+        with.inverse.head_gain = found.gain;
+        calibrated = with;
+        (&calibrated, found)
+    } else {
+        let given = report::HeadGain {
+            gain: options.inverse.head_gain,
+            ..Default::default()
+        };
+        (options, given)
+    };
     let detected = detect_all(demos, library, options)?;
     let evaluated = match &options.evaluator {
         Evaluator::Segments(p) => evaluate_segments(&detected, p),
         Evaluator::Intervals(c) => evaluate_with(&detected, options, c),
         Evaluator::Classifier(c) => evaluate_with(&detected, options, c.as_ref()),
     };
-    finish(demos, detected, evaluated, library, options)
+    let mut learned = finish(demos, detected, evaluated, library, options)?;
+    learned.report.head_gain = head_gain;
+    Ok(learned)
 }
 
 /// Stage 1: every demonstration decoded, concatenated frame by frame.
@@ -768,6 +789,54 @@ mod tests {
             }
         }
     }
+    #[test]
+    fn a_head_share_given_outside_0_to_1_is_an_error() {
+        use crate::demo::Frame;
+        use nalgebra::{Point2, Point3};
+        let demo = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..200)
+                .map(|i| Frame {
+                    t: i as f64 * 0.01,
+                    body: Point2::new(1.0, 1.0),
+                    body_yaw: 0.0,
+                    head_yaw: 0.5,
+                    hand: Point3::new(1.0, 1.2, 0.8),
+                    visitor: Point2::new(4.0, 1.0 + 0.01 * i as f64),
+                    stand: Point2::new(4.7, 2.7),
+                })
+                .collect(),
+        };
+        let lib = Library::pepper();
+        for gain in [0.0, -0.5, 1.5, f64::NAN, f64::INFINITY] {
+            let mut options = LearnOptions {
+                estimate_head_gain: false,
+                ..LearnOptions::default()
+            };
+            options.inverse.head_gain = gain;
+            let err = learn(&demo, &lib, &options).expect_err("refused");
+            assert!(
+                err.to_string().contains("head's share of the gaze"),
+                "{gain}: {err}"
+            );
+        }
+        // Given and in range, it is used as given and reported so.
+        let mut options = LearnOptions {
+            estimate_head_gain: false,
+            ..LearnOptions::default()
+        };
+        options.inverse.head_gain = 0.8;
+        let learned = learn(&demo, &lib, &options).expect("learns");
+        assert_eq!(learned.report.head_gain.gain, 0.8);
+        assert!(!learned.report.head_gain.estimated);
+        // Estimated: the head held 0.5 rad off the trunk while the
+        // visitor's bearing grows to 0.59 rad fits no smaller share.
+        let learned = learn(&demo, &lib, &LearnOptions::default()).expect("learns");
+        assert_eq!(learned.report.head_gain.gain, 1.0);
+        assert!(learned.report.head_gain.estimated);
+    }
+
     use crate::inverse::Association;
 
     /// One resource's activations: `states` (primitive, target), the

@@ -22,6 +22,7 @@ pub mod report;
 pub mod vocabulary;
 
 mod activation;
+mod calibrate;
 mod evaluate;
 mod factor;
 mod features;

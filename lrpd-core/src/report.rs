@@ -114,6 +114,59 @@ pub struct Report {
     /// What the demonstration could not tell apart.
     #[serde(default)]
     pub ambiguities: Vec<Ambiguity>,
+    /// The head's share of the gaze the head's models used.
+    #[serde(default)]
+    pub head_gain: HeadGain,
+}
+
+/// The head's share of the gaze (`InverseParams::head_gain`): given, or
+/// estimated from the demonstrations (frames where the head holds still
+/// turned away from the trunk, read at 10 Hz).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HeadGain {
+    /// The share used (1: the head turns all the way onto what the person
+    /// looks at).
+    pub gain: f64,
+    /// Estimated from the demonstrations (true) or the options' constant.
+    pub estimated: bool,
+    /// How many frames the estimate read.
+    pub frames: usize,
+    /// Mean cost per frame read of share 1 (the head taken for the gaze).
+    pub cost_at_one: f64,
+    /// The same of the share used.
+    pub cost_chosen: f64,
+}
+
+impl HeadGain {
+    /// One line: `head's share of the gaze: 0.70, estimated on 58 frames
+    /// (mean cost 0.10 against 2.90 with the head taken for the gaze)`.
+    pub fn line(&self) -> String {
+        if !self.estimated {
+            format!("head's share of the gaze: {:.2}, given", self.gain)
+        } else if self.gain == 1.0 {
+            format!(
+                "head's share of the gaze: 1 (the head taken for the gaze), estimated on {} frames",
+                self.frames
+            )
+        } else {
+            format!(
+                "head's share of the gaze: {:.2}, estimated on {} frames (mean cost {:.2} against {:.2} with the head taken for the gaze)",
+                self.gain, self.frames, self.cost_chosen, self.cost_at_one
+            )
+        }
+    }
+}
+
+impl Default for HeadGain {
+    fn default() -> Self {
+        HeadGain {
+            gain: 1.0,
+            estimated: false,
+            frames: 0,
+            cost_at_one: 0.0,
+            cost_chosen: 0.0,
+        }
+    }
 }
 
 /// A learned segment another association explains as well: the
@@ -396,6 +449,7 @@ pub(crate) fn build(
         demonstrations: 1,
         grouping_fell_back: false,
         delays: Vec::new(),
+        head_gain: HeadGain::default(),
         ambiguities: Vec::new(),
     }
 }

@@ -8,8 +8,16 @@
 //! cargo run --release -p stand-sim --example robustness -- \
 //!     [--human realistic|ideal|wide|both] [--seeds N] [--tracks N] [--threads N] \
 //!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool] \
-//!     [--decode-rate HZ]
+//!     [--decode-rate HZ] [--head-share S] [--head-gain-given]
 //! ```
+//!
+//! `--head-share S` (0 < S ≤ 1, default 1): every demonstration as recorded
+//! from a person whose head turns only S of the gaze's offset from the
+//! trunk ([`stand_sim::scenario::with_head_share`]): people the learner's
+//! head models must read by its estimated share
+//! (`InverseParams::head_gain`). `--head-gain-given`: the learner takes the
+//! head for the gaze (`LearnOptions::estimate_head_gain` off, share 1), as
+//! before it estimated the share.
 //!
 //! `--decode-rate HZ`: the learner's `LearnOptions::decode_rate_hz` (default
 //! 0, every frame; 50 decodes the 100 Hz demonstrations at every other frame).
@@ -62,6 +70,8 @@ struct Args {
     pool: bool,
     unseen: Option<std::ops::RangeInclusive<u64>>,
     decode_rate_hz: f64,
+    head_share: f64,
+    head_gain_given: bool,
 }
 
 fn args() -> Result<Args, String> {
@@ -76,6 +86,8 @@ fn args() -> Result<Args, String> {
         pool: false,
         unseen: None,
         decode_rate_hz: 0.0,
+        head_share: 1.0,
+        head_gain_given: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -97,10 +109,18 @@ fn args() -> Result<Args, String> {
             "--out" => a.out = PathBuf::from(value()?),
             "--cases" => a.cases = true,
             "--pool" => a.pool = true,
+            "--head-gain-given" => a.head_gain_given = true,
             "--decode-rate" => {
                 a.decode_rate_hz = value()?
                     .parse()
                     .map_err(|e| format!("--decode-rate: {e}"))?
+            }
+            "--head-share" => {
+                let v: f64 = value()?.parse().map_err(|e| format!("--head-share: {e}"))?;
+                if !(v > 0.0 && v <= 1.0) {
+                    return Err(format!("--head-share {v}: expected a share in (0, 1]"));
+                }
+                a.head_share = v;
             }
             "--unseen" => {
                 let v = value()?;
@@ -172,6 +192,7 @@ fn run() -> Result<(), Box<dyn Error>> {
     let learn = |demos: &[Demonstration]| {
         let options = lrpd_core::LearnOptions {
             decode_rate_hz: args.decode_rate_hz,
+            estimate_head_gain: !args.head_gain_given,
             ..Default::default()
         };
         lrpd_core::learn_pooled(demos, &Library::pepper(), &options).map_err(|e| e.to_string())
@@ -193,8 +214,17 @@ fn run() -> Result<(), Box<dyn Error>> {
                 .map(|b| {
                     let mut visitor =
                         scenario::visitor_for(kind, *b, &world, seed).map_err(|e| e.to_string())?;
-                    scenario::demonstrate_as(kind, truth, &world, &mut *visitor, Some(&setup), seed)
-                        .map_err(|e| e.to_string())
+                    let mut demo = scenario::demonstrate_as(
+                        kind,
+                        truth,
+                        &world,
+                        &mut *visitor,
+                        Some(&setup),
+                        seed,
+                    )
+                    .map_err(|e| e.to_string())?;
+                    scenario::with_head_share(&mut demo.demonstration, args.head_share);
+                    Ok(demo)
                 })
                 .collect::<Result<Vec<_>, String>>()
         };

@@ -173,6 +173,14 @@ pub struct Case {
     pub learned_size: usize,
     /// The same of the truth.
     pub truth_size: usize,
+    /// The head's share of the gaze the learner used (its report's
+    /// `head_gain`; 1 on failure).
+    #[serde(default = "full_turn")]
+    pub head_gain: f64,
+}
+
+fn full_turn() -> f64 {
+    1.0
 }
 
 impl Case {
@@ -200,6 +208,7 @@ fn failed(script: &str, seed: u64, truth_size: usize, error: String) -> Case {
         runs: Vec::new(),
         learned_size: 0,
         truth_size,
+        head_gain: 1.0,
     }
 }
 
@@ -247,6 +256,7 @@ pub fn run_case(grid: &Grid<'_>, truth: &Truth, seed: u64) -> Case {
         runs,
         learned_size: script_size(&learned.script),
         truth_size,
+        head_gain: learned.report.head_gain.gain,
         learned: learned.text,
     }
 }

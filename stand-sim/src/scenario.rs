@@ -428,3 +428,20 @@ pub fn tiled(
         ..base.clone()
     }
 }
+
+/// `demo` as recorded from a person whose head turns only `share` of the
+/// gaze's offset from the trunk and lets the eyes do the rest (people's
+/// heads take 60–100 % of a gaze shift): each frame's head yaw is the
+/// trunk's plus `share` times its offset. The demonstrators of this crate
+/// turn the head all the way (share 1); the robustness harness's
+/// `--head-share` plays people who do not. `share` outside (0, 1] or not
+/// finite leaves `demo` as it is.
+pub fn with_head_share(demo: &mut lrpd_core::demo::Demonstration, share: f64) {
+    if !(share > 0.0 && share < 1.0) {
+        return;
+    }
+    for f in &mut demo.frames {
+        let offset = crate::body::wrap_angle(f.head_yaw - f.body_yaw);
+        f.head_yaw = crate::body::wrap_angle(f.body_yaw + share * offset);
+    }
+}

@@ -177,7 +177,8 @@ fn learn_file(
     Ok(learned)
 }
 
-/// What the learner could not identify, and the reaction delays, on stderr.
+/// What the learner could not identify, the reaction delays and the
+/// head's share of the gaze, on stderr.
 fn summary_notes(learned: &Learned) {
     let delays: Vec<String> = learned
         .report
@@ -188,6 +189,7 @@ fn summary_notes(learned: &Learned) {
     if !delays.is_empty() {
         note!("reaction delays: {}", delays.join(", "));
     }
+    note!("{}", learned.report.head_gain.line());
     for a in &learned.report.ambiguities {
         note!("cannot tell apart: {}", a.line());
     }
