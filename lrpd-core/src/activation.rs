@@ -214,6 +214,7 @@ pub fn detect_demo(
     let mut source = DemoFeatures {
         demo,
         every,
+        side: params.arm_side,
         block: Vec::with_capacity(BLOCK_FRAMES),
         scratch: FeatureScratch::default(),
     };
@@ -256,6 +257,8 @@ trait FeatureSource: Clone + Send {
 struct DemoFeatures<'a> {
     demo: &'a crate::demo::Demonstration,
     every: usize,
+    /// The gesturing arm's side ([`InverseParams::arm_side`]).
+    side: f64,
     block: Vec<FrameFeatures>,
     scratch: FeatureScratch,
 }
@@ -277,18 +280,31 @@ impl FeatureSource for DemoFeatures<'_> {
     }
     fn range(&mut self, start: usize, end: usize, hand: bool) -> &[FrameFeatures] {
         let (a, b) = self.recorded(start, end);
-        let (demo, every, block, scratch) =
-            (self.demo, self.every, &mut self.block, &mut self.scratch);
+        let (demo, every, side, block, scratch) = (
+            self.demo,
+            self.every,
+            self.side,
+            &mut self.block,
+            &mut self.scratch,
+        );
         if hand {
-            compute_range_with::<true>(demo, a, b, every, block, scratch);
+            compute_range_with::<true>(demo, a, b, every, side, block, scratch);
         } else {
-            compute_range_with::<false>(demo, a, b, every, block, scratch);
+            compute_range_with::<false>(demo, a, b, every, side, block, scratch);
         }
         &self.block
     }
     fn range_into(&mut self, start: usize, end: usize, out: &mut Vec<FrameFeatures>) {
         let (a, b) = self.recorded(start, end);
-        compute_range_with::<true>(self.demo, a, b, self.every, out, &mut self.scratch);
+        compute_range_with::<true>(
+            self.demo,
+            a,
+            b,
+            self.every,
+            self.side,
+            out,
+            &mut self.scratch,
+        );
     }
 }
 
@@ -440,6 +456,12 @@ fn detect_from(
         return Err(ActivationError::Decode(format!(
             "the idle residual must be finite, found {}",
             params.idle_residual
+        )));
+    }
+    if params.arm_side != 1.0 && params.arm_side != -1.0 {
+        return Err(ActivationError::Decode(format!(
+            "the gesturing arm's side must be 1 (left) or -1 (right), found {}",
+            params.arm_side
         )));
     }
     if !(params.head_gain > 0.0 && params.head_gain <= 1.0) {

@@ -6,7 +6,8 @@
 use crate::demo::{Demonstration, Frame};
 use nalgebra::{Point2, Point3, Vector2, Vector3};
 
-/// Left shoulder position in the body frame (metres: forward, left, up).
+/// Left shoulder position in the body frame (metres: forward, left, up);
+/// the right one mirrors it.
 pub const SHOULDER_OFFSET: [f64; 3] = [0.0, 0.2, 1.4];
 
 /// Half-width of the centred window used to differentiate positions, seconds.
@@ -234,9 +235,11 @@ impl FrameFeatures {
     }
 }
 
-/// The left shoulder, given `(sin, cos)` of the body yaw.
-fn shoulder_of(f: &Frame, (s, c): (f64, f64)) -> Point3<f64> {
+/// The gesturing arm's shoulder (`side` 1: the left, −1: the right), given
+/// `(sin, cos)` of the body yaw.
+fn shoulder_of(f: &Frame, (s, c): (f64, f64), side: f64) -> Point3<f64> {
     let [fx, ly, z] = SHOULDER_OFFSET;
+    let ly = ly * side;
     Point3::new(f.body.x + c * fx - s * ly, f.body.y + s * fx + c * ly, z)
 }
 
@@ -299,7 +302,7 @@ pub fn compute_range_into(
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
-    compute_range_with::<true>(demo, start, end, 1, out, scratch);
+    compute_range_with::<true>(demo, start, end, 1, 1.0, out, scratch);
 }
 
 /// [`compute_range_into`], with the hand's window statistics
@@ -311,6 +314,10 @@ pub fn compute_range_into(
 /// its ends instead of the windows' hundred or so, and every other feature
 /// is the same, bit for bit (none depends on where the range starts).
 ///
+/// `side` is the gesturing arm's side ([`crate::InverseParams::arm_side`]:
+/// 1 the left shoulder, −1 the right): the arm's features are taken from
+/// that shoulder.
+///
 /// With `stride` k > 1, only every k-th frame of the range (`start`, a
 /// multiple of k, then `start + k`, ...) gets its features, each the same
 /// as at stride 1 except for the walk memory, which is kept from those
@@ -320,6 +327,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
     start: usize,
     end: usize,
     stride: usize,
+    side: f64,
     out: &mut Vec<FrameFeatures>,
     scratch: &mut FeatureScratch,
 ) {
@@ -579,12 +587,12 @@ pub(crate) fn compute_range_with<const HAND: bool>(
             }
         };
         let f = &frames[i];
-        let shoulder = shoulder_of(f, yaw_sc[i - lo]);
+        let shoulder = shoulder_of(f, yaw_sc[i - lo], side);
         let targets = [f.visitor, f.stand, f.intercept()];
         let arm = f.hand - shoulder;
         let arm_velocity = if b > a {
-            let arm_a = fa.hand - shoulder_of(fa, yaw_sc[a - lo]);
-            let arm_b = fb.hand - shoulder_of(fb, yaw_sc[b - lo]);
+            let arm_a = fa.hand - shoulder_of(fa, yaw_sc[a - lo], side);
+            let arm_b = fb.hand - shoulder_of(fb, yaw_sc[b - lo], side);
             (arm_b - arm_a) / span
         } else {
             Vector3::zeros()
@@ -812,6 +820,51 @@ mod tests {
     }
 
     #[test]
+    fn the_right_arm_read_from_the_right_shoulder_is_the_left_from_the_left() {
+        // A wave with the left hand, and the same hand moved 0.4 m across
+        // the trunk: read from the right shoulder (side -1), the arm's
+        // pose, reach and motion are the left arm's from the left
+        // shoulder (the bearings from the shoulder to the targets are the
+        // right shoulder's own).
+        let left = Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..1500)
+                .map(|i| {
+                    let t = i as f64 * 0.01;
+                    Frame {
+                        t,
+                        body: Point2::new(0.8 * t.min(4.0), 2.0),
+                        body_yaw: 0.1 * t.sin(),
+                        head_yaw: wrap(0.5 - 0.05 * t),
+                        hand: Point3::new(0.8 * t.min(4.0) + 0.3, 2.2 + 0.2 * (9.0 * t).sin(), 1.5),
+                        visitor: Point2::new(9.0 - 0.5 * t, 1.0),
+                        stand: Point2::new(4.7, 2.7),
+                    }
+                })
+                .collect(),
+        };
+        let mut right = left.clone();
+        for f in &mut right.frames {
+            let (s, c) = f.body_yaw.sin_cos();
+            f.hand.x += s * 2.0 * SHOULDER_OFFSET[1];
+            f.hand.y -= c * 2.0 * SHOULDER_OFFSET[1];
+        }
+        let mut scratch = FeatureScratch::default();
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        compute_range_with::<true>(&left, 0, 1500, 1, 1.0, &mut a, &mut scratch);
+        let mut scratch = FeatureScratch::default();
+        compute_range_with::<true>(&right, 0, 1500, 1, -1.0, &mut b, &mut scratch);
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert!((x.arm - y.arm).norm() < 1e-9, "{i}");
+            assert!((x.arm_azimuth - y.arm_azimuth).abs() < 1e-9, "{i}");
+            assert!((x.arm_reach - y.arm_reach).abs() < 1e-9, "{i}");
+            assert!((x.hand_spread - y.hand_spread).abs() < 1e-9, "{i}");
+            assert!((x.hand_reversals - y.hand_reversals).abs() < 1e-9, "{i}");
+        }
+    }
+
+    #[test]
     fn a_stride_gives_every_kth_frame_of_the_whole() {
         use crate::demo::{Demonstration, Frame};
         use nalgebra::{Point2, Point3};
@@ -846,6 +899,7 @@ mod tests {
                     start,
                     start + 96,
                     every,
+                    1.0,
                     &mut block,
                     &mut scratch,
                 );
@@ -867,7 +921,7 @@ mod tests {
                 assert!((a.hand_spread - b.hand_spread).abs() < 1e-9);
                 assert!((a.hand_reversals - b.hand_reversals).abs() < 1e-9);
             }
-            compute_range_with::<true>(&demo, 600, 900, every, &mut block, &mut scratch);
+            compute_range_with::<true>(&demo, 600, 900, every, 1.0, &mut block, &mut scratch);
             let again: Vec<&FrameFeatures> = whole[600..900].iter().step_by(every).collect();
             assert_eq!(block.len(), again.len());
             for (a, b) in again.iter().zip(&block) {

@@ -75,6 +75,12 @@ pub struct InverseParams {
     /// limit stays the head's own). The learner estimates it from the
     /// demonstration ([`crate::LearnOptions::estimate_head_gain`]).
     pub head_gain: f64,
+    /// The side of the arm the person gestures with: 1 the left shoulder
+    /// (the project's demonstrators), −1 the right. The arm's features
+    /// (its direction, reach and motion) are taken from that shoulder. The
+    /// learner estimates it from the demonstration
+    /// ([`crate::LearnOptions::estimate_arm_side`]).
+    pub arm_side: f64,
     /// σ of the pointing azimuth error of `point_toward`, rad.
     pub sigma_point: f64,
     /// Horizontal shoulder–hand reach of a pointing arm, m.
@@ -234,6 +240,7 @@ impl Default for InverseParams {
             no_bearing_within: 0.3,
             sigma_head: 0.15,
             head_gain: 1.0,
+            arm_side: 1.0,
             sigma_point: 0.2,
             point_reach: 0.4,
             sigma_reach: 0.1,

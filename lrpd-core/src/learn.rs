@@ -120,6 +120,10 @@ pub struct LearnOptions {
     /// ([`InverseParams::head_gain`]) is estimated from the demonstrations
     /// (default) or taken from [`inverse`](Self::inverse) as given.
     pub estimate_head_gain: bool,
+    /// Whether the side of the gesturing arm ([`InverseParams::arm_side`])
+    /// is estimated from the demonstrations (default) or taken from
+    /// [`inverse`](Self::inverse) as given.
+    pub estimate_arm_side: bool,
 }
 
 impl Default for LearnOptions {
@@ -136,6 +140,7 @@ impl Default for LearnOptions {
             merge_max_loss: 1.0,
             decode_rate_hz: 0.0,
             estimate_head_gain: true,
+            estimate_arm_side: true,
         }
     }
 }
@@ -229,20 +234,28 @@ pub fn learn_pooled(
     library: &Library,
     options: &LearnOptions,
 ) -> Result<Learned, LearnError> {
-    let calibrated;
-    let (options, head_gain) = if options.estimate_head_gain {
+    let mut calibrated = options.clone();
+    let head_gain = if options.estimate_head_gain {
         let found = crate::calibrate::head_gain(demos, &options.inverse);
-        let mut with = options.clone();
-        with.inverse.head_gain = found.gain;
-        calibrated = with;
-        (&calibrated, found)
+        calibrated.inverse.head_gain = found.gain;
+        found
     } else {
-        let given = report::HeadGain {
+        report::HeadGain {
             gain: options.inverse.head_gain,
             ..Default::default()
-        };
-        (options, given)
+        }
     };
+    let arm_side = if options.estimate_arm_side {
+        let found = crate::calibrate::arm_side(demos, &options.inverse);
+        calibrated.inverse.arm_side = found.side;
+        found
+    } else {
+        report::ArmSide {
+            side: options.inverse.arm_side,
+            ..Default::default()
+        }
+    };
+    let options = &calibrated;
     let detected = detect_all(demos, library, options)?;
     let evaluated = match &options.evaluator {
         Evaluator::Segments(p) => evaluate_segments(&detected, p),
@@ -251,6 +264,7 @@ pub fn learn_pooled(
     };
     let mut learned = finish(demos, detected, evaluated, library, options)?;
     learned.report.head_gain = head_gain;
+    learned.report.arm_side = arm_side;
     Ok(learned)
 }
 
@@ -790,7 +804,7 @@ mod tests {
         }
     }
     #[test]
-    fn a_head_share_given_outside_0_to_1_is_an_error() {
+    fn a_head_share_or_arm_side_given_out_of_range_is_an_error() {
         use crate::demo::Frame;
         use nalgebra::{Point2, Point3};
         let demo = Demonstration {
@@ -820,6 +834,15 @@ mod tests {
                 err.to_string().contains("head's share of the gaze"),
                 "{gain}: {err}"
             );
+        }
+        for side in [0.0, 0.5, f64::NAN] {
+            let mut options = LearnOptions {
+                estimate_arm_side: false,
+                ..LearnOptions::default()
+            };
+            options.inverse.arm_side = side;
+            let err = learn(&demo, &lib, &options).expect_err("refused");
+            assert!(err.to_string().contains("gesturing arm"), "{side}: {err}");
         }
         // Given and in range, it is used as given and reported so.
         let mut options = LearnOptions {

@@ -117,6 +117,58 @@ pub struct Report {
     /// The head's share of the gaze the head's models used.
     #[serde(default)]
     pub head_gain: HeadGain,
+    /// The side of the arm the person gestures with, as the arm's models
+    /// read it.
+    #[serde(default)]
+    pub arm_side: ArmSide,
+}
+
+/// The side of the gesturing arm (`InverseParams::arm_side`): given, or
+/// estimated from where the hand hangs, waves and points from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ArmSide {
+    /// 1: the left shoulder; −1: the right.
+    pub side: f64,
+    /// Estimated from the demonstrations (true) or the options' constant.
+    pub estimated: bool,
+    /// How many frames the estimate read.
+    pub frames: usize,
+    /// Mean cost per frame read of the left arm's reading of the hand.
+    pub cost_left: f64,
+    /// The same of the right arm's.
+    pub cost_right: f64,
+}
+
+impl ArmSide {
+    /// One line: `gesturing arm: right, estimated on 412 frames (mean cost
+    /// 0.10 against 1.90 from the left shoulder)`.
+    pub fn line(&self) -> String {
+        let name = if self.side < 0.0 { "right" } else { "left" };
+        if !self.estimated {
+            return format!("gesturing arm: {name}, given");
+        }
+        let (chosen, other, shoulder) = if self.side < 0.0 {
+            (self.cost_right, self.cost_left, "left")
+        } else {
+            (self.cost_left, self.cost_right, "right")
+        };
+        format!(
+            "gesturing arm: {name}, estimated on {} frames (mean cost {chosen:.2} against {other:.2} from the {shoulder} shoulder)",
+            self.frames
+        )
+    }
+}
+
+impl Default for ArmSide {
+    fn default() -> Self {
+        ArmSide {
+            side: 1.0,
+            estimated: false,
+            frames: 0,
+            cost_left: 0.0,
+            cost_right: 0.0,
+        }
+    }
 }
 
 /// The head's share of the gaze (`InverseParams::head_gain`): given, or
@@ -450,6 +502,7 @@ pub(crate) fn build(
         grouping_fell_back: false,
         delays: Vec::new(),
         head_gain: HeadGain::default(),
+        arm_side: ArmSide::default(),
         ambiguities: Vec::new(),
     }
 }

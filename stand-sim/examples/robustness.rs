@@ -8,7 +8,8 @@
 //! cargo run --release -p stand-sim --example robustness -- \
 //!     [--human realistic|ideal|wide|both] [--seeds N] [--tracks N] [--threads N] \
 //!     [--script NAME]... [--unseen N] [--out FILE.json] [--cases] [--pool] \
-//!     [--decode-rate HZ] [--head-share S] [--head-gain-given]
+//!     [--decode-rate HZ] [--head-share S] [--head-gain-given] \
+//!     [--arm left|right] [--arm-side-given]
 //! ```
 //!
 //! `--head-share S` (0 < S ≤ 1, default 1): every demonstration as recorded
@@ -18,6 +19,12 @@
 //! (`InverseParams::head_gain`). `--head-gain-given`: the learner takes the
 //! head for the gaze (`LearnOptions::estimate_head_gain` off, share 1), as
 //! before it estimated the share.
+//!
+//! `--arm right`: the realistic and wide people gesture with the right arm
+//! (`DemonstratorSetup::right_arm`; their shoulder, rest and waving poses
+//! mirrored across the trunk). `--arm-side-given`: the learner
+//! reads the arm from the left shoulder (`LearnOptions::estimate_arm_side`
+//! off), as before it estimated the side.
 //!
 //! `--decode-rate HZ`: the learner's `LearnOptions::decode_rate_hz` (default
 //! 0, every frame; 50 decodes the 100 Hz demonstrations at every other frame).
@@ -72,6 +79,8 @@ struct Args {
     decode_rate_hz: f64,
     head_share: f64,
     head_gain_given: bool,
+    right_arm: bool,
+    arm_side_given: bool,
 }
 
 fn args() -> Result<Args, String> {
@@ -88,6 +97,8 @@ fn args() -> Result<Args, String> {
         decode_rate_hz: 0.0,
         head_share: 1.0,
         head_gain_given: false,
+        right_arm: false,
+        arm_side_given: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -110,6 +121,14 @@ fn args() -> Result<Args, String> {
             "--cases" => a.cases = true,
             "--pool" => a.pool = true,
             "--head-gain-given" => a.head_gain_given = true,
+            "--arm-side-given" => a.arm_side_given = true,
+            "--arm" => {
+                a.right_arm = match value()?.as_str() {
+                    "left" => false,
+                    "right" => true,
+                    other => return Err(format!("--arm {other}: expected left or right")),
+                }
+            }
             "--decode-rate" => {
                 a.decode_rate_hz = value()?
                     .parse()
@@ -193,6 +212,7 @@ fn run() -> Result<(), Box<dyn Error>> {
         let options = lrpd_core::LearnOptions {
             decode_rate_hz: args.decode_rate_hz,
             estimate_head_gain: !args.head_gain_given,
+            estimate_arm_side: !args.arm_side_given,
             ..Default::default()
         };
         lrpd_core::learn_pooled(demos, &Library::pepper(), &options).map_err(|e| e.to_string())
@@ -208,7 +228,8 @@ fn run() -> Result<(), Box<dyn Error>> {
         let behaviors = &behaviors;
         let demonstrate = move |truth: &Program, seed: u64| {
             let world = WorldConfig::default();
-            let setup = setup(kind, truth, seed)?;
+            let mut setup = setup(kind, truth, seed)?;
+            setup.right_arm = args.right_arm;
             behaviors
                 .iter()
                 .map(|b| {

@@ -177,6 +177,10 @@ pub struct Case {
     /// `head_gain`; 1 on failure).
     #[serde(default = "full_turn")]
     pub head_gain: f64,
+    /// The side of the arm the learner read the gestures from (its
+    /// report's `arm_side`: 1 left, −1 right; 1 on failure).
+    #[serde(default = "full_turn")]
+    pub arm_side: f64,
 }
 
 fn full_turn() -> f64 {
@@ -209,6 +213,7 @@ fn failed(script: &str, seed: u64, truth_size: usize, error: String) -> Case {
         learned_size: 0,
         truth_size,
         head_gain: 1.0,
+        arm_side: 1.0,
     }
 }
 
@@ -257,6 +262,7 @@ pub fn run_case(grid: &Grid<'_>, truth: &Truth, seed: u64) -> Case {
         learned_size: script_size(&learned.script),
         truth_size,
         head_gain: learned.report.head_gain.gain,
+        arm_side: learned.report.arm_side.side,
         learned: learned.text,
     }
 }

@@ -84,6 +84,11 @@ pub struct DemonstratorSetup {
     pub start: Pose,
     /// Walking pace: the body's top speed, m/s (at most the human's 1.3).
     pub pace: f64,
+    /// The person gestures with the right arm (its shoulder, rest and
+    /// waving poses mirrored to the right of the trunk) instead of the
+    /// left; the realistic and wide humans only (the ideal demonstrator is
+    /// the robot's own body).
+    pub right_arm: bool,
 }
 
 impl DemonstratorSetup {
@@ -97,6 +102,7 @@ impl DemonstratorSetup {
         Self {
             start,
             pace: BodyParams::human().max_speed,
+            right_arm: false,
         }
     }
 
@@ -110,6 +116,7 @@ impl DemonstratorSetup {
         Self {
             start: Pose::new(0.5, world.corridor_width - 0.5, 0.0),
             pace: 0.15,
+            right_arm: false,
         }
     }
 
@@ -328,6 +335,7 @@ fn person_setup(
     Ok(DemonstratorSetup {
         start,
         pace: PersonTraits::draw_from(seed, population).peak_speed,
+        right_arm: false,
     })
 }
 
@@ -350,6 +358,9 @@ pub fn person_run<V: VisitorMotion + ?Sized>(
     setup.agent(world, seed)?;
     let mut person = PersonTraits::draw_from(seed, population);
     person.peak_speed = setup.pace;
+    if setup.right_arm {
+        person.shoulder_left = -person.shoulder_left.abs();
+    }
     let mut policy = ScriptPolicy::new(truth.clone())?;
     Ok(crate::person::simulate(
         world,

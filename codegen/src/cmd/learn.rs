@@ -177,8 +177,8 @@ fn learn_file(
     Ok(learned)
 }
 
-/// What the learner could not identify, the reaction delays and the
-/// head's share of the gaze, on stderr.
+/// What the learner could not identify, the reaction delays, the head's
+/// share of the gaze and the gesturing arm's side, on stderr.
 fn summary_notes(learned: &Learned) {
     let delays: Vec<String> = learned
         .report
@@ -190,6 +190,7 @@ fn summary_notes(learned: &Learned) {
         note!("reaction delays: {}", delays.join(", "));
     }
     note!("{}", learned.report.head_gain.line());
+    note!("{}", learned.report.arm_side.line());
     for a in &learned.report.ambiguities {
         note!("cannot tell apart: {}", a.line());
     }

@@ -142,6 +142,7 @@ fn summary(report: &Report, fidelity: &Fidelity, warnings: &[String]) -> String 
         delays.join(", ")
     ));
     out.push_str(&format!("{}\n", report.head_gain.line()));
+    out.push_str(&format!("{}\n", report.arm_side.line()));
     if report.ambiguities.is_empty() {
         out.push_str(
             "identifiability: every learned segment is singled out by the demonstrations\n",

@@ -48,15 +48,25 @@ pub struct ArmState {
     phase: f64,
 }
 
+/// `1` for a left arm, `-1` for a right one (a negative
+/// [`PersonTraits::shoulder_left`]): which way is outward.
+fn outward(traits: &PersonTraits) -> f64 {
+    if traits.shoulder_left < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
 /// The hand hanging at rest (shoulder frame).
 pub fn rest(traits: &PersonTraits) -> Vector3<f64> {
-    Vector3::new(0.06, 0.05, -0.95) * traits.arm_length
+    Vector3::new(0.06, 0.05 * outward(traits), -0.95) * traits.arm_length
 }
 
 /// The centre of waving (shoulder frame): above the shoulder, a little
 /// forward and outward.
 pub fn wave_centre(traits: &PersonTraits) -> Vector3<f64> {
-    Vector3::new(0.25, 0.12, 0.55) * traits.arm_length
+    Vector3::new(0.25, 0.12 * outward(traits), 0.55) * traits.arm_length
 }
 
 /// Smooth step on [0, 1].

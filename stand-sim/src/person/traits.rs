@@ -101,7 +101,9 @@ pub struct PersonTraits {
     pub wave_ramp: f64,
     /// Shoulder height, m (1.35–1.50).
     pub shoulder_height: f64,
-    /// Shoulder offset to the left of the body centre, m (0.17–0.22).
+    /// Shoulder offset to the left of the body centre, m (0.17–0.22);
+    /// negative: the right shoulder, a person who gestures with the right
+    /// arm (`DemonstratorSetup::right_arm`).
     pub shoulder_left: f64,
     /// Shoulder–hand distance with the arm stretched, m (0.60–0.70).
     pub arm_length: f64,
