@@ -37,12 +37,17 @@
 //! residual (a head that looks at none of the targets costs the same
 //! whatever the share). The cheapest share wins if it beats 1 by
 //! [`GAIN_MARGIN`] of its cost; otherwise the head is taken for the gaze
-//! (the prior). Linear in the frames, a few per cent of a learn.
+//! (the prior).
+//!
+//! Both read at most [`MAX_READ`] frames of a demonstration: an hour's
+//! learning time does not measurably change (the README's "Learning,
+//! where it stands (session 16)").
 
 use crate::demo::Demonstration;
 use crate::features::{compute_range_with, wrap, FeatureScratch, FrameFeatures, SHOULDER_OFFSET};
 use crate::inverse::{look_at_fixation, InverseParams};
-use crate::report::{ArmSide, HeadGain};
+use crate::learn::LearnOptions;
+use crate::report::{ArmSide, Calibration, HeadGain};
 use crate::vocabulary::Target;
 
 /// The shares tried, from 1 (the head turns all the way) down to 0.5.
@@ -57,7 +62,7 @@ pub const INFORMATIVE_OFFSET: f64 = 0.175;
 pub const GAIN_MARGIN: f64 = 0.2;
 
 /// Fewest informative frames (at 10 Hz: 2 s) for a share other than 1,
-/// and of a hanging hand for the right arm.
+/// and of frames that tell the arm's side for the right arm.
 const MIN_FRAMES: usize = 20;
 
 /// The fraction of the left arm's cost by which the right must beat it.
@@ -94,6 +99,19 @@ const RATE_HZ: f64 = 10.0;
 /// 10 Hz): a longer one is read at a lower rate, evenly.
 const MAX_READ: usize = 6000;
 
+/// What the learner reads off the person of `demos` before decoding them,
+/// per `options`: each estimate, or the value its [`InverseParams`] give
+/// where the options say not to estimate it. Pooled recordings are read
+/// as one person's (each one alone, the pass-by's and the return's fewer
+/// gestures chose the wrong side more often: on the harness, a
+/// right-armed person's pooled development set fell 81.3 → 79.0 %).
+pub(crate) fn calibrate(demos: &[Demonstration], options: &LearnOptions) -> Calibration {
+    Calibration {
+        head_gain: head_gain(demos, &options.inverse, options.estimate_head_gain),
+        arm_side: arm_side(demos, &options.inverse, options.estimate_arm_side),
+    }
+}
+
 /// Every how many frames a demonstration is read (10 Hz, at most
 /// [`MAX_READ`] frames).
 fn reading_step(demo: &Demonstration) -> usize {
@@ -111,8 +129,15 @@ fn reading_step(demo: &Demonstration) -> usize {
 }
 
 /// Estimates the side of the gesturing arm from `demos` (see the module
-/// documentation), the pointing σ and cap `params`'.
-pub(crate) fn arm_side(demos: &[Demonstration], params: &InverseParams) -> ArmSide {
+/// documentation), the pointing σ and cap `params`'; without `estimate`,
+/// `params`' side as given.
+pub(crate) fn arm_side(demos: &[Demonstration], params: &InverseParams, estimate: bool) -> ArmSide {
+    if !estimate {
+        return ArmSide {
+            side: params.arm_side,
+            ..Default::default()
+        };
+    }
     let cap = params.idle_residual * params.idle_residual;
     let [_, shoulder_left, shoulder_z] = SHOULDER_OFFSET;
     // Per side (left, right): the cost of its evidence.
@@ -181,8 +206,19 @@ pub(crate) fn arm_side(demos: &[Demonstration], params: &InverseParams) -> ArmSi
 }
 
 /// Estimates the head's share of the gaze from `demos` (see the module
-/// documentation), the other constants `params`'.
-pub(crate) fn head_gain(demos: &[Demonstration], params: &InverseParams) -> HeadGain {
+/// documentation), the other constants `params`'; without `estimate`,
+/// `params`' share as given.
+pub(crate) fn head_gain(
+    demos: &[Demonstration],
+    params: &InverseParams,
+    estimate: bool,
+) -> HeadGain {
+    if !estimate {
+        return HeadGain {
+            gain: params.head_gain,
+            ..Default::default()
+        };
+    }
     let cap = params.idle_residual * params.idle_residual;
     let mut cost = [0.0f64; HEAD_GAINS.len()];
     let mut frames = 0usize;
@@ -278,7 +314,7 @@ mod tests {
     fn the_head_s_share_is_recovered() {
         let p = InverseParams::default();
         for share in [1.0, 0.9, 0.75, 0.6] {
-            let found = head_gain(&[watching(share)], &p);
+            let found = head_gain(&[watching(share)], &p, true);
             assert!((found.gain - share).abs() < 0.026, "{share}: {found:?}");
             assert!(found.estimated && found.frames >= MIN_FRAMES, "{found:?}");
             assert!(found.cost_chosen <= found.cost_at_one);
@@ -294,7 +330,7 @@ mod tests {
             f.visitor = Point2::new(3.0, 0.0);
             f.head_yaw = 0.0;
         }
-        let found = head_gain(&[demo], &InverseParams::default());
+        let found = head_gain(&[demo], &InverseParams::default(), true);
         assert_eq!((found.gain, found.frames), (1.0, 0));
     }
 
@@ -318,13 +354,13 @@ mod tests {
             }
             d
         };
-        let right = arm_side(&[demo(-0.25)], &p);
+        let right = arm_side(&[demo(-0.25)], &p, true);
         assert_eq!(right.side, -1.0, "{right:?}");
         assert!(
             right.cost_right < 0.01 && right.cost_left > 5.0,
             "{right:?}"
         );
-        assert_eq!(arm_side(&[demo(0.25)], &p).side, 1.0);
+        assert_eq!(arm_side(&[demo(0.25)], &p, true).side, 1.0);
         // Never hanging: pointing at the stand, held still from the right
         // shoulder (0.2 m right of the trunk), tells the side by its aim.
         let mut pointing = watching(1.0);
@@ -334,7 +370,7 @@ mod tests {
             let hand = shoulder + u * 0.6;
             f.hand = Point3::new(hand.x, hand.y, 1.3);
         }
-        let found = arm_side(&[pointing], &p);
+        let found = arm_side(&[pointing], &p, true);
         assert_eq!(found.side, -1.0, "{found:?}");
         // A hand that never hangs, waves or holds still aimed tells
         // nothing: the left arm, the prior.
@@ -343,7 +379,7 @@ mod tests {
             f.hand.z = 1.35;
             f.hand.x += 0.1 * (i as f64 * 0.3).sin();
         }
-        let found = arm_side(&[moving], &p);
+        let found = arm_side(&[moving], &p, true);
         assert_eq!((found.side, found.frames), (1.0, 0), "{found:?}");
     }
 }

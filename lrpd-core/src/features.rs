@@ -819,14 +819,10 @@ mod tests {
         }
     }
 
-    #[test]
-    fn the_right_arm_read_from_the_right_shoulder_is_the_left_from_the_left() {
-        // A wave with the left hand, and the same hand moved 0.4 m across
-        // the trunk: read from the right shoulder (side -1), the arm's
-        // pose, reach and motion are the left arm's from the left
-        // shoulder (the bearings from the shoulder to the targets are the
-        // right shoulder's own).
-        let left = Demonstration {
+    /// A walk toward the stand, a stop and a wave, at 100 Hz, the hand
+    /// `ahead` m ahead of the body.
+    fn walk_stop_wave(ahead: f64) -> Demonstration {
+        Demonstration {
             version: 1,
             source: String::new(),
             frames: (0..1500)
@@ -837,13 +833,27 @@ mod tests {
                         body: Point2::new(0.8 * t.min(4.0), 2.0),
                         body_yaw: 0.1 * t.sin(),
                         head_yaw: wrap(0.5 - 0.05 * t),
-                        hand: Point3::new(0.8 * t.min(4.0) + 0.3, 2.2 + 0.2 * (9.0 * t).sin(), 1.5),
+                        hand: Point3::new(
+                            0.8 * t.min(4.0) + ahead,
+                            2.2 + 0.2 * (9.0 * t).sin(),
+                            1.5,
+                        ),
                         visitor: Point2::new(9.0 - 0.5 * t, 1.0),
                         stand: Point2::new(4.7, 2.7),
                     }
                 })
                 .collect(),
-        };
+        }
+    }
+
+    #[test]
+    fn the_right_arm_read_from_the_right_shoulder_is_the_left_from_the_left() {
+        // A wave with the left hand, and the same hand moved 0.4 m across
+        // the trunk: read from the right shoulder (side -1), the arm's
+        // pose, reach and motion are the left arm's from the left
+        // shoulder (the bearings from the shoulder to the targets are the
+        // right shoulder's own).
+        let left = walk_stop_wave(0.3);
         let mut right = left.clone();
         for f in &mut right.frames {
             let (s, c) = f.body_yaw.sin_cos();
@@ -866,27 +876,7 @@ mod tests {
 
     #[test]
     fn a_stride_gives_every_kth_frame_of_the_whole() {
-        use crate::demo::{Demonstration, Frame};
-        use nalgebra::{Point2, Point3};
-        // A walk toward the stand, a stop and a wave, at 100 Hz.
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..1500)
-                .map(|i| {
-                    let t = i as f64 * 0.01;
-                    Frame {
-                        t,
-                        body: Point2::new(0.8 * t.min(4.0), 2.0),
-                        body_yaw: 0.1 * t.sin(),
-                        head_yaw: wrap(0.5 - 0.05 * t),
-                        hand: Point3::new(0.8 * t.min(4.0), 2.2 + 0.2 * (9.0 * t).sin(), 1.5),
-                        visitor: Point2::new(9.0 - 0.5 * t, 1.0),
-                        stand: Point2::new(4.7, 2.7),
-                    }
-                })
-                .collect(),
-        };
+        let demo = walk_stop_wave(0.0);
         let whole = compute(&demo);
         for every in [2, 3] {
             let mut scratch = FeatureScratch::default();

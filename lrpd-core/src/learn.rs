@@ -234,27 +234,12 @@ pub fn learn_pooled(
     library: &Library,
     options: &LearnOptions,
 ) -> Result<Learned, LearnError> {
+    // What the learner reads off the person before decoding them: pooled
+    // recordings are taken to be of one person, and read together.
+    let calibration = crate::calibrate::calibrate(demos, options);
     let mut calibrated = options.clone();
-    let head_gain = if options.estimate_head_gain {
-        let found = crate::calibrate::head_gain(demos, &options.inverse);
-        calibrated.inverse.head_gain = found.gain;
-        found
-    } else {
-        report::HeadGain {
-            gain: options.inverse.head_gain,
-            ..Default::default()
-        }
-    };
-    let arm_side = if options.estimate_arm_side {
-        let found = crate::calibrate::arm_side(demos, &options.inverse);
-        calibrated.inverse.arm_side = found.side;
-        found
-    } else {
-        report::ArmSide {
-            side: options.inverse.arm_side,
-            ..Default::default()
-        }
-    };
+    calibrated.inverse.head_gain = calibration.head_gain.gain;
+    calibrated.inverse.arm_side = calibration.arm_side.side;
     let options = &calibrated;
     let detected = detect_all(demos, library, options)?;
     let evaluated = match &options.evaluator {
@@ -263,8 +248,7 @@ pub fn learn_pooled(
         Evaluator::Classifier(c) => evaluate_with(&detected, options, c.as_ref()),
     };
     let mut learned = finish(demos, detected, evaluated, library, options)?;
-    learned.report.head_gain = head_gain;
-    learned.report.arm_side = arm_side;
+    learned.report.calibration = calibration;
     Ok(learned)
 }
 
@@ -768,28 +752,34 @@ mod tests {
         assert_eq!(decimation(1e-9, 1e-9), 1000);
     }
 
-    #[test]
-    fn a_recording_too_short_to_halve_learns_whole() {
+    /// `n` frames at 100 Hz of a person standing still, the head held
+    /// `head_yaw` off the trunk, while the visitor drifts `drift` m a frame.
+    fn standing(n: usize, head_yaw: f64, drift: f64) -> Demonstration {
         use crate::demo::Frame;
         use nalgebra::{Point2, Point3};
+        Demonstration {
+            version: 1,
+            source: String::new(),
+            frames: (0..n)
+                .map(|i| Frame {
+                    t: i as f64 * 0.01,
+                    body: Point2::new(1.0, 1.0),
+                    body_yaw: 0.0,
+                    head_yaw,
+                    hand: Point3::new(1.0, 1.2, 0.8),
+                    visitor: Point2::new(4.0, 1.0 + drift * i as f64),
+                    stand: Point2::new(4.7, 2.7),
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn a_recording_too_short_to_halve_learns_whole() {
         // Two and three frames at 100 Hz: at 50 Hz the first would keep
         // one decoded frame, so it is decoded whole, as at every frame.
         for n in [2usize, 3] {
-            let demo = Demonstration {
-                version: 1,
-                source: String::new(),
-                frames: (0..n)
-                    .map(|i| Frame {
-                        t: i as f64 * 0.01,
-                        body: Point2::new(1.0, 1.0),
-                        body_yaw: 0.0,
-                        head_yaw: 0.0,
-                        hand: Point3::new(1.0, 1.2, 0.8),
-                        visitor: Point2::new(4.0, 1.0),
-                        stand: Point2::new(4.7, 2.7),
-                    })
-                    .collect(),
-            };
+            let demo = standing(n, 0.0, 0.0);
             let lib = Library::pepper();
             let whole = learn(&demo, &lib, &LearnOptions::default());
             let fast = LearnOptions {
@@ -805,23 +795,7 @@ mod tests {
     }
     #[test]
     fn a_head_share_or_arm_side_given_out_of_range_is_an_error() {
-        use crate::demo::Frame;
-        use nalgebra::{Point2, Point3};
-        let demo = Demonstration {
-            version: 1,
-            source: String::new(),
-            frames: (0..200)
-                .map(|i| Frame {
-                    t: i as f64 * 0.01,
-                    body: Point2::new(1.0, 1.0),
-                    body_yaw: 0.0,
-                    head_yaw: 0.5,
-                    hand: Point3::new(1.0, 1.2, 0.8),
-                    visitor: Point2::new(4.0, 1.0 + 0.01 * i as f64),
-                    stand: Point2::new(4.7, 2.7),
-                })
-                .collect(),
-        };
+        let demo = standing(200, 0.5, 0.01);
         let lib = Library::pepper();
         for gain in [0.0, -0.5, 1.5, f64::NAN, f64::INFINITY] {
             let mut options = LearnOptions {
@@ -851,13 +825,13 @@ mod tests {
         };
         options.inverse.head_gain = 0.8;
         let learned = learn(&demo, &lib, &options).expect("learns");
-        assert_eq!(learned.report.head_gain.gain, 0.8);
-        assert!(!learned.report.head_gain.estimated);
+        assert_eq!(learned.report.calibration.head_gain.gain, 0.8);
+        assert!(!learned.report.calibration.head_gain.estimated);
         // Estimated: the head held 0.5 rad off the trunk while the
         // visitor's bearing grows to 0.59 rad fits no smaller share.
         let learned = learn(&demo, &lib, &LearnOptions::default()).expect("learns");
-        assert_eq!(learned.report.head_gain.gain, 1.0);
-        assert!(learned.report.head_gain.estimated);
+        assert_eq!(learned.report.calibration.head_gain.gain, 1.0);
+        assert!(learned.report.calibration.head_gain.estimated);
     }
 
     use crate::inverse::Association;

@@ -114,13 +114,32 @@ pub struct Report {
     /// What the demonstration could not tell apart.
     #[serde(default)]
     pub ambiguities: Vec<Ambiguity>,
-    /// The head's share of the gaze the head's models used.
+    /// What the learner read off the person before decoding (pooled
+    /// demonstrations: read together, as one person's).
     #[serde(default)]
+    pub calibration: Calibration,
+}
+
+/// What the learner read off the demonstrating person before decoding.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Calibration {
+    /// The head's share of the gaze the head's models used.
     pub head_gain: HeadGain,
     /// The side of the arm the person gestures with, as the arm's models
     /// read it.
-    #[serde(default)]
     pub arm_side: ArmSide,
+}
+
+impl Calibration {
+    /// Two lines (no final newline), each prefixed with `prefix`: the
+    /// head's share and the arm's side.
+    pub fn lines(&self, prefix: &str) -> String {
+        format!(
+            "{prefix}{}\n{prefix}{}",
+            self.head_gain.line(),
+            self.arm_side.line()
+        )
+    }
 }
 
 /// The side of the gesturing arm (`InverseParams::arm_side`): given, or
@@ -501,8 +520,7 @@ pub(crate) fn build(
         demonstrations: 1,
         grouping_fell_back: false,
         delays: Vec::new(),
-        head_gain: HeadGain::default(),
-        arm_side: ArmSide::default(),
+        calibration: Calibration::default(),
         ambiguities: Vec::new(),
     }
 }

@@ -174,11 +174,11 @@ pub struct Case {
     /// The same of the truth.
     pub truth_size: usize,
     /// The head's share of the gaze the learner used (its report's
-    /// `head_gain`; 1 on failure).
+    /// `calibration`; 1 on failure).
     #[serde(default = "full_turn")]
     pub head_gain: f64,
-    /// The side of the arm the learner read the gestures from (its
-    /// report's `arm_side`: 1 left, −1 right; 1 on failure).
+    /// The side of the arm the learner read the gestures from (1 left,
+    /// −1 right; 1 on failure).
     #[serde(default = "full_turn")]
     pub arm_side: f64,
 }
@@ -261,8 +261,8 @@ pub fn run_case(grid: &Grid<'_>, truth: &Truth, seed: u64) -> Case {
         runs,
         learned_size: script_size(&learned.script),
         truth_size,
-        head_gain: learned.report.head_gain.gain,
-        arm_side: learned.report.arm_side.side,
+        head_gain: learned.report.calibration.head_gain.gain,
+        arm_side: learned.report.calibration.arm_side.side,
         learned: learned.text,
     }
 }

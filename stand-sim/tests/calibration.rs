@@ -62,11 +62,11 @@ fn reproduced(person: Person, scripts: &[&str]) -> (usize, usize, Vec<(f64, f64)
         };
         let learned = lrpd_core::learn_pooled(demos, &Library::pepper(), &options)
             .map_err(|e| e.to_string())?;
-        let report = &learned.report;
+        let c = &learned.report.calibration;
         gains
             .lock()
             .unwrap()
-            .push((report.head_gain.gain, report.arm_side.side));
+            .push((c.head_gain.gain, c.arm_side.side));
         Ok(learned)
     };
     let grid = Grid {

@@ -189,8 +189,9 @@ fn summary_notes(learned: &Learned) {
     if !delays.is_empty() {
         note!("reaction delays: {}", delays.join(", "));
     }
-    note!("{}", learned.report.head_gain.line());
-    note!("{}", learned.report.arm_side.line());
+    for line in learned.report.calibration.lines("").lines() {
+        note!("{line}");
+    }
     for a in &learned.report.ambiguities {
         note!("cannot tell apart: {}", a.line());
     }

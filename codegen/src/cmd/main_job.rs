@@ -141,8 +141,7 @@ fn summary(report: &Report, fidelity: &Fidelity, warnings: &[String]) -> String 
         "reaction delays (estimated per resource): {}\n",
         delays.join(", ")
     ));
-    out.push_str(&format!("{}\n", report.head_gain.line()));
-    out.push_str(&format!("{}\n", report.arm_side.line()));
+    out.push_str(&format!("{}\n", report.calibration.lines("")));
     if report.ambiguities.is_empty() {
         out.push_str(
             "identifiability: every learned segment is singled out by the demonstrations\n",
