@@ -71,8 +71,9 @@ pub struct InverseParams {
     /// turns all the way onto what the person looks at). People turn the
     /// head part of the way and let the eyes do the rest, by a share that
     /// differs from person to person: `look_at` reads the gaze as the
-    /// trunk's heading plus the head's offset over this share (the neck's
-    /// limit stays the head's own). The learner estimates it from the
+    /// trunk's heading plus the head's offset over this share (a target
+    /// beyond the neck's limit is looked at with the gaze at that limit).
+    /// The learner estimates it from the
     /// demonstration ([`crate::LearnOptions::estimate_head_gain`]).
     pub head_gain: f64,
     /// The side of the arm the person gestures with: 1 the left shoulder
@@ -1547,9 +1548,9 @@ mod tests {
     fn a_head_turned_part_of_the_way_looks_by_its_share() {
         // The visitor 1 rad to the left of the trunk, the head turned 0.7
         // of the way: read as the gaze, the head misses by 0.3 rad; with
-        // the head's share at 0.7 it fixates the visitor, and the neck's
-        // limit stays the head's (a target beyond it, the head at 0.7 of
-        // the limit, is looked at).
+        // the head's share at 0.7 it fixates the visitor, and a target
+        // beyond the neck's limit is looked at with the gaze at the limit
+        // (the head at 0.7 of it).
         let yaw = std::f64::consts::PI - 1.0;
         let f = mid(|t| Frame {
             body_yaw: yaw,
