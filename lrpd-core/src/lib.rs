@@ -1,7 +1,8 @@
 //! LRPD: learning reactive Playful programs from one demonstration.
 //!
 //! ```text
-//! demonstration ─▶ features ─▶ inverse (φ_i) ─▶ activation (HMM/Viterbi per resource)
+//! demonstration ─▶ calibrate (the head's share, the arm's side) ─▶ features
+//!               ─▶ inverse (φ_i) ─▶ activation (HMM/Viterbi per resource)
 //!               ─▶ evaluate (intervals of d) ─▶ factor (flat tree, branches) ─▶ script
 //! ```
 //!
@@ -13,8 +14,8 @@
 //! [`hmm`] (the Viterbi decoders); and, re-exported below, the types the
 //! options and the result are made of, and the per-frame features and
 //! inverse-model residuals for diagnostics. The stages themselves
-//! (features, inverse models, activation, evaluation, factorization) are
-//! private modules.
+//! (calibration, features, inverse models, activation, evaluation,
+//! factorization) are private modules.
 
 pub mod demo;
 pub mod hmm;
