@@ -11,7 +11,7 @@
 //! side, and each side costs what its shoulder makes of them: a hand
 //! hanging at rest ([`HANGING_BELOW`]) or raised above the shoulder (a
 //! wave, [`RAISED_ABOVE`]) is [`ARM_SIDE_OFFSET`] to its arm's side of the
-//! trunk (σ [`SIGMA_SIDE`]); a hand held out still ([`HELD_WITHIN`]) at
+//! trunk (σ [`SIGMA_SIDE`]); a hand held out, still or following a target ([`HELD_WITHIN`]), at
 //! `point_reach` or more is aimed from its shoulder at a target (the
 //! pointing residual of the target it fits best). A pointing hand may be
 //! across the body, so its sideways place tells nothing. Each frame's cost
@@ -89,8 +89,10 @@ pub const ARM_SIDE_OFFSET: f64 = 0.25;
 pub const SIGMA_SIDE: f64 = 0.1;
 
 /// A hand that moved at most this far over the last reading (0.1 s) is
-/// held, m: an arm held out is aimed.
-pub const HELD_WITHIN: f64 = 0.03;
+/// held, m (0.6 m/s: still, or following a walking target): an arm held
+/// out is aimed. At 0.03 m, pointing at a walking visitor told nothing, and
+/// 9 more of the 200 right-armed development cases were read as left-armed.
+pub const HELD_WITHIN: f64 = 0.06;
 
 /// The rate the frames are read at, Hz.
 const RATE_HZ: f64 = 10.0;
