@@ -117,17 +117,10 @@ pub(crate) fn calibrate(demos: &[Demonstration], options: &LearnOptions) -> Cali
 /// Every how many frames a demonstration is read (10 Hz, at most
 /// [`MAX_READ`] frames).
 fn reading_step(demo: &Demonstration) -> usize {
-    let n = demo.frames.len();
-    if n < 2 {
-        return 1;
-    }
-    let step = (demo.frames[n - 1].t - demo.frames[0].t) / (n as f64 - 1.0);
-    let every = if step > 0.0 && step.is_finite() {
-        ((1.0 / (RATE_HZ * step)).round() as usize).clamp(1, 1000)
-    } else {
-        1
-    };
-    every.max(n.div_ceil(MAX_READ))
+    let every = demo
+        .frame_step()
+        .map_or(1, |step| crate::learn::decimation(step, RATE_HZ));
+    every.max(demo.frames.len().div_ceil(MAX_READ))
 }
 
 /// Estimates the side of the gesturing arm from `demos` (see the module

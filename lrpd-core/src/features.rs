@@ -340,11 +340,7 @@ pub(crate) fn compute_range_with<const HAND: bool>(
     if start >= end {
         return;
     }
-    let dt = if n > 1 {
-        (frames[n - 1].t - frames[0].t) / (n as f64 - 1.0)
-    } else {
-        0.01
-    };
+    let dt = demo.frame_step().unwrap_or(0.01);
     let half = ((DERIVATIVE_WINDOW_S / dt.max(1e-6)).round() as usize).max(1);
     let head_half = ((HEAD_RATE_WINDOW_S / dt.max(1e-6)).round() as usize).clamp(1, half);
     let w = ((WAVING_WINDOW_S / dt.max(1e-6)).round() as usize).max(2);

@@ -274,10 +274,8 @@ fn detect_all(
 ) -> Result<Pooled, LearnError> {
     let first = demos.first().ok_or(LearnError::NoDemonstration)?;
     let mut pooled: Option<Pooled> = None;
-    let step = |demo: &Demonstration| {
-        let n = demo.frames.len();
-        (demo.frames[n - 1].t - demo.frames[0].t) / (n as f64 - 1.0)
-    };
+    // Every demonstration has two frames or more (checked below).
+    let step = |demo: &Demonstration| demo.frame_step().unwrap_or(0.0);
     for demo in demos {
         if demo.frames.len() < 2 {
             return Err(LearnError::TooShort(demo.frames.len()));
@@ -338,7 +336,7 @@ fn detect_all(
 /// Every how many frames a recording with frame step `step` (s) is
 /// decoded at `rate_hz` (see [`LearnOptions::decode_rate_hz`]): 1 unless
 /// it is sampled at least twice as fast.
-fn decimation(step: f64, rate_hz: f64) -> usize {
+pub(crate) fn decimation(step: f64, rate_hz: f64) -> usize {
     if !(step > 0.0 && rate_hz > 0.0 && rate_hz.is_finite()) {
         return 1;
     }

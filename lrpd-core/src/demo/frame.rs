@@ -40,6 +40,19 @@ pub struct Demonstration {
     pub frames: Vec<Frame>,
 }
 
+impl Demonstration {
+    /// The mean frame step, s: the recording's span over its frames less
+    /// one (`None` with fewer than two frames).
+    pub fn frame_step(&self) -> Option<f64> {
+        match (self.frames.first(), self.frames.last()) {
+            (Some(a), Some(b)) if self.frames.len() > 1 => {
+                Some((b.t - a.t) / (self.frames.len() as f64 - 1.0))
+            }
+            _ => None,
+        }
+    }
+}
+
 /// Where the virtual `intercept` target sits relative to the stand (metres,
 /// world frame): a fixed point in front of the stand, toward the corridor.
 pub const INTERCEPT_OFFSET: [f64; 2] = [-0.7, -0.7];
